@@ -14,6 +14,12 @@
  *  - `onStep(fn)`: after every physics step (1 kHz by default), with the state; record here.
  *  - `onFrame(fn)`: after every drawn frame; redraw charts here (at a lower rate).
  *  - `onReset(fn)`, `onLoop(fn)`: after a reset; on pause, resume and single steps.
+ *  - `onRecordingStart(fn)`: a new recording starts (reset, setup change): step index 0 is
+ *    the car's state now.
+ *  - `onSeek(fn)`: the replay restored the car to the state after `stepIndex` steps of the
+ *    recording (a keyframe index, src/sim/keyframes.ts); a listener that follows the recording
+ *    (a shadow car) restores its own state at that index, then follows the steps re-simulated
+ *    from there through `onStep` like any other steps.
  * `app.state` and `app.controls` are the same objects for the App's whole life (a reset
  * rewrites them in place), so a listener may keep references to them.
  */
@@ -84,8 +90,17 @@ export interface AppOptions {
   loop?: Partial<LoopOptions>;
 }
 
-/** Called after every physics step with the new state, the config and the step, s. */
-export type StepListener = (state: Readonly<CarState>, cfg: CarConfig, dtS: number) => void;
+/**
+ * Called after every physics step with the new state, the config, the step's length, s (the
+ * one the physics took, which is the recording's: dt to within an ulp), and the controls that
+ * step ran with (its gear request included), so that a listener can take the same step.
+ */
+export type StepListener = (
+  state: Readonly<CarState>,
+  cfg: CarConfig,
+  dtS: number,
+  controls: Readonly<Controls>,
+) => void;
 
 /** What happened in a frame. */
 export interface FrameInfo {
@@ -173,6 +188,8 @@ export class App {
   private readonly frameListeners: FrameListener[] = [];
   private readonly resetListeners: (() => void)[] = [];
   private readonly loopListeners: ((e: LoopEvent) => void)[] = [];
+  private readonly recordingListeners: ((from: Readonly<InitialState>) => void)[] = [];
+  private readonly seekListeners: ((stepIndex: number) => void)[] = [];
   private readonly view: FrameView;
   private readonly frameInfo: FrameInfo = {
     nowMs: 0,
@@ -288,6 +305,16 @@ export class App {
   private startRecording(from: InitialState): void {
     const file = setupToObject(this.setup.setup);
     this.recording.start(file.preset, file.params, from, this.loop.options.dtS);
+    // Listeners subscribe after construction: the first recording is announced to nobody.
+    for (const fn of this.recordingListeners) fn(from);
+  }
+
+  /**
+   * Tells the `onSeek` listeners that the car now is at step `stepIndex` of the recording (the
+   * replay calls it after restoring the car's state from a keyframe).
+   */
+  protected emitSeek(stepIndex: number): void {
+    for (const fn of this.seekListeners.slice()) fn(stepIndex);
   }
 
   /** Puts the car back at the start, at rest, and releases the controls. */
@@ -359,6 +386,14 @@ export class App {
   /** Subscribes to resets; returns the unsubscribe function. */
   onReset(fn: () => void): () => void {
     return subscribe(this.resetListeners, fn);
+  }
+  /** Subscribes to the start of each new recording; returns the unsubscribe function. */
+  onRecordingStart(fn: (from: Readonly<InitialState>) => void): () => void {
+    return subscribe(this.recordingListeners, fn);
+  }
+  /** Subscribes to the replay's jumps (see the class comment); returns the unsubscribe function. */
+  onSeek(fn: (stepIndex: number) => void): () => void {
+    return subscribe(this.seekListeners, fn);
   }
   /** Subscribes to the loop's pause, resume and single steps; returns the unsubscribe function. */
   onLoop(fn: (e: LoopEvent) => void): () => void {
@@ -444,11 +479,11 @@ export class App {
     const dt = this.recording.nextStepS;
     this.recording.record(this.controls);
     step(s, this.controls, this.cfgValue, dt);
-    this.controls.gearRequest = NO_GEAR_REQUEST;
     this.view.afterStep();
     this.simSinceDrawS += dtS;
     for (let i = 0; i < this.stepListeners.length; i++)
-      this.stepListeners[i]!(s, this.cfgValue, dtS);
+      this.stepListeners[i]!(s, this.cfgValue, dt, this.controls);
+    this.controls.gearRequest = NO_GEAR_REQUEST;
   };
 
   private draw(): void {

@@ -14,6 +14,7 @@ import { type DebugFrameInfo, DebugOverlay } from './debug-overlay';
 import { type CanvasFactory, Hud, type HudInfo } from './hud';
 import { SkidMarks } from './skid-marks';
 import { Smoke } from './smoke';
+import type { ViewLayer } from './view-layer';
 import { type ViewBounds, World } from './world';
 
 /** What one frame draws. */
@@ -48,6 +49,7 @@ export class Renderer {
   private effectsTimeS = 0;
   /** Frames drawn. */
   framesDrawn = 0;
+  private readonly layers: ViewLayer[] = [];
 
   constructor(
     private readonly canvas: HTMLCanvasElement,
@@ -80,6 +82,18 @@ export class Renderer {
   }
   get devicePixelRatio(): number {
     return this.dpr;
+  }
+
+  /**
+   * Adds a layer that features outside the renderer draw into (./view-layer.ts); returns the
+   * function that removes it.
+   */
+  addLayer(layer: ViewLayer): () => void {
+    this.layers.push(layer);
+    return () => {
+      const i = this.layers.indexOf(layer);
+      if (i >= 0) this.layers.splice(i, 1);
+    };
   }
 
   /** The HUD's parts and chips as last drawn (CSS px from the canvas's top left). */
@@ -138,11 +152,15 @@ export class Renderer {
     this.viewBounds(W, H);
     this.world.draw(ctx, cam, this.view);
     this.skids.draw(ctx, this.effectsTimeS, carDims(f.cfg).tyreWidthM);
+    const layers = this.layers;
+    for (let i = 0; i < layers.length; i++) layers[i]!.drawWorld?.(ctx, this.view, k);
+    if (layers.length > 0) ctx.setTransform(m.a, m.b, m.c, m.d, m.e, m.f);
     this.car.draw(ctx, s, f.cfg, f.pose);
     this.smoke.draw(ctx, this.effectsTimeS);
     if (f.debug) this.debug.drawWorld(ctx, s, f.cfg, f.pose, 1 / k);
 
     ctx.setTransform(this.dpr, 0, 0, this.dpr, 0, 0);
+    for (let i = 0; i < layers.length; i++) layers[i]!.drawScreen?.(ctx, cam, this.dpr);
     this.hud.draw(ctx, f.hud, this.cssW, this.cssH, this.dpr);
     if (f.debug) {
       this.debug.drawPanel(

@@ -67,6 +67,11 @@ export class DriveRecording {
     return (k + 1) * this.dtS - k * this.dtS;
   }
 
+  /** Steps recorded: the step index of the car's state after the last recorded step. */
+  get stepCount(): number {
+    return this.steps;
+  }
+
   /** Number of change events kept. */
   get eventCount(): number {
     return this.events.length;

@@ -54,7 +54,7 @@ describe('App', () => {
     let frameCount = 0;
     const offStep = app.onStep((s, _cfg, dt) => {
       steps++;
-      expect(dt).toBe(0.001);
+      expect(dt).toBeCloseTo(0.001, 15); // the runner's step: dt to within an ulp
       expect(s).toBe(app.state);
     });
     app.onFrame((f) => {

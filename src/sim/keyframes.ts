@@ -1,0 +1,77 @@
+/**
+ * Snapshots of a car's state every `everySteps` physics steps of a recording, so that a replay
+ * can jump to any step by restoring the nearest snapshot at or before it and re-simulating the
+ * rest (at most `everySteps` − 1 steps: with the default 1000 steps of 1 ms, a second of
+ * simulation, about a millisecond of work). Every car that follows a recording (the driver's,
+ * each shadow) keeps its own, on the same step indices.
+ *
+ * Step index k counts the steps of the recording: the state "at k" is the state after k steps
+ * (k = 0 is the start state). Saving allocates one state per snapshot, and only the first time
+ * a snapshot index is reached; later saves at the same index overwrite it in place.
+ */
+import { type CarState, copyState } from '../physics/state';
+
+/** Default spacing of the snapshots, steps (1 s at the page's 1 ms step). */
+export const KEYFRAME_STEPS = 1000;
+
+/** The snapshots of one car. */
+export class Keyframes {
+  private readonly frames: CarState[] = [];
+  /** Snapshots valid: indices 0 … count − 1 (× everySteps). */
+  private count = 0;
+
+  /** @param everySteps spacing of the snapshots, steps (≥ 1). */
+  constructor(readonly everySteps = KEYFRAME_STEPS) {
+    if (!(everySteps >= 1) || !Number.isInteger(everySteps))
+      throw new RangeError(`Keyframes: everySteps is ${everySteps}; it must be an integer ≥ 1`);
+  }
+
+  /** The step index of the last snapshot kept, or −1 when none is. */
+  get lastStep(): number {
+    return (this.count - 1) * this.everySteps;
+  }
+
+  /**
+   * Offers the state after `stepIndex` steps: kept when the index is a snapshot index and
+   * follows on from the last one kept (or replaces a later one, which drops those after it).
+   */
+  offer(stepIndex: number, state: CarState): void {
+    if (stepIndex % this.everySteps !== 0) return;
+    const i = stepIndex / this.everySteps;
+    if (i > this.count) return;
+    let f = this.frames[i];
+    if (f === undefined) {
+      f = structuredClone(state);
+      this.frames[i] = f;
+    } else copyState(f, state);
+    this.count = i + 1;
+  }
+
+  /**
+   * The step index of the last snapshot at or before `stepIndex` (−1 when there is none: no
+   * snapshot has been offered yet).
+   */
+  before(stepIndex: number): number {
+    if (this.count === 0) return -1;
+    const i = Math.min(this.count - 1, Math.floor(Math.max(0, stepIndex) / this.everySteps));
+    return i * this.everySteps;
+  }
+
+  /** Writes the snapshot at `stepIndex` (a snapshot index kept) into `out`. */
+  restore(stepIndex: number, out: CarState): void {
+    const i = stepIndex / this.everySteps;
+    const f = Number.isInteger(i) && i < this.count ? this.frames[i] : undefined;
+    if (f === undefined) throw new RangeError(`Keyframes: no snapshot at step ${stepIndex}`);
+    copyState(out, f);
+  }
+
+  /** Forgets every snapshot after `stepIndex` (a drive taken over from there goes another way). */
+  truncate(stepIndex: number): void {
+    this.count = Math.min(this.count, Math.floor(Math.max(0, stepIndex) / this.everySteps) + 1);
+  }
+
+  /** Forgets every snapshot. */
+  clear(): void {
+    this.count = 0;
+  }
+}
