@@ -2,7 +2,8 @@
  * The car from above, to scale from its parameters: the wheels sit at the body-frame wheel
  * positions of the config (b ahead of and c behind the centre of gravity, half the track to
  * each side), each 2·r long; the front ones turn by the steering angle δ. The body covers the
- * wheelbase plus overhangs proportional to the wheel radius. Brake lights show the brake and
+ * wheelbase plus overhangs proportional to the wheel radius, and is `chassis.widthM` wide (the
+ * body width the lab's lane-change gates are sized for). Brake lights show the brake and
  * handbrake, reversing lights the reverse gear, and tread lines on the tyres turn with the
  * wheel's spin (so wheelspin and lock-up are visible).
  */
@@ -31,7 +32,10 @@ export interface CarDims {
 let lastCfg: CarConfig | null = null;
 let lastDims: CarDims | null = null;
 
-/** The drawing dimensions for a config (the body and tyres are not model parameters). */
+/**
+ * The drawing dimensions for a config: the body width is `chassis.widthM`; the overhangs and
+ * the tyres' width are not model parameters and are derived from the wheel radius.
+ */
 export function carDims(cfg: CarConfig): CarDims {
   // One config per parameter change: keep the last answer (no allocation per frame).
   if (cfg === lastCfg && lastDims) return lastDims;
@@ -42,13 +46,12 @@ export function carDims(cfg: CarConfig): CarDims {
 
 function computeDims(cfg: CarConfig): CarDims {
   const r = cfg.params.wheels.radiusM;
-  const t = cfg.params.chassis.trackWidthM;
   const tyre = Math.min(0.4, Math.max(0.12, 0.75 * r));
   return {
     tyreWidthM: tyre,
     frontOverhangM: 3 * r,
     rearOverhangM: 2.7 * r,
-    bodyWidthM: t + tyre + 0.04,
+    bodyWidthM: cfg.params.chassis.widthM,
   };
 }
 

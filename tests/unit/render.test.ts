@@ -193,7 +193,10 @@ describe('view helpers', () => {
   it('draws the car and the friction circles to the scale of the parameters', () => {
     const d = carDims(cfg);
     const p = cfg.params;
-    expect(d.bodyWidthM).toBeGreaterThan(p.chassis.trackWidthM);
+    // The body is as wide as the setup says (chassis.widthM), whatever the track.
+    expect(d.bodyWidthM).toBe(p.chassis.widthM);
+    const narrow = compileConfig({ ...p, chassis: { ...p.chassis, widthM: 1.5 } });
+    expect(carDims(narrow).bodyWidthM).toBe(1.5);
     expect(d.frontOverhangM).toBeCloseTo(3 * p.wheels.radiusM, 12);
     // A static wheel's circle is 0.35 × the track in radius.
     const r = p.tyres.frictionCoefficient * (cfg.weightN / 4) * forceScaleMPerN(cfg);
