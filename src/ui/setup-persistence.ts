@@ -10,10 +10,17 @@
  * after a change keeps it. The fragment is replaced, never pushed: a change of a parameter is
  * not a page in the history.
  *
+ * The fragment also carries the shadow cars to compare with (`shadow=hatchback`, repeatable;
+ * `shadow=current` for the current setup; README, Recording a drive): this module keeps those
+ * entries apart from the setup (the codec never sees them), checks them (`readShadowEntries`:
+ * unknown presets and more than MAX_LINK_SHADOWS are left out with a note), exposes them
+ * (`shadows`, `onShadowLinkChange`) and writes them back after the setup whenever it rewrites
+ * the address (`setShadows` when the shadows change).
+ *
  * The encoding and every check of untrusted input are the codec's (./setup-codec); this
  * module never throws on what it reads.
  */
-import { DEFAULT_PRESET } from '../physics/presets';
+import { DEFAULT_PRESET, MODEL_CHAPTERS, PRESETS } from '../physics/presets';
 import {
   type DecodedSetup,
   type Setup,
@@ -58,6 +65,8 @@ export interface StartSetup extends DecodedSetup {
   readonly from: SetupSource;
   /** One line per part of the link or stored setup that was left out (empty when none). */
   readonly notes: readonly string[];
+  /** The link's shadow cars (`shadow=` tokens that check out), in order. */
+  readonly shadows: readonly string[];
 }
 
 /** What a changed link brought. */
@@ -75,6 +84,8 @@ export class SetupPersistence {
   /** The fragment last written or read (without '#'), to recognise our own address. */
   private lastFragment: string | null = null;
   private readonly linkListeners: ((d: LinkSetup) => void)[] = [];
+  private readonly shadowListeners: ((tokens: readonly string[], notes: string[]) => void)[] = [];
+  private shadowTokens: string[] = [];
   private storageOkValue = true;
   private savesValue = 0;
 
@@ -101,10 +112,45 @@ export class SetupPersistence {
       stored = null;
     }
     const hash = this.readHash();
-    const start = initialSetup(hash, stored);
+    const split = splitShadows(stripHash(hash));
+    const start = initialSetup(split.setup, stored);
+    const shadows = readShadowEntries(split.shadows);
+    this.shadowTokens = shadows.tokens;
     this.lastFragment = stripHash(hash);
     const from = start.from === 'link' ? 'link' : 'stored setup';
-    return { ...start, notes: ignoredNotes(start.ignored, from) };
+    return {
+      ...start,
+      notes: [...ignoredNotes(start.ignored, from), ...shadows.notes],
+      shadows: shadows.tokens,
+    };
+  }
+
+  /** The shadow cars the address carries, as `shadow=` tokens, in order. */
+  get shadows(): readonly string[] {
+    return this.shadowTokens;
+  }
+
+  /**
+   * The shadow cars changed (added, removed on the page): the address carries `tokens` from
+   * now on (at once; the setup part stays as it is).
+   */
+  setShadows(tokens: readonly string[]): void {
+    this.shadowTokens = tokens.slice();
+    const setupPart = splitShadows(stripHash(this.readHash())).setup;
+    this.writeAddress(joinShadows(setupPart, this.shadowTokens));
+  }
+
+  /**
+   * Subscribes to links opened while the page is open whose shadow cars differ from the
+   * page's: the tokens that check out and a note for each left out; returns the unsubscribe
+   * function.
+   */
+  onShadowLinkChange(fn: (tokens: readonly string[], notes: string[]) => void): () => void {
+    this.shadowListeners.push(fn);
+    return () => {
+      const i = this.shadowListeners.indexOf(fn);
+      if (i >= 0) this.shadowListeners.splice(i, 1);
+    };
   }
 
   /**
@@ -133,17 +179,7 @@ export class SetupPersistence {
 
   /** Writes `setup` to the address and to storage now. Returns whether storage took it. */
   save(setup: Setup): boolean {
-    const fragment = fragmentOf(setup);
-    if (fragment !== this.lastFragment || stripHash(this.readHash()) !== fragment) {
-      const { pathname, search } = this.env.location;
-      const url = fragment === '' ? `${pathname}${search}` : `${pathname}${search}#${fragment}`;
-      try {
-        this.env.history.replaceState(this.env.history.state, '', url);
-      } catch {
-        // A sandboxed frame may refuse; storage still keeps the setup.
-      }
-      this.lastFragment = fragment;
-    }
+    this.writeAddress(joinShadows(fragmentOf(setup), this.shadowTokens));
     this.storageOkValue = saveStoredSetup(this.env.storage, setup, this.key);
     this.savesValue++;
     return this.storageOkValue;
@@ -184,6 +220,19 @@ export class SetupPersistence {
     this.linkListeners.length = 0;
   }
 
+  /** Puts `fragment` (without '#'; '' for none) into the address, unless it is there. */
+  private writeAddress(fragment: string): void {
+    if (fragment === this.lastFragment && stripHash(this.readHash()) === fragment) return;
+    const { pathname, search } = this.env.location;
+    const url = fragment === '' ? `${pathname}${search}` : `${pathname}${search}#${fragment}`;
+    try {
+      this.env.history.replaceState(this.env.history.state, '', url);
+    } catch {
+      // A sandboxed frame may refuse; storage still keeps the setup.
+    }
+    this.lastFragment = fragment;
+  }
+
   private readHash(): string {
     try {
       const h = this.env.location.hash;
@@ -197,10 +246,18 @@ export class SetupPersistence {
     const hash = this.readHash();
     const fragment = stripHash(hash);
     if (fragment === this.lastFragment) return;
+    const previous = splitShadows(this.lastFragment ?? '').setup;
     this.lastFragment = fragment;
+    const split = splitShadows(fragment);
+    const shadows = readShadowEntries(split.shadows);
+    if (shadows.tokens.join('&') !== this.shadowTokens.join('&') || shadows.notes.length > 0) {
+      this.shadowTokens = shadows.tokens;
+      for (const fn of this.shadowListeners.slice()) fn(shadows.tokens, shadows.notes);
+    }
+    if (split.setup === previous) return;
     // A change made by hand is newer than one still waiting to be written: drop the latter.
     this.pending = null;
-    const decoded = decodeFragment(fragment, 'link');
+    const decoded = decodeFragment(split.setup, 'link');
     for (const fn of this.linkListeners.slice()) fn({ ...decoded, fragment });
   };
 
@@ -241,4 +298,79 @@ export function persistSetup(store: SetupStore, persistence: SetupPersistence): 
   return () => {
     for (const off of offs) off();
   };
+}
+
+/** Most shadow cars a link adds (the page's most). */
+export const MAX_LINK_SHADOWS = 3;
+
+/** Name of the fragment's shadow entries. */
+const SHADOW_NAME = 'shadow';
+
+/**
+ * Splits a fragment (without '#') into its setup part (every other entry, in order, as
+ * written) and the values of its `shadow=` entries (percent-decoded; undecodable ones as
+ * written, so that the check names them).
+ */
+export function splitShadows(fragment: string): { setup: string; shadows: string[] } {
+  const rest: string[] = [];
+  const shadows: string[] = [];
+  if (fragment === '') return { setup: '', shadows };
+  for (const piece of fragment.split('&')) {
+    if (piece.startsWith(`${SHADOW_NAME}=`)) {
+      const raw = piece.slice(SHADOW_NAME.length + 1);
+      let value: string;
+      try {
+        value = decodeURIComponent(raw);
+      } catch {
+        value = raw;
+      }
+      shadows.push(value);
+    } else rest.push(piece);
+  }
+  return { setup: rest.join('&'), shadows };
+}
+
+/** `setup` (a setup fragment, '' for none) with a `shadow=` entry per token after it. */
+export function joinShadows(setup: string, tokens: readonly string[]): string {
+  const parts = setup === '' ? [] : [setup];
+  for (const t of tokens) {
+    parts.push(`${SHADOW_NAME}=${encodeURIComponent(t).replace(/%3A/g, ':')}`);
+  }
+  return parts.join('&');
+}
+
+const CHANGE_TOKEN = /^change:[A-Za-z]+\.[A-Za-z]+=[+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?$/;
+
+/**
+ * Checks a link's `shadow=` values: a preset id, `current`, `chapter:<id>` (a lecture chapter
+ * of the current setup) or `change:<group.key>=<number>` (the current setup with one number
+ * changed). The first MAX_LINK_SHADOWS that check out are kept; a note says what was left out.
+ */
+export function readShadowEntries(values: readonly string[]): {
+  tokens: string[];
+  notes: string[];
+} {
+  const tokens: string[] = [];
+  const notes: string[] = [];
+  const presets = PRESETS.map((p) => p.id);
+  for (const v of values) {
+    const ok =
+      v === 'current' ||
+      presets.includes(v) ||
+      (v.startsWith('chapter:') && MODEL_CHAPTERS.some((ch) => `chapter:${ch.id}` === v)) ||
+      CHANGE_TOKEN.test(v);
+    if (!ok) {
+      const shown = v.length > 40 ? `${v.slice(0, 37)}...` : v;
+      notes.push(
+        `From the link, ignored: shadow: "${shown}" is not a preset; allowed: ${presets.join(', ')} or current`,
+      );
+    } else tokens.push(v);
+  }
+  if (tokens.length > MAX_LINK_SHADOWS) {
+    notes.push(
+      `From the link, ignored: shadow: ${tokens.length} shadow cars given; only the first ${MAX_LINK_SHADOWS} are added`,
+    );
+    tokens.length = MAX_LINK_SHADOWS;
+  }
+  return { tokens, notes };
 }

@@ -1,0 +1,203 @@
+/**
+ * Shadow cars: up to three cars that drive the driver's recorded controls live, each on a
+ * setup of its own (README, Recording a drive). Each takes `step(state, controls, cfg, dtS)`
+ * with the controls and the exact step length of the driver's step, so a shadow on the
+ * driver's own setup takes bit-identically the same steps and never separates from it; a
+ * shadow on another setup shows what that setup does with the same driving.
+ *
+ * Every shadow keeps its own keyframes (./keyframes) on the recording's step indices, so that a
+ * replay's seek puts it where it was at that step. A shadow added in the middle of a drive
+ * catches up: it drives the recording so far from the recording's start (`catchUp`), so it is
+ * where that setup would be now had it been there from the start.
+ *
+ * Pure and DOM-free. `step` allocates nothing (a keyframe's first save clones one state, once
+ * per 1000 steps per car; ./keyframes).
+ */
+import { type CarConfig, compileConfig } from '../physics/config';
+import type { CarParams } from '../physics/schema';
+import {
+  type CarState,
+  type Controls,
+  type InitialState,
+  copyState,
+  createState,
+  neutralControls,
+  NO_GEAR_REQUEST,
+} from '../physics/state';
+import { step } from '../physics/step';
+import type { RecordedScenario } from './drive-recording';
+import { Keyframes } from './keyframes';
+
+/** Most shadow cars at once. */
+export const MAX_SHADOWS = 3;
+
+/** What a shadow is asked to be. */
+export interface ShadowSpec {
+  /** Shown beside the car and in its row, e.g. "Hatchback" or "Current (copy)". */
+  readonly label: string;
+  /**
+   * Where it came from: a setup choice (`preset:ID`, `current`, `chapter:ID`, `change:…`,
+   * src/ui/lab-setups.ts); the link writes it back.
+   */
+  readonly source: string;
+  /** Id of the preset its setup is based on. */
+  readonly presetId: string;
+  /** Its whole parameter set (copied by `add`). */
+  readonly params: Readonly<CarParams>;
+}
+
+/** One shadow car. */
+export interface Shadow {
+  readonly label: string;
+  readonly source: string;
+  readonly presetId: string;
+  readonly params: Readonly<CarParams>;
+  /** Its compiled config. */
+  readonly cfg: CarConfig;
+  /** Its state; the same object for the shadow's life. */
+  readonly state: CarState;
+  /** Its snapshots on the recording's step indices. */
+  readonly keyframes: Keyframes;
+}
+
+/** The shadows following one driver. */
+export class ShadowFleet {
+  private readonly list: Shadow[] = [];
+  private readonly stepControls: Controls = neutralControls();
+
+  /** @param everySteps keyframe spacing, steps (≥ 1; the driver's replay uses the same). */
+  constructor(private readonly everySteps?: number) {}
+
+  /** The shadows, in the order they were added. */
+  get shadows(): readonly Shadow[] {
+    return this.list;
+  }
+
+  /** Number of shadows. */
+  get size(): number {
+    return this.list.length;
+  }
+
+  /** Whether another shadow can be added. */
+  get full(): boolean {
+    return this.list.length >= MAX_SHADOWS;
+  }
+
+  /**
+   * Adds a shadow on `spec`'s setup at the start of `recording` and drives it through the
+   * recording's first `steps` steps (the driver's step index now), so that it is where that
+   * setup would be had it driven from the start. Throws a RangeError when the fleet is full
+   * (MAX_SHADOWS); the config compiler's error for parameters that do not compile.
+   */
+  add(spec: ShadowSpec, recording: RecordedScenario, steps: number): Shadow {
+    if (this.full) {
+      throw new RangeError(`shadow cars: already ${MAX_SHADOWS}, the most there can be`);
+    }
+    const params = structuredClone(spec.params) as CarParams;
+    const cfg = compileConfig(params);
+    const i = recording.initial;
+    const from: InitialState = {
+      speedMps: i.speed,
+      gear: i.gear,
+      xM: i.x,
+      yM: i.y,
+      headingRad: i.heading,
+    };
+    const shadow: Shadow = {
+      label: spec.label,
+      source: spec.source,
+      presetId: spec.presetId,
+      params,
+      cfg,
+      state: createState(cfg, from),
+      keyframes: new Keyframes(this.everySteps),
+    };
+    shadow.keyframes.offer(0, shadow.state);
+    catchUp(shadow, recording, steps, this.stepControls);
+    this.list.push(shadow);
+    return shadow;
+  }
+
+  /** Removes the shadow at `index` (0-based); returns whether there was one. */
+  remove(index: number): boolean {
+    if (!(index >= 0 && index < this.list.length)) return false;
+    this.list.splice(index, 1);
+    return true;
+  }
+
+  /** Removes every shadow. */
+  clear(): void {
+    this.list.length = 0;
+  }
+
+  /**
+   * Steps every shadow with the driver's `controls` (gear request included) and step length
+   * `dtS`, s; `stepIndex` is the recording's step index after the step (keyframes are offered
+   * there). Allocates nothing.
+   */
+  step(controls: Readonly<Controls>, dtS: number, stepIndex: number): void {
+    const list = this.list;
+    for (let k = 0; k < list.length; k++) {
+      const sh = list[k]!;
+      step(sh.state, controls as Controls, sh.cfg, dtS);
+      sh.keyframes.offer(stepIndex, sh.state);
+    }
+  }
+
+  /**
+   * Puts every shadow at its snapshot at step `stepIndex` (the driver's replay restored the
+   * driver there, a keyframe index) and drops its later snapshots when the drive is taken over.
+   * A shadow without that snapshot goes to its last one at or before it.
+   */
+  seek(stepIndex: number): void {
+    for (const sh of this.list) {
+      const j = sh.keyframes.before(stepIndex);
+      if (j >= 0) sh.keyframes.restore(j, sh.state);
+    }
+  }
+
+  /**
+   * A new recording starts from `from` (a reset, a loaded recording, a setup change): every
+   * shadow starts again there, as createState(its config, from), and forgets its snapshots.
+   */
+  restart(from: Readonly<InitialState>): void {
+    for (const sh of this.list) {
+      copyState(sh.state, createState(sh.cfg, from));
+      sh.keyframes.clear();
+      sh.keyframes.offer(0, sh.state);
+    }
+  }
+}
+
+/**
+ * Drives `shadow` through the first `steps` steps of `recording` as the page took them: step
+ * k runs for (k + 1)·dt − k·dt under the pedals of the last event at or before k·dt, with the
+ * gear of an event at (k + 1)·dt as its gear request (src/sim/drive-recording.ts's mapping),
+ * offering keyframes on the way. `c` is scratch.
+ */
+function catchUp(shadow: Shadow, recording: RecordedScenario, steps: number, c: Controls): void {
+  const dt = recording.dt;
+  const events = recording.controls;
+  Object.assign(c, neutralControls());
+  // Pedals apply from the step of their event's time; a gear from the step before it.
+  let pedal = 0;
+  let gear = 0;
+  const stepOf = (t: number): number => Math.round(t / dt);
+  for (let k = 0; k < steps; k++) {
+    while (pedal < events.length && stepOf(events[pedal]!.t) <= k) {
+      const e = events[pedal++]!;
+      if (e.throttle !== undefined) c.throttle = e.throttle;
+      if (e.brake !== undefined) c.brake = e.brake;
+      if (e.steer !== undefined) c.steer = e.steer;
+      if (e.handbrake !== undefined) c.handbrake = e.handbrake;
+    }
+    c.gearRequest = NO_GEAR_REQUEST;
+    while (gear < events.length && stepOf(events[gear]!.t) <= k + 1) {
+      const e = events[gear++]!;
+      if (e.gear !== undefined && stepOf(e.t) === k + 1) c.gearRequest = e.gear;
+    }
+    step(shadow.state, c, shadow.cfg, (k + 1) * dt - k * dt);
+    shadow.keyframes.offer(k + 1, shadow.state);
+  }
+  c.gearRequest = NO_GEAR_REQUEST;
+}
