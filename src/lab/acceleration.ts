@@ -8,6 +8,7 @@ import type { CarConfig } from '../physics/config';
 import { type Controls, createState, neutralControls } from '../physics/state';
 import { step } from '../physics/step';
 import { SeriesRecorder, crossing, finiteOrNull, lerp, stepsPer } from './fit';
+import { type LabRunHooks, NO_HOOKS } from './run-hooks';
 import { LabError, type LabOutcome, type LabSetup } from './types';
 
 /** 100 km/h, m/s. */
@@ -29,7 +30,11 @@ export function cannotDrive(cfg: CarConfig): string | undefined {
 }
 
 /** Flies the acceleration test on `cfg` at the setup's step. */
-export function runAcceleration(setup: LabSetup, cfg: CarConfig): LabOutcome {
+export function runAcceleration(
+  setup: LabSetup,
+  cfg: CarConfig,
+  hooks: LabRunHooks = NO_HOOKS,
+): LabOutcome {
   const why = cannotDrive(cfg);
   if (why) throw new LabError(`acceleration: ${why}`);
   const dt = setup.dtS;
@@ -58,6 +63,7 @@ export function runAcceleration(setup: LabSetup, cfg: CarConfig): LabOutcome {
       trap = lerp(v0, v, f) * 3.6;
     }
     rec.add(i * dt, v * 3.6, s.xM, s.gear);
+    hooks.trace?.add(i * dt, s);
   }
   return {
     results: {

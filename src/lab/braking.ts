@@ -12,6 +12,7 @@ import { step } from '../physics/step';
 import { KMH_100_MPS } from './acceleration';
 import { SeriesRecorder, finiteOrNull, stepsPer } from './fit';
 import { brakeCapacityG } from './theory';
+import { type LabRunHooks, NO_HOOKS } from './run-hooks';
 import { LabError, type LabOutcome, type LabSetup } from './types';
 
 /** The longest braking run, s. */
@@ -30,7 +31,11 @@ export function cannotBrake(cfg: CarConfig): string | undefined {
 }
 
 /** Flies the braking test on `cfg` at the setup's step. */
-export function runBraking(setup: LabSetup, cfg: CarConfig): LabOutcome {
+export function runBraking(
+  setup: LabSetup,
+  cfg: CarConfig,
+  hooks: LabRunHooks = NO_HOOKS,
+): LabOutcome {
   const why = cannotBrake(cfg);
   if (why) throw new LabError(`braking: ${why}`);
   const dt = setup.dtS;
@@ -47,6 +52,7 @@ export function runBraking(setup: LabSetup, cfg: CarConfig): LabOutcome {
     step(s, c, cfg, dt);
     const v = s.vLongMps;
     rec.add(i * dt, v * 3.6, s.xM, -s.accelLongMps2 / GRAVITY_MPS2);
+    hooks.trace?.add(i * dt, s);
     if (v <= 0) {
       // Stopped within this step: the distance where the speed reached 0 (the body's Coulomb
       // brake stops it exactly at 0, so this is its position; else interpolated).

@@ -16,6 +16,7 @@ import { type Controls, createState, neutralControls } from '../physics/state';
 import { step } from '../physics/step';
 import { polyFit, round, stepsPer } from './fit';
 import { equivalentMassKg, roadLoadCoefficients } from './theory';
+import { type LabRunHooks, NO_HOOKS } from './run-hooks';
 import { LabError, type LabOutcome, type LabSetup } from './types';
 
 /** Start and end speeds of the coast-down, m/s. */
@@ -35,7 +36,11 @@ export function cannotCoast(cfg: CarConfig): string | undefined {
 }
 
 /** Flies the coast-down on `cfg` at the setup's step. */
-export function runCoastDown(setup: LabSetup, cfg: CarConfig): LabOutcome {
+export function runCoastDown(
+  setup: LabSetup,
+  cfg: CarConfig,
+  hooks: LabRunHooks = NO_HOOKS,
+): LabOutcome {
   const why = cannotCoast(cfg);
   if (why) throw new LabError(`coastDown: ${why}`);
   const dt = setup.dtS;
@@ -47,6 +52,7 @@ export function runCoastDown(setup: LabSetup, cfg: CarConfig): LabOutcome {
   const n = Math.ceil(COAST_MAX_S / dt);
   for (let i = 1; i <= n; i++) {
     step(s, c, cfg, dt);
+    hooks.trace?.add(i * dt, s);
     if (i % every === 0) {
       ts.push(i * dt);
       vs.push(s.vLongMps);

@@ -7,7 +7,9 @@
  *
  * A job runs every chosen test on every chosen setup, setup by setup in the order given. Before
  * each run the worker says what it starts (`progress`, `done` runs so far); after it, the run's
- * report (`report`). A test the setup cannot fly comes back as a report with `skipped` (why),
+ * report (`report`), with the path of its representative run (`trajectory`, for watching it).
+ * While a long run goes (topSpeed, laneChange, sineWithDwell) more `progress` messages say how
+ * far it has got (`fraction` of the run, in steps of at least 2 %). A test the setup cannot fly comes back as a report with `skipped` (why),
  * as `--test all` lists it; a run that fails otherwise comes back skipped too, with the error,
  * so that one failure does not lose the other runs. Cancelling is the page's: it terminates
  * the worker (the runs are short, a tenth of a second each; there is nothing to clean up).
@@ -22,6 +24,7 @@ import {
   runTest,
   skippedReport,
 } from './lab';
+import { type LabProgress, LabTrace, throttledProgress } from './run-hooks';
 
 /** A setup of a job, with the name the page shows for it. */
 export interface LabJobSetup {
@@ -41,7 +44,10 @@ export interface LabJobRequest {
 
 /** What the worker says. */
 export type LabJobMessage =
-  /** Run `done + 1` of `total` starts: `test` on setup `setupIndex`. */
+  /**
+   * Run `done + 1` of `total` (`test` on setup `setupIndex`) starts (`fraction` 0) or has got
+   * `fraction` (0…1) of the way.
+   */
   | {
       readonly kind: 'progress';
       readonly jobId: number;
@@ -49,6 +55,7 @@ export type LabJobMessage =
       readonly total: number;
       readonly test: TestName;
       readonly setupIndex: number;
+      readonly fraction: number;
     }
   /** A run's report (skipped: why it could not be flown). */
   | {
@@ -92,10 +99,17 @@ export function parseLabJobRequest(data: unknown): LabJobRequest | string {
   return data as unknown as LabJobRequest;
 }
 
-/** Runs `test` on `setup`: its report, or a skipped one saying why it could not be run. */
-export function runOne(test: TestName, setup: LabSetup): LabReport {
+/**
+ * Runs `test` on `setup`: its report with the representative run's `trajectory`, or a skipped
+ * one saying why it could not be run. `progress` hears how far it has got (throttled).
+ */
+export function runOne(test: TestName, setup: LabSetup, progress?: LabProgress): LabReport {
   try {
-    return runTest(test, setup, compileConfig(setup.params));
+    const trace = new LabTrace();
+    const hooks = { trace, ...(progress ? { progress: throttledProgress(progress) } : {}) };
+    const report = runTest(test, setup, compileConfig(setup.params), hooks);
+    if (trace.length > 0) report.trajectory = trace.done();
+    return report;
   } catch (e) {
     const why = e instanceof Error ? e.message : String(e);
     return skippedReport(test, setup, e instanceof LabError ? why : `the run failed: ${why}`);
@@ -118,8 +132,10 @@ export function runLabJob(data: unknown, post: (m: LabJobMessage) => void): void
   let done = 0;
   setups.forEach((s, setupIndex) => {
     for (const test of tests) {
-      post({ kind: 'progress', jobId, done, total, test, setupIndex });
-      post({ kind: 'report', jobId, setupIndex, report: runOne(test, s.setup) });
+      const progress = (fraction: number): void =>
+        post({ kind: 'progress', jobId, done, total, test, setupIndex, fraction });
+      progress(0);
+      post({ kind: 'report', jobId, setupIndex, report: runOne(test, s.setup, progress) });
       done++;
     }
   });

@@ -26,6 +26,7 @@ import { cannotSineWithDwell, runSineWithDwellTest } from './sine-dwell';
 import { cannotCorner, runSkidpad } from './skidpad';
 import { cannotStepSteer, runStepSteer } from './step-steer';
 import { runTopSpeed } from './top-speed';
+import type { LabRunHooks } from './run-hooks';
 import {
   LabError,
   type LabOutcome,
@@ -45,7 +46,8 @@ export interface LabTest {
   readonly description: string;
   /** Why `cfg` cannot fly it, or undefined. */
   readonly cannotFly: (cfg: CarConfig) => string | undefined;
-  readonly run: (setup: LabSetup, cfg: CarConfig) => LabOutcome;
+  /** Flies it; `hooks` (optional) hear its progress and trace its representative run. */
+  readonly run: (setup: LabSetup, cfg: CarConfig, hooks?: LabRunHooks) => LabOutcome;
 }
 
 /** Every test of the lab, in the order of TEST_NAMES. */
@@ -128,17 +130,21 @@ export function skippedReport(test: TestName, setup: LabSetup, why: string): Lab
   };
 }
 
-/** Runs test `name` on `setup`. Throws a LabError for an unknown test or a setup it cannot fly. */
+/**
+ * Runs test `name` on `setup` (`hooks`: its progress and path, see ./run-hooks). Throws a
+ * LabError for an unknown test or a setup it cannot fly.
+ */
 export function runTest(
   name: string,
   setup: LabSetup,
   cfg: CarConfig = compileConfig(setup.params),
+  hooks?: LabRunHooks,
 ): LabReport {
   const test = findLabTest(name);
   if (!test) throw new LabError(`unknown test "${name}"; expected one of ${labTestNames()} or all`);
   const why = test.cannotFly(cfg);
   if (why) throw new LabError(`${test.name}: cannot fly this setup: ${why}`);
-  const outcome = test.run(setup, cfg);
+  const outcome = test.run(setup, cfg, hooks);
   return { test: test.name, preset: setup.presetId, params: setup.params, ...outcome };
 }
 

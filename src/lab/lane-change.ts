@@ -12,6 +12,14 @@
  * 61 m in all. The cones' bases touch the lane edges, so a run is clean when no corner of the
  * car's outline crosses an edge while it is alongside that lane.
  *
+ * Checked (not against the standard's own text, which is not public): BS ISO 3888-2:2011's
+ * published scope and clause 4 give the total of 61 m, fixed section lengths, widths that are
+ * functions of the vehicle width and cones whose base circles are tangential to the track
+ * limits; Project Chrono's ISO 3888-2 double-lane-change driver (the HMMWV demo's
+ * ISO3888_Wrapper) has the same lengths (12, 13.5, 11, 12.5, 12 m), 1.1·w + 0.25 and w + 1,
+ * the 1 m offset, and an exit lane 3 m wide with its right edge in line with lane 1's; for the
+ * widths of passenger cars (w ≤ 2.11 m) max(3, 1.3·w + 0.25) is that 3 m.
+ *
  * The procedure: the car enters lane 1 at the test speed in the gear its automatic holds
  * there (drivers.ts cruisingGear) and the throttle is released at the entry (ISO 3888-2's
  * annex), so it coasts through on engine braking. maxEntrySpeedKmh is the fastest whole km/h
@@ -37,6 +45,7 @@ import { cruisingGear } from './drivers';
 import { round } from './fit';
 import { cannotCorner } from './skidpad';
 import { understeerGradientRadPerMps2 } from './theory';
+import { type LabRunHooks, NO_HOOKS } from './run-hooks';
 import { LabError, type LabOutcome, type LabSetup } from './types';
 
 /** A coned lane: from x0 to x1 along the track, between its right and left edges (+ left), m. */
@@ -157,7 +166,9 @@ function flyLaneChange(
   speedMps: number,
   previewS: number,
   keepPath: boolean,
+  hooks: LabRunHooks,
 ): LaneRun {
+  if (keepPath) hooks.trace?.clear();
   const lanes = laneChangeTrack(cfg.params.chassis.widthM);
   const front = cfg.params.chassis.cgToFrontAxleM + LANE_OVERHANG_M;
   const rear = cfg.params.chassis.cgToRearAxleM + LANE_OVERHANG_M;
@@ -171,6 +182,7 @@ function flyLaneChange(
   for (let i = 1; i <= maxSteps; i++) {
     driver.drive(s, c, dt);
     step(s, c, cfg, dt);
+    if (keepPath) hooks.trace?.add(i * dt, s);
     if (keepPath && i % 10 === 0) {
       xs.push(round(s.xM));
       ys.push(round(s.yM));
@@ -195,10 +207,11 @@ function passes(
   kmh: number,
   order: number[],
   keepPath = false,
+  hooks: LabRunHooks = NO_HOOKS,
 ): LaneRun | undefined {
   for (let k = 0; k < order.length; k++) {
     const preview = order[k]!;
-    const run = flyLaneChange(cfg, dt, kmh / 3.6, preview, keepPath);
+    const run = flyLaneChange(cfg, dt, kmh / 3.6, preview, keepPath, hooks);
     if (run.clean) {
       order.splice(k, 1);
       order.unshift(preview);
@@ -208,26 +221,40 @@ function passes(
   return undefined;
 }
 
-/** Flies the double lane change on `cfg` at the setup's step. */
-export function runLaneChange(setup: LabSetup, cfg: CarConfig): LabOutcome {
+/**
+ * Flies the double lane change on `cfg` at the setup's step. Progress: the speeds tried, of
+ * the search's 2 + ⌈log₂(180)⌉ = 10 and the clean run flown again for its path.
+ */
+export function runLaneChange(
+  setup: LabSetup,
+  cfg: CarConfig,
+  hooks: LabRunHooks = NO_HOOKS,
+): LabOutcome {
   const why = cannotCorner(cfg);
   if (why) throw new LabError(`laneChange: ${why}`);
   const dt = setup.dtS;
   const order = [...LANE_PREVIEW_S];
+  const planned = 3 + Math.ceil(Math.log2(LANE_MAX_KMH - LANE_MIN_KMH));
+  let tried = 0;
+  const tryAt = (kmh: number): boolean => {
+    const ok = passes(cfg, dt, kmh, order) !== undefined;
+    hooks.progress?.(Math.min(1, ++tried / planned));
+    return ok;
+  };
   let best: number | null = null;
-  if (passes(cfg, dt, LANE_MIN_KMH, order)) {
+  if (tryAt(LANE_MIN_KMH)) {
     let lo = LANE_MIN_KMH;
     let hi = LANE_MAX_KMH;
-    if (passes(cfg, dt, hi, order)) lo = hi;
+    if (tryAt(hi)) lo = hi;
     while (hi - lo > 1) {
       const mid = Math.floor((lo + hi) / 2);
-      if (passes(cfg, dt, mid, order)) lo = mid;
+      if (tryAt(mid)) lo = mid;
       else hi = mid;
     }
     best = lo;
   }
   const lanes = laneChangeTrack(cfg.params.chassis.widthM);
-  const run = best === null ? undefined : passes(cfg, dt, best, order, true);
+  const run = best === null ? undefined : passes(cfg, dt, best, order, true, hooks);
   return {
     results: { maxEntrySpeedKmh: best },
     theory: {},

@@ -30,10 +30,16 @@ import {
 import { SeriesRecorder, finiteOrNull, stepsPer } from './fit';
 import { cannotCorner } from './skidpad';
 import { DEG, steerForLateralRad } from './theory';
+import { type LabRunHooks, NO_HOOKS } from './run-hooks';
 import { LabError, type LabOutcome, type LabSetup, type LabValue } from './types';
 
 /** The yaw rate and steer of one sine-with-dwell run over time, for the plot. */
-function swdSeries(cfg: CarConfig, dt: number, amplitudeRad: number): Record<string, number[]> {
+function swdSeries(
+  cfg: CarConfig,
+  dt: number,
+  amplitudeRad: number,
+  hooks: LabRunHooks,
+): Record<string, number[]> {
   const maxAngle = cfg.params.steering.maxAngleRad;
   const s = createState(cfg, { speedMps: SWD_SPEED_MPS, gear: coastingGear(cfg) });
   const c: Controls = neutralControls();
@@ -49,6 +55,7 @@ function swdSeries(cfg: CarConfig, dt: number, amplitudeRad: number): Record<str
     c.steer = d / maxAngle;
     step(s, c, cfg, dt);
     rec.add(t, d * DEG, s.yawRateRadps * DEG, s.yM);
+    hooks.trace?.add(t, s);
   }
   return rec.done();
 }
@@ -67,8 +74,15 @@ export function cannotSineWithDwell(cfg: CarConfig): string | undefined {
   return undefined;
 }
 
-/** Flies the FMVSS 126 series on `cfg` at the setup's step. */
-export function runSineWithDwellTest(setup: LabSetup, cfg: CarConfig): LabOutcome {
+/**
+ * Flies the FMVSS 126 series on `cfg` at the setup's step. Progress: the runs flown, of the
+ * slowly increasing steer, the 2 × 11 amplitudes and the largest left one again for its plot.
+ */
+export function runSineWithDwellTest(
+  setup: LabSetup,
+  cfg: CarConfig,
+  hooks: LabRunHooks = NO_HOOKS,
+): LabOutcome {
   const why = cannotSineWithDwell(cfg);
   if (why) throw new LabError(`sineWithDwell: ${why}`);
   const dt = setup.dtS;
@@ -78,6 +92,9 @@ export function runSineWithDwellTest(setup: LabSetup, cfg: CarConfig): LabOutcom
   } catch (e) {
     throw new LabError(`sineWithDwell: ${(e as Error).message}`);
   }
+  const planned = 2 + 2 * SWD_AMPLITUDE_FACTORS.length;
+  let flown = 1;
+  hooks.progress?.(flown / planned);
   if (!(a > 0)) {
     throw new LabError(
       'sineWithDwell: the slowly increasing steer found no steer for 0.3 g (the car does not hold 0.3 g steadily at 80 km/h)',
@@ -96,6 +113,7 @@ export function runSineWithDwellTest(setup: LabSetup, cfg: CarConfig): LabOutcom
     ratios.factor!.push(factor);
     for (const direction of [1, -1] as const) {
       const r = runSineWithDwell(cfg, factor * a, direction, factor, dt);
+      hooks.progress?.(++flown / planned);
       const ok = r.yawPass && r.lateralPass;
       pass &&= ok;
       runs.push({
@@ -116,6 +134,6 @@ export function runSineWithDwellTest(setup: LabSetup, cfg: CarConfig): LabOutcom
   return {
     results: { amplitudes: runs, pass, steerADeg: a * DEG },
     theory: { steerADeg: steerForLateralRad(cfg, SWD_SPEED_MPS, 0.3 * GRAVITY_MPS2) * DEG },
-    series: { ratios, largestLeft: swdSeries(cfg, dt, last * a) },
+    series: { ratios, largestLeft: swdSeries(cfg, dt, last * a, hooks) },
   };
 }

@@ -35,6 +35,7 @@ import {
   understeerGradientDegPerG,
   understeerGradientRadPerMps2,
 } from './theory';
+import { type LabRunHooks, NO_HOOKS } from './run-hooks';
 import { LabError, type LabOutcome, type LabSetup } from './types';
 
 /** ISO 4138: the radius, m. */
@@ -109,7 +110,11 @@ export function cannotCorner(cfg: CarConfig): string | undefined {
 }
 
 /** Flies the skidpad on `cfg` at the setup's step. */
-export function runSkidpad(setup: LabSetup, cfg: CarConfig): LabOutcome {
+export function runSkidpad(
+  setup: LabSetup,
+  cfg: CarConfig,
+  hooks: LabRunHooks = NO_HOOKS,
+): LabOutcome {
   const why = cannotCorner(cfg);
   if (why) throw new LabError(`skidpad: ${why}`);
   const dt = setup.dtS;
@@ -157,6 +162,7 @@ export function runSkidpad(setup: LabSetup, cfg: CarConfig): LabOutcome {
     const v = Math.sqrt(aTarget * R);
     driver.drive(s, c, dt);
     stepHeld(s, c, cfg, dt, v);
+    hooks.trace?.add(t, s);
     const ay = s.accelLatMps2;
     const delta = s.steerAngleRad;
     ayF += kf * (ay - ayF);

@@ -25,6 +25,7 @@ import { STEERING_RATIO, SpeedHolder, cruisingGear } from './drivers';
 import { SeriesRecorder, finiteOrNull, stepsPer } from './fit';
 import { cannotCorner } from './skidpad';
 import { DEG, bicycleSteerResponse, steerForLateralRad, yawRateGainPerS } from './theory';
+import { type LabRunHooks, NO_HOOKS } from './run-hooks';
 import { LabError, type LabOutcome, type LabSetup } from './types';
 
 /** ISO 7401: test speed 80 km/h, m/s; the steady lateral acceleration, m/s². */
@@ -47,7 +48,9 @@ interface StepRun {
   series: Record<string, number[]>;
 }
 
-function flyStep(cfg: CarConfig, dt: number, deltaRad: number): StepRun {
+function flyStep(cfg: CarConfig, dt: number, deltaRad: number, hooks: LabRunHooks): StepRun {
+  // Each try starts the trace again: the last one is the run the results describe.
+  hooks.trace?.clear();
   const maxAngle = cfg.params.steering.maxAngleRad;
   const v0 = STEP_SPEED_MPS;
   const s = createState(cfg, { speedMps: v0, gear: cruisingGear(cfg, v0) });
@@ -73,6 +76,7 @@ function flyStep(cfg: CarConfig, dt: number, deltaRad: number): StepRun {
     c.steer = d / maxAngle;
     speed.drive(s, c, dt);
     step(s, c, cfg, dt);
+    hooks.trace?.add(t, s);
     yaw[i] = s.yawRateRadps;
     if (t > total - STEP_STEADY_S) {
       steadyYaw += s.yawRateRadps;
@@ -143,21 +147,25 @@ export function cannotStepSteer(cfg: CarConfig): string | undefined {
 }
 
 /** Flies the step steer on `cfg` at the setup's step. */
-export function runStepSteer(setup: LabSetup, cfg: CarConfig): LabOutcome {
+export function runStepSteer(
+  setup: LabSetup,
+  cfg: CarConfig,
+  hooks: LabRunHooks = NO_HOOKS,
+): LabOutcome {
   const why = cannotStepSteer(cfg);
   if (why) throw new LabError(`stepSteer: ${why}`);
   const dt = setup.dtS;
   const v = STEP_SPEED_MPS;
   const maxAngle = cfg.params.steering.maxAngleRad;
   let delta = Math.min(maxAngle, steerForLateralRad(cfg, v, STEP_LATERAL_MPS2));
-  let run = flyStep(cfg, dt, delta);
+  let run = flyStep(cfg, dt, delta, hooks);
   for (let k = 0; k < 3; k++) {
     const ratio = STEP_LATERAL_MPS2 / run.steadyLateralMps2;
     if (!(ratio > 0) || Math.abs(ratio - 1) <= 0.01) break;
     const next = Math.min(maxAngle, delta * ratio);
     if (next === delta) break;
     delta = next;
-    run = flyStep(cfg, dt, delta);
+    run = flyStep(cfg, dt, delta, hooks);
   }
   if (!(Math.abs(run.steadyLateralMps2 / STEP_LATERAL_MPS2 - 1) <= STEP_LATERAL_TOLERANCE)) {
     throw new LabError(

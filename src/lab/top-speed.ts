@@ -9,6 +9,11 @@
  * some 0.2 km/h below the car's own equilibrium after two or three simulated minutes, a few
  * tenths of a second of computing. Starting from rest also lets the test find what theory
  * cannot: a gear the automatic will not leave, or a speed the car never reaches.
+ *
+ * Progress (for the page's bar) is measured against the stopping rule itself: the first 10 s
+ * are the first 5 %, then the share of the way, on a log scale, from the first 10-second
+ * change of speed down to the 0.1 km/h that ends the run (the change falls roughly
+ * exponentially, so the bar moves at a roughly even pace).
  */
 import type { CarConfig } from '../physics/config';
 import { type Controls, createState, neutralControls } from '../physics/state';
@@ -16,6 +21,7 @@ import { step } from '../physics/step';
 import { cannotDrive } from './acceleration';
 import { SeriesRecorder } from './fit';
 import { theoreticalTopSpeed } from './theory';
+import { type LabRunHooks, NO_HOOKS } from './run-hooks';
 import { LabError, type LabOutcome, type LabSetup } from './types';
 
 /** The settling criterion: less than this change of speed, km/h … */
@@ -26,7 +32,11 @@ export const TOP_SPEED_WINDOW_S = 10;
 export const TOP_SPEED_MAX_S = 900;
 
 /** Flies the top-speed test on `cfg` at the setup's step. */
-export function runTopSpeed(setup: LabSetup, cfg: CarConfig): LabOutcome {
+export function runTopSpeed(
+  setup: LabSetup,
+  cfg: CarConfig,
+  hooks: LabRunHooks = NO_HOOKS,
+): LabOutcome {
   const why = cannotDrive(cfg);
   if (why) throw new LabError(`topSpeed: ${why}`);
   const dt = setup.dtS;
@@ -39,15 +49,28 @@ export function runTopSpeed(setup: LabSetup, cfg: CarConfig): LabOutcome {
   rec.add(0, s.vLongMps * 3.6, s.gear);
   let nextMark = 1;
   let settled = false;
+  let firstChangeKmh = 0;
   const n = Math.ceil(TOP_SPEED_MAX_S / dt);
   for (let i = 1; i <= n; i++) {
     step(s, c, cfg, dt);
+    hooks.trace?.add(i * dt, s);
     if (i * dt + 1e-9 * dt >= nextMark) {
       const v = s.vLongMps * 3.6;
       perSecond.push(v);
       rec.add(nextMark, v, s.gear);
       nextMark++;
       const k = perSecond.length - 1;
+      if (hooks.progress) {
+        if (k < TOP_SPEED_WINDOW_S) hooks.progress((0.05 * k) / TOP_SPEED_WINDOW_S);
+        else {
+          const change = Math.abs(v - perSecond[k - TOP_SPEED_WINDOW_S]!);
+          if (k === TOP_SPEED_WINDOW_S)
+            firstChangeKmh = Math.max(change, TOP_SPEED_SETTLED_KMH * 2);
+          const span = Math.log(firstChangeKmh / TOP_SPEED_SETTLED_KMH);
+          const got = Math.log(firstChangeKmh / Math.max(change, TOP_SPEED_SETTLED_KMH));
+          hooks.progress(0.05 + 0.95 * Math.max(0, Math.min(1, got / span)));
+        }
+      }
       if (
         k >= TOP_SPEED_WINDOW_S &&
         Math.abs(v - perSecond[k - TOP_SPEED_WINDOW_S]!) < TOP_SPEED_SETTLED_KMH

@@ -3,6 +3,7 @@
  * back (results, theory and series, as the CLI prints them and the page plots them).
  */
 import type { CarParams } from '../physics/schema';
+import type { LabTrajectory } from './run-hooks';
 
 /** The names of the lab's tests (a public contract: `--test NAME`, the JSON's `test`). */
 export const TEST_NAMES = [
@@ -54,6 +55,8 @@ export interface LabReport extends LabOutcome {
   params: CarParams;
   /** Set instead of results when `--test all` met a test this setup cannot fly: why. */
   skipped?: string;
+  /** The representative run's path (the page's worker only; not in the CLI's output). */
+  trajectory?: LabTrajectory;
 }
 
 /** A test a setup cannot fly (no brakes, kinematic-only cornering, …): the message says why. */

@@ -17,8 +17,17 @@ export function labExportCsv(columns: readonly LabColumn[]): string {
   return `${out.join('\n')}\n`;
 }
 
-/** JSON of every report, `{ setup, test, preset, params, results, theory, series, skipped? }`. */
+/**
+ * JSON of every report, `{ setup, test, preset, params, results, theory, series, skipped? }`
+ * (the CLI's format: the trajectory kept for watching a run is left out).
+ */
 export function labExportJson(columns: readonly LabColumn[]): string {
-  const all = columns.flatMap((c) => c.reports.map((r) => ({ setup: c.label, ...r })));
+  const all = columns.flatMap((c) =>
+    c.reports.map((r) => {
+      const out: Record<string, unknown> = { setup: c.label, ...r };
+      delete out.trajectory;
+      return out;
+    }),
+  );
   return `${JSON.stringify(all, null, 2)}\n`;
 }

@@ -294,7 +294,7 @@ export class LabPanel {
     if (!this.runner.running) return;
     this.runner.cancel();
     this.setRunning(false);
-    this.statusLine.textContent = `Cancelled after ${this.progress.value} of ${this.progress.max} runs.`;
+    this.statusLine.textContent = `Cancelled after ${Math.floor(this.progress.value)} of ${this.progress.max} runs.`;
     this.finish();
   }
 
@@ -349,7 +349,9 @@ export class LabPanel {
   private onMessage(m: LabJobMessage): void {
     switch (m.kind) {
       case 'progress': {
-        this.progress.value = m.done;
+        // Within a run only the bar moves (the status line, read out, says which run it is).
+        this.progress.value = m.done + m.fraction;
+        if (m.fraction > 0) break;
         const label = this.jobSetups[m.setupIndex]?.label ?? '';
         this.statusLine.textContent = `Running ${m.test} on ${label} (${m.done + 1} of ${m.total})…`;
         break;

@@ -1,7 +1,7 @@
 // @vitest-environment happy-dom
 import 'vitest-canvas-mock';
 import { afterEach, describe, expect, it, vi } from 'vitest';
-import type { LabReport } from '../../src/lab/lab';
+import { type LabReport, runTest } from '../../src/lab/lab';
 import {
   type LabJobMessage,
   type LabJobRequest,
@@ -123,6 +123,59 @@ describe('the worker’s job protocol (pure)', () => {
     expect(msgs.at(-1)).toEqual({ kind: 'done', jobId: 3, total: 4 });
   });
 
+  it('long runs report progress within the run, and every report carries its path', () => {
+    const tests = ['topSpeed', 'laneChange', 'sineWithDwell'] as const;
+    const msgs = collect({
+      kind: 'run',
+      jobId: 5,
+      tests,
+      setups: [{ label: 'Corvette', setup: corvette }],
+    });
+    tests.forEach((test, i) => {
+      // The messages of run i: from its first progress to its report.
+      const start = msgs.findIndex((m) => m.kind === 'progress' && m.done === i);
+      const end = msgs.findIndex((m, k) => k > start && m.kind === 'report');
+      const within = msgs.slice(start, end) as Extract<LabJobMessage, { kind: 'progress' }>[];
+      expect(within.every((m) => m.kind === 'progress' && m.test === test)).toBe(true);
+      const f = within.map((m) => m.fraction);
+      expect(f[0]).toBe(0);
+      // The bar moves on during the run: several steps, rising, none beyond the run.
+      expect(f.length, test).toBeGreaterThanOrEqual(8);
+      for (let k = 1; k < f.length; k++) expect(f[k]!).toBeGreaterThan(f[k - 1]!);
+      expect(f.at(-1)!).toBeLessThanOrEqual(1);
+      expect(f.at(-1)!, test).toBeGreaterThan(0.5);
+    });
+    const reports = msgs.flatMap((m) => (m.kind === 'report' ? [m.report] : []));
+    // The hooks change nothing: the same results as the CLI's run without them.
+    for (const r of reports) {
+      const plain = runTest(r.test, corvette);
+      expect(r.results).toEqual(plain.results);
+      expect(plain.trajectory).toBeUndefined();
+    }
+    // The paths: 50 samples a second, of the run the results describe.
+    const top = reports[0]!.trajectory!;
+    expect(top.dtS).toBe(0.02);
+    const topRunS = reports[0]!.series.speed!.tS!.at(-1)!;
+    expect(top.xM.length).toBeGreaterThanOrEqual(Math.floor(topRunS / 0.02) - 1);
+    expect(top.xM.length).toBeLessThanOrEqual(Math.ceil(topRunS / 0.02) + 1);
+    // Full throttle straight ahead: along x, ever further.
+    expect(Math.max(...top.yM.map(Math.abs))).toBeLessThan(1e-6);
+    expect(top.xM.at(-1)!).toBeGreaterThan(1000);
+    const lane = reports[1]!.trajectory!;
+    // The clean run at the speed found goes through the 61 m of cones and ends in lane 3,
+    // whose centre the series gives.
+    const lanes = reports[1]!.series.lanes!;
+    expect(lane.xM.at(-1)!).toBeGreaterThan(61);
+    const y3 = (lanes.leftM![2]! + lanes.rightM![2]!) / 2;
+    expect(Math.abs(lane.yM.at(-1)! - y3)).toBeLessThan(lanes.leftM![2]! - lanes.rightM![2]!);
+    expect(Math.max(...lane.yM)).toBeGreaterThan(lanes.rightM![1]!);
+    // The sine with dwell's largest left run: it turns left first (y grows).
+    const swd = reports[2]!.trajectory!;
+    expect(swd.yM[Math.round(0.9 / 0.02)]!).toBeGreaterThan(0);
+    const swdRunS = reports[2]!.series.largestLeft!.tS!.at(-1)!;
+    expect(Math.abs(swd.xM.length - swdRunS / 0.02)).toBeLessThanOrEqual(1);
+  });
+
   it('a run that fails comes back skipped with the error, and the job goes on', () => {
     const broken = { ...corvette, params: { ...corvette.params, chassis: null } };
     const msgs = collect({
@@ -157,7 +210,15 @@ describe('the runner (the page’s side of the worker)', () => {
     const w = workers[0]!;
     w.emit({ kind: 'done', jobId: id + 100, total: 1 });
     expect(seen).toEqual([]);
-    w.emit({ kind: 'progress', jobId: id, done: 0, total: 1, test: 'braking', setupIndex: 0 });
+    w.emit({
+      kind: 'progress',
+      jobId: id,
+      done: 0,
+      total: 1,
+      test: 'braking',
+      setupIndex: 0,
+      fraction: 0,
+    });
     expect(seen).toHaveLength(1);
     runner.cancel();
     expect(w.terminated).toBe(true);
@@ -456,13 +517,45 @@ describe('the lab panel (DOM)', () => {
     expect((lab.dialog.querySelector('.lab-exports') as HTMLElement).hidden).toBe(false);
   });
 
+  it('moves the bar within a run without re-announcing the run', () => {
+    const w = new FakeWorker(false);
+    const { lab } = mount(() => w);
+    lab.chooseTests(['topSpeed', 'braking']);
+    lab.run();
+    const jobId = w.posted[0]!.jobId;
+    const bar = lab.dialog.querySelector('progress')!;
+    const status = lab.dialog.querySelector('[role="status"]')!;
+    const at = (done: number, fraction: number, test: 'topSpeed' | 'braking' = 'topSpeed') =>
+      w.emit({ kind: 'progress', jobId, done, total: 2, test, setupIndex: 0, fraction });
+    at(0, 0);
+    expect(status.textContent).toBe('Running topSpeed on Current setup (1 of 2)…');
+    at(0, 0.25);
+    expect(bar.value).toBeCloseTo(0.25, 12);
+    at(0, 0.6);
+    expect(bar.value).toBeCloseTo(0.6, 12);
+    expect(bar.max).toBe(2);
+    expect(status.textContent).toBe('Running topSpeed on Current setup (1 of 2)…');
+    at(1, 0, 'braking');
+    expect(bar.value).toBe(1);
+    expect(status.textContent).toBe('Running braking on Current setup (2 of 2)…');
+    lab.cancel();
+  });
+
   it('Cancel terminates the worker and keeps the results so far', () => {
     const w = new FakeWorker(false);
     const { lab } = mount(() => w);
     lab.chooseTests(['braking', 'coastDown']);
     lab.run();
     const jobId = w.posted[0]!.jobId;
-    w.emit({ kind: 'progress', jobId, done: 0, total: 2, test: 'braking', setupIndex: 0 });
+    w.emit({
+      kind: 'progress',
+      jobId,
+      done: 0,
+      total: 2,
+      test: 'braking',
+      setupIndex: 0,
+      fraction: 0,
+    });
     expect(lab.dialog.querySelector('[role="status"]')!.textContent).toBe(
       'Running braking on Current setup (1 of 2)…',
     );
