@@ -1,22 +1,16 @@
 /**
  * The ground the car drives on: a grass field with a metre grid (so that motion shows at any
- * zoom), an oval circuit with kerbs and a start line at the origin, a slalom and a skid pad of
- * cones. It is scenery only: the physics has no collisions, the car drives through cones.
+ * zoom), an oval circuit with kerbs, a start/finish line at the origin and two sector lines
+ * (the timing lines of src/sim/circuit.ts), a slalom and a skid pad of cones. It is scenery only: the physics has no collisions, the car drives through cones.
  *
  * Everything is in world metres and drawn under the camera's world transform; the paths are
  * built once.
  */
+import { FINISH_LINE, TIMING_LINES, TRACK } from '../sim/circuit';
 import type { Camera } from './camera';
 
-/** Circuit: two straights along x joined by half circles. */
-export const TRACK = {
-  /** Half length of the straights, m. */
-  halfStraightM: 120,
-  /** Radius of the bends (centre line), m. */
-  bendRadiusM: 70,
-  /** Width of the asphalt, m. */
-  widthM: 14,
-} as const;
+/** Circuit: two straights along x joined by half circles (the geometry is src/sim/circuit.ts). */
+export { TRACK };
 
 /** Cone positions, m (x, y interleaved): a slalom inside the oval and a skid pad south of it. */
 export const CONES: Float64Array = (() => {
@@ -44,6 +38,7 @@ const COLORS = {
   coneBase: '#2a2a2a',
   startA: '#f5f5f5',
   startB: '#1b1b1b',
+  sector: '#ffd23f',
 } as const;
 
 const KERB_DASH = [2, 2];
@@ -88,6 +83,7 @@ export class World {
   private readonly kerbs = new Path2D();
   private readonly startWhite = new Path2D();
   private readonly startBlack = new Path2D();
+  private readonly sectorLines = new Path2D();
 
   constructor() {
     const { bendRadiusM: r, widthM: w } = TRACK;
@@ -101,6 +97,20 @@ export class World {
       for (let j = 0; j < 2; j++) {
         ((i + j) % 2 ? this.startWhite : this.startBlack).rect(-1 + j, -w / 2 + i, 1, 1);
       }
+    }
+    // Sector lines: a 0.6 m band across the asphalt at each timing line but the finish.
+    for (let k = 0; k < TIMING_LINES.length; k++) {
+      if (k === FINISH_LINE) continue;
+      const l = TIMING_LINES[k]!;
+      const nx = -l.ty * (w / 2);
+      const ny = l.tx * (w / 2);
+      const ax = l.tx * 0.3;
+      const ay = l.ty * 0.3;
+      this.sectorLines.moveTo(l.xM - nx - ax, l.yM - ny - ay);
+      this.sectorLines.lineTo(l.xM + nx - ax, l.yM + ny - ay);
+      this.sectorLines.lineTo(l.xM + nx + ax, l.yM + ny + ay);
+      this.sectorLines.lineTo(l.xM - nx + ax, l.yM - ny + ay);
+      this.sectorLines.closePath();
     }
   }
 
@@ -133,6 +143,8 @@ export class World {
     ctx.strokeStyle = COLORS.edge;
     ctx.lineWidth = 0.2;
     ctx.stroke(this.edges);
+    ctx.fillStyle = COLORS.sector;
+    ctx.fill(this.sectorLines);
     if (view.xMin < 1 && view.xMax > -1 && view.yMin < w && view.yMax > -w) {
       ctx.fillStyle = COLORS.startA;
       ctx.fill(this.startWhite);

@@ -1,0 +1,112 @@
+/**
+ * Plays a ghost (./ghost-file.ts) beside the car: its pose at a lap time, interpolated between
+ * its 10 ms samples, and the live delta, the car's lap time minus the ghost's time at the
+ * point of its path nearest to the car. Pure and DOM-free; allocates nothing.
+ *
+ * The nearest point is searched from the last match along the ghost's path (forwards, then a
+ * few samples back), so that the match moves with the car round the lap and never jumps to the
+ * other side of the circuit; within a sample interval the car is projected on the segment, so
+ * that the ghost's time there is interpolated.
+ */
+import type { Ghost } from './ghost-file';
+import { wrapAngle } from './pose-trace';
+
+/** A pose: m, m, rad. */
+export interface GhostPose {
+  xM: number;
+  yM: number;
+  headingRad: number;
+}
+
+/**
+ * Writes the ghost's pose at lap time `lapS`, s, into `out` and returns true; returns false
+ * (and leaves `out`) outside [0, lapTimeS] or for a ghost without samples.
+ */
+export function ghostPoseAt(g: Ghost, lapS: number, out: GhostPose): boolean {
+  const n = g.xM.length;
+  if (n === 0 || !(lapS >= 0) || lapS > g.lapTimeS) return false;
+  const f = lapS / g.sampleDtS;
+  const k = Math.min(n - 1, Math.floor(f));
+  if (k >= n - 1) {
+    out.xM = g.xM[n - 1]!;
+    out.yM = g.yM[n - 1]!;
+    out.headingRad = g.headingRad[n - 1]!;
+    return true;
+  }
+  const u = f - k;
+  out.xM = g.xM[k]! + u * (g.xM[k + 1]! - g.xM[k]!);
+  out.yM = g.yM[k]! + u * (g.yM[k + 1]! - g.yM[k]!);
+  out.headingRad = g.headingRad[k]! + u * wrapAngle(g.headingRad[k + 1]! - g.headingRad[k]!);
+  return true;
+}
+
+/** Squared distance from (xM, yM) to sample k, m². */
+function dist2(xs: Float64Array, ys: Float64Array, k: number, xM: number, yM: number): number {
+  const dx = xs[k]! - xM;
+  const dy = ys[k]! - yM;
+  return dx * dx + dy * dy;
+}
+
+/** How many samples back of the last match the search looks (a car that slowed or reversed a little). */
+const BACK_SAMPLES = 50;
+
+/** Finds the ghost's time at the point of its path nearest to the car (see the file comment). */
+export class GhostMatcher {
+  /** Sample index of the last match. */
+  index = 0;
+
+  /** Starts a lap: the match goes back to the ghost's start. */
+  restart(): void {
+    this.index = 0;
+  }
+
+  /**
+   * The ghost's lap time, s, at the point of its path nearest to (xM, yM), searched from the
+   * last match; NaN for a ghost with fewer than two samples.
+   */
+  timeAt(g: Ghost, xM: number, yM: number): number {
+    const n = g.xM.length;
+    if (n < 2) return Number.NaN;
+    const xs = g.xM;
+    const ys = g.yM;
+    let i = Math.min(Math.max(0, this.index), n - 1);
+    let best = dist2(xs, ys, i, xM, yM);
+    // Forwards while the distance falls (or stays: a ghost at rest repeats a pose).
+    while (i + 1 < n) {
+      const d = dist2(xs, ys, i + 1, xM, yM);
+      if (d > best) break;
+      best = d;
+      i++;
+    }
+    // A little back, in case the car fell behind the last match.
+    const stop = Math.max(0, i - BACK_SAMPLES);
+    for (let k = i - 1; k >= stop; k--) {
+      const d = dist2(xs, ys, k, xM, yM);
+      if (d >= best) break;
+      best = d;
+      i = k;
+    }
+    this.index = i;
+    // Project on the segment before and after sample i; keep the nearer projection.
+    let tBest = i;
+    let dBest = best;
+    for (let side = -1; side <= 0; side++) {
+      const a = i + side;
+      const b = a + 1;
+      if (a < 0 || b >= n) continue;
+      const ex = xs[b]! - xs[a]!;
+      const ey = ys[b]! - ys[a]!;
+      const len2 = ex * ex + ey * ey;
+      if (len2 === 0) continue;
+      const u = Math.min(1, Math.max(0, ((xM - xs[a]!) * ex + (yM - ys[a]!) * ey) / len2));
+      const px = xs[a]! + u * ex - xM;
+      const py = ys[a]! + u * ey - yM;
+      const d = px * px + py * py;
+      if (d < dBest) {
+        dBest = d;
+        tBest = a + u;
+      }
+    }
+    return Math.min(g.lapTimeS, tBest * g.sampleDtS);
+  }
+}

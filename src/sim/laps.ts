@@ -1,0 +1,219 @@
+/**
+ * The lap timer: fed the car's position and the time after every physics step, it times laps
+ * and sectors on the circuit's timing lines (./circuit.ts). Pure and DOM-free; an update
+ * allocates nothing (a finished lap adds one row to the table).
+ *
+ * A line is crossed when the segment from the previous position to the current one meets the
+ * line's segment; the crossing's time is interpolated within the step (the car moves in a
+ * straight line at constant speed over one step). Crossing in the lap's direction counts;
+ * crossing backwards spoils the lap in progress. A lap runs from one forward crossing of the
+ * finish line to the next and is valid only when it crossed sector 1's line and then sector
+ * 2's, forwards, in that order, and never backwards over any line: driving backwards or
+ * cutting across the infield (which misses a sector line) gives an invalid lap, kept in the
+ * table with the reason. The first crossing of the finish starts the first lap (the drive
+ * from the start position to the line is not a lap). Dropping (`drop`) forgets the lap in
+ * progress: a lap must be timed without a gap from its crossing (reset, seek, a new
+ * recording).
+ */
+import { FINISH_LINE, TIMING_LINES, type TimingLine } from './circuit';
+
+/** A finished lap. */
+export interface LapRecord {
+  /** 1, 2, 3… in the order driven. */
+  readonly number: number;
+  /** Lap time, s. */
+  readonly timeS: number;
+  /** Sector times, s (NaN for a sector whose end was not crossed in order). */
+  readonly sectorsS: readonly [number, number, number];
+  /** Whether the lap counts. */
+  readonly valid: boolean;
+  /** Why it does not count ('' for a valid lap), e.g. "missed the sector 1 line". */
+  readonly reason: string;
+}
+
+/** What one update did (flags; several may be set in one step). */
+export const LAP_STARTED = 1;
+export const LAP_FINISHED = 2;
+export const SECTOR_CROSSED = 4;
+
+/**
+ * Where the segment from (x0, y0) to (x1, y1) crosses `line`: the fraction of the segment, in
+ * [0, 1], with the sign of the crossing's direction (+ with the lap, − against it) in `dir`;
+ * or NaN when it does not cross. The half-open rule (from behind the line to on or past it
+ * forwards, from on or past it to behind backwards) makes a car at rest on a line cross it
+ * once. Allocates nothing.
+ */
+export function crossingFraction(
+  line: TimingLine,
+  x0: number,
+  y0: number,
+  x1: number,
+  y1: number,
+  dir: { sign: number },
+): number {
+  // Signed distances along the lap's direction from the line.
+  const d0 = (x0 - line.xM) * line.tx + (y0 - line.yM) * line.ty;
+  const d1 = (x1 - line.xM) * line.tx + (y1 - line.yM) * line.ty;
+  let sign: number;
+  if (d0 < 0 && d1 >= 0) sign = 1;
+  else if (d0 >= 0 && d1 < 0) sign = -1;
+  else return Number.NaN;
+  const u = d0 === d1 ? 0 : d0 / (d0 - d1);
+  // Where along the line (its left normal is (−ty, tx)) the crossing is.
+  const qx = x0 + u * (x1 - x0) - line.xM;
+  const qy = y0 + u * (y1 - y0) - line.yM;
+  const along = -qx * line.ty + qy * line.tx;
+  if (Math.abs(along) > line.halfLengthM) return Number.NaN;
+  dir.sign = sign;
+  return u;
+}
+
+/** The lap timer (see the file comment). */
+export class LapTimer {
+  /** The finished laps, oldest first. */
+  readonly laps: LapRecord[] = [];
+  /** Index in `laps` of the fastest valid lap, or −1. */
+  bestIndex = -1;
+  /** Start time of the lap in progress, s, or NaN when none runs. */
+  lapStartS = Number.NaN;
+  /** Lap-time splits of the lap in progress at the end of sectors 1 and 2, s (NaN until crossed). */
+  readonly splitsS = new Float64Array(2);
+  /** The timing line the lap in progress must cross next (index in TIMING_LINES). */
+  nextLine = 0;
+  /** Why the lap in progress does not count ('' while it does). */
+  invalidReason = '';
+  /** Time of the last crossing's lap event (start or finish), s. */
+  lastEventS = Number.NaN;
+  private px = Number.NaN;
+  private py = Number.NaN;
+  private pt = Number.NaN;
+  private readonly dir = { sign: 0 };
+
+  /** Whether a lap is being timed. */
+  get running(): boolean {
+    return !Number.isNaN(this.lapStartS);
+  }
+
+  /** The lap in progress still counts (false when none runs). */
+  get currentValid(): boolean {
+    return this.running && this.invalidReason === '';
+  }
+
+  /** The fastest valid lap, or null. */
+  get best(): LapRecord | null {
+    return this.bestIndex < 0 ? null : this.laps[this.bestIndex]!;
+  }
+
+  /** The last finished lap, or null. */
+  get last(): LapRecord | null {
+    return this.laps.length === 0 ? null : this.laps[this.laps.length - 1]!;
+  }
+
+  /**
+   * Forgets the lap in progress and restarts from the car at (xM, yM) at time `tS` (a reset,
+   * a seek, a new recording); the finished laps stay.
+   */
+  drop(xM: number, yM: number, tS: number): void {
+    this.lapStartS = Number.NaN;
+    this.invalidReason = '';
+    this.nextLine = 0;
+    this.splitsS.fill(Number.NaN);
+    this.px = xM;
+    this.py = yM;
+    this.pt = tS;
+  }
+
+  /** Forgets everything: the lap in progress, the table and the best lap. */
+  clear(): void {
+    this.laps.length = 0;
+    this.bestIndex = -1;
+    this.lastEventS = Number.NaN;
+    this.drop(Number.NaN, Number.NaN, Number.NaN);
+  }
+
+  /**
+   * The car is at (xM, yM) at time `tS`, s (the end of a physics step). Returns what happened
+   * (LAP_STARTED | LAP_FINISHED | SECTOR_CROSSED flags, 0 for nothing). A non-finite input
+   * drops the lap in progress. Allocates nothing unless a lap finishes.
+   */
+  update(xM: number, yM: number, tS: number): number {
+    if (!Number.isFinite(xM) || !Number.isFinite(yM) || !Number.isFinite(tS)) {
+      this.drop(Number.NaN, Number.NaN, Number.NaN);
+      return 0;
+    }
+    const x0 = this.px;
+    const y0 = this.py;
+    const t0 = this.pt;
+    this.px = xM;
+    this.py = yM;
+    this.pt = tS;
+    if (Number.isNaN(x0) || Number.isNaN(t0) || !(tS > t0)) return 0;
+    let events = 0;
+    for (let k = 0; k < TIMING_LINES.length; k++) {
+      const u = crossingFraction(TIMING_LINES[k]!, x0, y0, xM, yM, this.dir);
+      if (Number.isNaN(u)) continue;
+      const tc = t0 + u * (tS - t0);
+      if (this.dir.sign < 0) {
+        if (this.running && this.invalidReason === '') {
+          this.invalidReason = `crossed the ${TIMING_LINES[k]!.name} line backwards`;
+        }
+        continue;
+      }
+      if (k === FINISH_LINE) {
+        if (this.running) {
+          this.finishLap(tc);
+          events |= LAP_FINISHED;
+        }
+        this.lapStartS = tc;
+        this.lastEventS = tc;
+        this.nextLine = 0;
+        this.invalidReason = '';
+        this.splitsS.fill(Number.NaN);
+        events |= LAP_STARTED;
+      } else if (this.running) {
+        if (k === this.nextLine) {
+          this.splitsS[k] = tc - this.lapStartS;
+          this.nextLine = k + 1;
+          events |= SECTOR_CROSSED;
+        } else if (this.invalidReason === '') {
+          this.invalidReason =
+            k < this.nextLine
+              ? `crossed the ${TIMING_LINES[k]!.name} line twice`
+              : `missed the ${TIMING_LINES[this.nextLine]!.name} line`;
+        }
+      }
+    }
+    return events;
+  }
+
+  /** Ends the lap in progress at time `tS` and adds it to the table. */
+  private finishLap(tS: number): void {
+    const timeS = tS - this.lapStartS;
+    let reason = this.invalidReason;
+    if (reason === '' && this.nextLine !== FINISH_LINE) {
+      reason = `missed the ${TIMING_LINES[this.nextLine]!.name} line`;
+    }
+    const a = this.splitsS[0]!;
+    const b = this.splitsS[1]!;
+    // A sector's time needs both of its ends crossed in order.
+    const s1 = a;
+    const s2 = Number.isNaN(a) || Number.isNaN(b) ? Number.NaN : b - a;
+    const s3 = Number.isNaN(b) ? Number.NaN : timeS - b;
+    const rec: LapRecord = Object.freeze({
+      number: this.laps.length + 1,
+      timeS,
+      sectorsS: Object.freeze([s1, s2, s3]) as readonly [number, number, number],
+      valid: reason === '',
+      reason,
+    });
+    this.laps.push(rec);
+    const best = this.best;
+    if (rec.valid && (best === null || rec.timeS < best.timeS))
+      this.bestIndex = this.laps.length - 1;
+  }
+
+  /** Lap time of the lap in progress at time `tS`, s (NaN when none runs). */
+  lapTimeAt(tS: number): number {
+    return tS - this.lapStartS;
+  }
+}
