@@ -1,20 +1,27 @@
 /**
- * A drive as a scenario: the controls of every physics step, kept as change events, with the
- * setup and the start state, in the CLI's scenario format (src/sim/scenario.ts). Because the
- * engine is deterministic, `npm run sim` on it takes the same steps with the same controls and
- * ends where the page's car ended, bit for bit.
+ * A drive as a scenario: the controls of every physics step, kept as change records (packed,
+ * src/sim/control-stream.ts), with the setup and the start state, in the CLI's scenario format
+ * (src/sim/scenario.ts). Because the engine is deterministic, `npm run sim` on it takes the
+ * same steps with the same controls and ends where the page's car ended, bit for bit.
  *
  * How the steps map onto the format: step k runs from t_k = k·dt to t_k+1 under the controls
  * recorded for it, which the runner applies from t_k on (an event at t_k); a gear request in
  * those controls is applied by step k at its end (gearbox.ts), which the runner asks for with an
  * event at t_k+1 (it requests a gear for the step that ends at the event's time). Events at the
  * same time are merged. Times are k·dt exactly, as the runner computes them, and each step is
- * as long as the runner's (`nextStepS`).
+ * as long as the runner's (`stepS`).
+ *
+ * A recording also has a position, `stepCount`: the step index of the car's state. Recording
+ * live, it is the length; the replay moves it back and forth over the recorded steps (the
+ * recording is not extended), and "drive from here" cuts the recording there (`truncate`) and
+ * goes on recording. A scenario file can be loaded (`load`): its events become records at the
+ * steps the runner applies them on, so that replaying it takes the runner's steps.
  */
 import type { Controls, InitialState } from '../physics/state';
 import { NO_GEAR_REQUEST } from '../physics/state';
 import type { ParamPatch } from '../physics/schema';
-import { MAX_DURATION_S, type ControlEvent } from './scenario';
+import { BRAKE, ControlCursor, ControlStream, HANDBRAKE, STEER, THROTTLE } from './control-stream';
+import { MAX_DURATION_S, type ControlEvent, type Scenario } from './scenario';
 
 /** A recording in the scenario file's shape (what `npm run sim` reads). */
 export interface RecordedScenario {
@@ -26,87 +33,212 @@ export interface RecordedScenario {
   controls: ControlEvent[];
 }
 
-/** The controls of a drive since its start, as change events. */
+/** The controls of a drive since its start, as change records. */
 export class DriveRecording {
   private presetId = '';
   private params: ParamPatch = {};
   private initial: InitialState = { speedMps: 0, gear: 1, xM: 0, yM: 0, headingRad: 0 };
+  /** A gear a loaded file selects at t = 0 (part of its initial state), or NO_GEAR_REQUEST. */
+  private initialGear = NO_GEAR_REQUEST;
   private dtS = 0.001;
-  private steps = 0;
-  private events: ControlEvent[] = [];
-  private last: ControlEvent | null = null;
-  private throttle = Number.NaN;
-  private brake = Number.NaN;
-  private steer = Number.NaN;
-  private handbrake = Number.NaN;
+  /** Steps recorded. */
+  private length = 0;
+  /** The step index of the car's state. */
+  private position = 0;
+  /** A loaded file's duration when it is not length·dt (the runner's last step ends there). */
+  private endS: number | null = null;
+  private readonly stream = new ControlStream();
+  private readonly reader = new ControlCursor(this.stream);
+  /** Bumped by start, load and truncate (a cursor made before is stale). */
+  private epochValue = 0;
 
   /** Starts a new recording: the setup (preset and changes from it), the start state and dt. */
   start(presetId: string, params: ParamPatch, initial: InitialState, dtS: number): void {
     this.presetId = presetId;
     this.params = structuredClone(params);
     this.initial = { ...initial };
+    this.initialGear = NO_GEAR_REQUEST;
     this.dtS = dtS;
-    this.steps = 0;
-    this.events = [];
-    this.last = null;
-    this.throttle = this.brake = this.steer = this.handbrake = Number.NaN;
+    this.length = 0;
+    this.position = 0;
+    this.endS = null;
+    this.stream.clear();
+    this.epochValue++;
+  }
+
+  /**
+   * Replaces the recording by a parsed scenario file (`file` is the setup as the file gives
+   * it: preset and the changes from it). Its control events become records at the steps the
+   * runner applies them on; the position is 0. The file must not be a test rig (holdSpeed).
+   */
+  load(sc: Scenario, file: { preset: string; params: ParamPatch }): void {
+    if (sc.holdSpeed)
+      throw new RangeError('DriveRecording.load: a test rig (holdSpeed) is not a drive');
+    this.start(file.preset, file.params, sc.initial, sc.dtS);
+    const dt = sc.dtS;
+    const total = Math.max(0, Math.ceil(sc.durationS / dt - 1e-6));
+    this.length = total;
+    this.endS = total * dt === sc.durationS ? null : sc.durationS;
+    const eps = 1e-6 * dt;
+    const time = (i: number): number => this.timeAt(i);
+    // The first step i with t ≤ time(i) + eps (the runner's applyEvents), by a guess and a check.
+    const firstStep = (t: number, shift: number): number => {
+      let i = Math.max(0, Math.ceil((t - eps) / dt) - shift - 1);
+      while (i > 0 && t <= time(i - 1 + shift) + eps) i--;
+      while (i <= total && t > time(i + shift) + eps) i++;
+      return i;
+    };
+    const ctl = new Map<number, [number, number, number, number]>();
+    const gears = new Map<number, number>();
+    const v: [number, number, number, number] = [0, 0, 0, 0];
+    for (const ev of sc.controls) {
+      if (ev.throttle !== undefined) v[0] = ev.throttle;
+      if (ev.brake !== undefined) v[1] = ev.brake;
+      if (ev.steer !== undefined) v[2] = ev.steer;
+      if (ev.handbrake !== undefined) v[3] = ev.handbrake;
+      const c = firstStep(ev.t, 0);
+      if (c < total) ctl.set(c, [v[0], v[1], v[2], v[3]]);
+      if (ev.gear !== undefined) {
+        if (ev.t <= eps) this.initialGear = ev.gear;
+        else {
+          const g = firstStep(ev.t, 1);
+          if (g < total) gears.set(g, ev.gear);
+        }
+      }
+    }
+    const steps = [...new Set([0, ...ctl.keys(), ...gears.keys()])].sort((a, b) => a - b);
+    const cur: [number, number, number, number] = [0, 0, 0, 0];
+    for (const k of steps) {
+      if (k >= total) continue;
+      const c = ctl.get(k);
+      if (c) for (let j = 0; j < 4; j++) cur[j] = c[j]!;
+      // Every record of the page's own kind holds all four values (a change of any).
+      const mask = k === 0 || c ? this.changedMask(cur[0], cur[1], cur[2], cur[3]) : 0;
+      this.stream.append(k, mask, cur[0], cur[1], cur[2], cur[3], gears.get(k) ?? NO_GEAR_REQUEST);
+    }
+    this.epochValue++;
+  }
+
+  /** Which of the four values differ from the last recorded ones (NaN at first: all). */
+  private changedMask(t: number, b: number, s: number, h: number): number {
+    const v = this.stream.values;
+    return (
+      (t !== v[0] ? 1 : 0) | (b !== v[1] ? 2 : 0) | (s !== v[2] ? 4 : 0) | (h !== v[3] ? 8 : 0)
+    );
+  }
+
+  /** The step, s. */
+  get stepLengthS(): number {
+    return this.dtS;
+  }
+
+  /** The start state. */
+  get initialState(): Readonly<InitialState> {
+    return this.initial;
+  }
+
+  /** A gear a loaded file selects at t = 0 (NO_GEAR_REQUEST when none). */
+  get initialGearRequest(): number {
+    return this.initialGear;
+  }
+
+  /** Changes whenever the recording is started, loaded or cut. */
+  get epoch(): number {
+    return this.epochValue;
+  }
+
+  /** The time at the start of step `i`, s: i·dt exactly, or a loaded file's end. */
+  timeAt(i: number): number {
+    return this.endS !== null && i >= this.length ? this.endS : i * this.dtS;
   }
 
   /** Simulated time recorded, s. */
   get durationS(): number {
-    return this.steps * this.dtS;
+    return this.timeAt(this.length);
+  }
+
+  /** Steps recorded. */
+  get lengthSteps(): number {
+    return this.length;
   }
 
   /**
-   * The length of the next step, s: (k + 1)·dt − k·dt, which is the runner's (it keeps time as
-   * k·dt exactly, so its steps are differences of those times, dt to within an ulp). A drive
-   * that steps by this reproduces bit for bit.
+   * The length of step `k`, s: t_k+1 − t_k, the runner's (it keeps time as k·dt exactly, so
+   * its steps are differences of those times, dt to within an ulp).
    */
+  stepS(k: number): number {
+    return this.timeAt(k + 1) - this.timeAt(k);
+  }
+
+  /** The length of the next step from the position, s. A drive that steps by this reproduces bit for bit. */
   get nextStepS(): number {
-    const k = this.steps;
-    return (k + 1) * this.dtS - k * this.dtS;
-  }
-
-  /** Steps recorded: the step index of the car's state after the last recorded step. */
-  get stepCount(): number {
-    return this.steps;
-  }
-
-  /** Number of change events kept. */
-  get eventCount(): number {
-    return this.events.length;
+    return this.stepS(this.position);
   }
 
   /**
-   * Records the controls `c` of the next step (call it just before the step, with the dt given
-   * to `start`). Allocates only when a control changes.
+   * The step index of the car's state: after the last recorded step while recording live, the
+   * replay's position while replaying.
+   */
+  get stepCount(): number {
+    return this.position;
+  }
+
+  /** Moves the position to step `k` (0 … lengthSteps; the replay does, after a step or seek). */
+  setPosition(k: number): void {
+    if (!(k >= 0 && k <= this.length) || !Number.isInteger(k))
+      throw new RangeError(`DriveRecording: step ${k} is outside 0…${this.length}`);
+    this.position = k;
+  }
+
+  /** Number of change records kept. */
+  get eventCount(): number {
+    return this.stream.recordCount;
+  }
+
+  /** Bytes the recorded controls take (the packed records' arrays). */
+  get byteLength(): number {
+    return this.stream.byteLength;
+  }
+
+  /** A cursor over the recorded controls (src/sim/control-stream.ts). */
+  cursor(): ControlCursor {
+    return new ControlCursor(this.stream);
+  }
+
+  /**
+   * Records the controls `c` of the next step (call it just before the step), at the end of
+   * the recording: a position inside it (after a replay) cuts it there first. Allocates only
+   * when the packed arrays grow.
    */
   record(c: Controls): void {
-    const k = this.steps;
-    if (
-      c.throttle !== this.throttle ||
-      c.brake !== this.brake ||
-      c.steer !== this.steer ||
-      c.handbrake !== this.handbrake
-    ) {
-      const ev = this.at(k * this.dtS);
-      ev.throttle = this.throttle = c.throttle;
-      ev.brake = this.brake = c.brake;
-      ev.steer = this.steer = c.steer;
-      ev.handbrake = this.handbrake = c.handbrake;
-    }
+    if (this.position < this.length) this.truncate(this.position);
+    const k = this.length;
     const g = c.gearRequest;
-    if (g !== undefined && g !== NO_GEAR_REQUEST) this.at((k + 1) * this.dtS).gear = g;
-    this.steps = k + 1;
+    this.stream.append(
+      k,
+      this.changedMask(c.throttle, c.brake, c.steer, c.handbrake),
+      c.throttle,
+      c.brake,
+      c.steer,
+      c.handbrake,
+      g === undefined ? NO_GEAR_REQUEST : g,
+    );
+    this.length = k + 1;
+    this.position = k + 1;
   }
 
-  /** The event at time `t`: the last one if it has that time, else a new one. */
-  private at(t: number): ControlEvent {
-    if (this.last !== null && this.last.t === t) return this.last;
-    const ev: ControlEvent = { t };
-    this.events.push(ev);
-    this.last = ev;
-    return ev;
+  /**
+   * Cuts the recording after `k` steps (the position becomes k): the steps from there on are
+   * forgotten, so that a drive taken over at k records on from there.
+   */
+  truncate(k: number): void {
+    const n = Math.max(0, Math.min(this.length, Math.floor(k)));
+    this.stream.truncateBefore(n);
+    // A loaded file's odd end is past the cut: the steps go on at k·dt.
+    if (n < this.length) this.endS = null;
+    this.length = n;
+    this.position = n;
+    this.epochValue++;
   }
 
   /**
@@ -116,13 +248,36 @@ export class DriveRecording {
   scenario(): RecordedScenario {
     const duration = Math.min(this.durationS, MAX_DURATION_S);
     const i = this.initial;
+    const events: ControlEvent[] = [];
+    let last: ControlEvent | null = null;
+    const at = (t: number): ControlEvent => {
+      if (last !== null && last.t === t) return last;
+      const ev: ControlEvent = { t };
+      events.push(ev);
+      last = ev;
+      return ev;
+    };
+    if (this.initialGear !== NO_GEAR_REQUEST) at(0).gear = this.initialGear;
+    const r = this.reader;
+    r.seek(0);
+    while (r.readNext()) {
+      const k = r.prevStep;
+      if (r.lastMask !== 0) {
+        const ev = at(this.timeAt(k));
+        ev.throttle = r.values[THROTTLE]!;
+        ev.brake = r.values[BRAKE]!;
+        ev.steer = r.values[STEER]!;
+        ev.handbrake = r.values[HANDBRAKE]!;
+      }
+      if (r.lastGear !== NO_GEAR_REQUEST) at(this.timeAt(k + 1)).gear = r.lastGear;
+    }
     return {
       preset: this.presetId,
       params: structuredClone(this.params),
       initial: { speed: i.speedMps, gear: i.gear, x: i.xM, y: i.yM, heading: i.headingRad },
       dt: this.dtS,
       duration,
-      controls: this.events.filter((e) => e.t <= duration).map((e) => ({ ...e })),
+      controls: events.filter((e) => e.t <= duration),
     };
   }
 }
