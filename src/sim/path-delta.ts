@@ -13,13 +13,17 @@
  * Behind the oldest point kept, the same along the first segment at its speed.
  *
  * Where the path passes the same place twice (laps), the nearest point is ambiguous: among
- * the points within `AMBIGUITY_M` of the nearest, the one closest along the path to the last
- * answer for the same car wins, so the delta does not jump a lap.
+ * the passes (local minima of the distance) within `AMBIGUITY_M` of the nearest, the one
+ * closest along the path to the last answer for the same car wins, so the delta does not jump
+ * a lap.
  *
  * Pure and DOM-free; nothing allocates after construction.
  */
 
-/** Points closer than this to the last one kept are not added (a car at rest), m. */
+/**
+ * Points closer than this to the last one kept are not added (a car at rest): the last point's
+ * time moves on instead, m.
+ */
 const MIN_SPACING_M = 1e-6;
 /** Nearest points this much farther than the nearest still compete on continuity, m. */
 const AMBIGUITY_M = 2;
@@ -96,7 +100,11 @@ export class PathTrail {
     if (this.count > 0) {
       const last = this.slot(this.count - 1);
       const d = Math.hypot(xM - this.xs[last]!, yM - this.ys[last]!);
-      if (!(d > MIN_SPACING_M)) return;
+      if (!(d > MIN_SPACING_M)) {
+        // Still there: the point's time is the last time the driver was there.
+        this.ts[last] = timeS;
+        return;
+      }
       s = this.ss[last]! + d;
     }
     const p = this.head;
@@ -125,14 +133,21 @@ export class PathTrail {
       const d2 = this.segment(i, xM, yM);
       if (d2 < best) best = d2;
     }
-    // Pass 2: among the segments nearly as near, the one nearest along the path to the hint.
+    // Pass 2: among the passes nearly as near (segments nearer than both neighbours), the
+    // one nearest along the path to the hint.
     const hint = out.alongM;
     const limit = (Math.sqrt(best) + AMBIGUITY_M) ** 2;
     let pick = -1;
     let pickCost = Infinity;
+    let prev = Infinity;
+    let cur = this.segment(0, xM, yM);
     for (let i = 0; i < n - 1; i++) {
-      const d2 = this.segment(i, xM, yM);
-      if (d2 > limit) continue;
+      const next = i + 1 < n - 1 ? this.segment(i + 1, xM, yM) : Infinity;
+      const d2 = cur;
+      const localMin = d2 <= prev && d2 <= next;
+      prev = cur;
+      cur = next;
+      if (d2 > limit || !localMin) continue;
       const cost = Number.isNaN(hint) ? d2 : Math.abs(this.along(i, xM, yM) - hint);
       if (cost < pickCost) {
         pickCost = cost;

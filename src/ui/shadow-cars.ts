@@ -126,7 +126,13 @@ export class ShadowCars {
     const r = resolveLabSetup(choice, this.source, this.app.loop.options.dtS);
     if (r === null) return 'Choose a setup for the shadow car.';
     if (typeof r === 'string') return `Shadow car "${choice}" not added: ${r}.`;
-    const base = choice === 'current' ? 'Current (copy)' : r.label;
+    // Presets by their id (short on the view, and what the link says); the rest by the label.
+    const base =
+      choice === 'current'
+        ? 'Current (copy)'
+        : choice.startsWith('preset:')
+          ? r.setup.presetId
+          : r.label;
     const label = this.uniqueLabel(base);
     try {
       this.fleet.add(

@@ -219,3 +219,69 @@ describe('links opened while the page is open', () => {
     expect(calls).toBe(0);
   });
 });
+
+describe('shadow cars in the link', () => {
+  it('keeps shadow= entries apart from the setup: no note, the setup as the rest says', () => {
+    const { env } = fakeEnv('#v=1&preset=hatchback&shadow=corvette&shadow=current');
+    const start = new SetupPersistence(env).initial();
+    expect(start.setup.presetId).toBe('hatchback');
+    expect(start.notes).toEqual([]);
+    expect(start.shadows).toEqual(['corvette', 'current']);
+  });
+
+  it('a link of shadows only starts on the stored setup (as a plain address does)', () => {
+    const { env } = fakeEnv('#shadow=rally-gravel', 'v=1&preset=hatchback');
+    const start = new SetupPersistence(env).initial();
+    expect(start.setup.presetId).toBe('hatchback');
+    expect(start.shadows).toEqual(['rally-gravel']);
+  });
+
+  it('ignores an unknown preset naming it and the allowed ones, and more than three', () => {
+    const { env } = fakeEnv(
+      '#shadow=nope&shadow=hatchback&shadow=corvette&shadow=current&shadow=rally-gravel',
+    );
+    const start = new SetupPersistence(env).initial();
+    expect(start.shadows).toEqual(['hatchback', 'corvette', 'current']);
+    expect(start.notes).toHaveLength(2);
+    expect(start.notes[0]).toContain('"nope"');
+    expect(start.notes[0]).toContain('corvette, lecture-basic, hatchback, rally-gravel or current');
+    expect(start.notes[1]).toMatch(/4 shadow cars given; only the first 3/);
+  });
+
+  it('writes them back after the setup when the setup is saved, and when they change', () => {
+    const { env, location } = fakeEnv('#shadow=hatchback');
+    const p = new SetupPersistence(env);
+    p.initial();
+    p.save(hatch(1000));
+    expect(location.hash).toBe('#v=1&preset=hatchback&chassis.massKg=1000&shadow=hatchback');
+    p.setShadows(['hatchback', 'change:chassis.massKg=900']);
+    expect(location.hash).toBe(
+      '#v=1&preset=hatchback&chassis.massKg=1000&shadow=hatchback&shadow=change:chassis.massKg%3D900',
+    );
+    // And it reads its own address back to the same tokens.
+    const again = new SetupPersistence(fakeEnv(location.hash).env).initial();
+    expect(again.shadows).toEqual(['hatchback', 'change:chassis.massKg=900']);
+    expect(again.notes).toEqual([]);
+    p.setShadows([]);
+    expect(location.hash).toBe('#v=1&preset=hatchback&chassis.massKg=1000');
+    p.save({ presetId: 'corvette', changes: {} });
+    expect(location.hash).toBe('');
+  });
+
+  it('a link opened later: changed shadows go to their listeners, the setup only if it changed', () => {
+    const { env, openLink } = fakeEnv('#v=1&preset=hatchback');
+    const p = new SetupPersistence(env);
+    p.initial();
+    const setups: string[] = [];
+    const shadows: string[][] = [];
+    p.onLinkChange((d) => setups.push(d.setup.presetId));
+    p.onShadowLinkChange((t, notes) => shadows.push([...t, ...notes]));
+    openLink('#v=1&preset=hatchback&shadow=corvette');
+    expect(setups).toEqual([]);
+    expect(shadows).toEqual([['corvette']]);
+    openLink('#v=1&preset=rally-gravel&shadow=corvette');
+    expect(setups).toEqual(['rally-gravel']);
+    expect(shadows).toHaveLength(1);
+    expect(p.shadows).toEqual(['corvette']);
+  });
+});

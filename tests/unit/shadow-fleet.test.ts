@@ -1,0 +1,179 @@
+// @vitest-environment happy-dom
+import 'vitest-canvas-mock';
+import fc from 'fast-check';
+import { afterEach, describe, expect, it } from 'vitest';
+import { App, START } from '../../src/app';
+import { compileConfig } from '../../src/physics/config';
+import { DEFAULT_PRESET, presetParams } from '../../src/physics/presets';
+import { copyState, createState, neutralControls } from '../../src/physics/state';
+import { step } from '../../src/physics/step';
+import { MAX_SHADOWS, ShadowFleet } from '../../src/sim/shadow-fleet';
+import { ShadowCars } from '../../src/ui/shadow-cars';
+import { SetupStore } from '../../src/ui/setup-store';
+
+const apps: App[] = [];
+afterEach(() => {
+  while (apps.length) apps.pop()!.dispose();
+  document.body.replaceChildren();
+});
+
+function makeApp() {
+  const canvas = document.createElement('canvas');
+  const help = document.createElement('div');
+  document.body.append(canvas, help);
+  const setup = new SetupStore({ presetId: DEFAULT_PRESET });
+  const app = new App({ canvas, help }, { window }, { setup });
+  apps.push(app);
+  let now = 1000;
+  const frames = (n: number, ms = 1000 / 60) => {
+    for (let i = 0; i < n; i++) app.runFrame((now += ms));
+  };
+  app.runFrame(now);
+  const shadows = new ShadowCars(app, setup);
+  return { app, setup, shadows, frames };
+}
+
+const KEYS = ['ArrowUp', 'ArrowDown', 'ArrowLeft', 'ArrowRight', 'Space', 'KeyE', 'KeyQ'] as const;
+const press = (type: 'keydown' | 'keyup', code: string) =>
+  window.dispatchEvent(new KeyboardEvent(type, { code, key: code, cancelable: true }));
+
+/** A drive: per segment, the set of keys held and the frames it lasts. */
+const driveArb = fc.array(
+  fc.record({
+    keys: fc.subarray([...KEYS]),
+    frames: fc.integer({ min: 1, max: 40 }),
+  }),
+  { minLength: 3, maxLength: 10 },
+);
+
+function runDrive(
+  frames: (n: number) => void,
+  drive: { keys: readonly string[]; frames: number }[],
+  after?: (i: number) => void,
+): void {
+  drive.forEach((seg, i) => {
+    for (const k of seg.keys) press('keydown', k);
+    frames(seg.frames);
+    for (const k of seg.keys) press('keyup', k);
+    after?.(i);
+  });
+}
+
+const pose = (s: { xM: number; yM: number; headingRad: number; vLongMps: number }) => [
+  s.xM,
+  s.yM,
+  s.headingRad,
+  s.vLongMps,
+];
+
+describe('shadow cars on the App', () => {
+  it('a shadow on the driver’s setup ends bit-identical after random drives; another preset separates', () => {
+    fc.assert(
+      fc.property(driveArb, (drive) => {
+        const { app, shadows, frames } = makeApp();
+        expect(shadows.add('current')).toBeNull();
+        expect(shadows.add('preset:lecture-basic')).toBeNull();
+        // Throttle first, so the cars have somewhere to go apart.
+        press('keydown', 'ArrowUp');
+        frames(60);
+        press('keyup', 'ArrowUp');
+        // One added mid-drive catches up on the recording so far.
+        expect(shadows.add('current')).toBeNull();
+        runDrive(frames, drive);
+        const [same, other, late] = shadows.shadows;
+        expect(pose(same!.state)).toEqual(pose(app.state));
+        expect(same!.state.wheelOmegaRadps).toEqual(app.state.wheelOmegaRadps);
+        expect(same!.state.gear).toBe(app.state.gear);
+        expect(pose(late!.state)).toEqual(pose(app.state));
+        const gapM = Math.hypot(other!.state.xM - app.state.xM, other!.state.yM - app.state.yM);
+        expect(gapM).toBeGreaterThan(0.5);
+        apps.pop()!.dispose();
+      }),
+      { numRuns: 8 },
+    );
+  });
+
+  it('restarts beside the driver on a reset and on a setup change', () => {
+    const { app, setup, shadows, frames } = makeApp();
+    shadows.add('preset:hatchback');
+    press('keydown', 'ArrowUp');
+    frames(90);
+    press('keyup', 'ArrowUp');
+    const sh = shadows.shadows[0]!;
+    expect(sh.state.xM).not.toBe(app.state.xM);
+    app.reset();
+    expect([sh.state.xM, sh.state.yM, sh.state.headingRad]).toEqual([
+      START.xM,
+      START.yM,
+      START.headingRad,
+    ]);
+    expect(sh.state.vLongMps).toBe(0);
+    press('keydown', 'ArrowUp');
+    frames(60);
+    setup.apply({ kind: 'params', patch: { chassis: { massKg: 1600 } } }, 'panel', 'mass');
+    expect(sh.state.xM).toBe(app.state.xM);
+    expect(sh.state.yM).toBe(app.state.yM);
+    expect(sh.state.vLongMps).toBe(app.state.vLongMps);
+    press('keyup', 'ArrowUp');
+  });
+
+  it('a "current" shadow is a copy: it keeps the setup as it was when added', () => {
+    const { setup, shadows } = makeApp();
+    shadows.add('current');
+    const mass = setup.params.chassis.massKg;
+    setup.apply({ kind: 'params', patch: { chassis: { massKg: mass + 200 } } }, 'panel', 'mass');
+    expect(shadows.shadows[0]!.params.chassis.massKg).toBe(mass);
+    expect(shadows.shadows[0]!.label).toBe('Current (copy)');
+  });
+
+  it('takes at most three, says why, and removes by index', () => {
+    const { shadows } = makeApp();
+    for (let k = 0; k < MAX_SHADOWS; k++) expect(shadows.add('preset:hatchback')).toBeNull();
+    expect(shadows.shadows.map((s) => s.label)).toEqual([
+      'hatchback',
+      'hatchback 2',
+      'hatchback 3',
+    ]);
+    expect(shadows.add('preset:corvette')).toMatch(/At most 3/);
+    expect(shadows.shadows).toHaveLength(3);
+    expect(shadows.remove(1)).toBe(true);
+    expect(shadows.shadows.map((s) => s.label)).toEqual(['hatchback', 'hatchback 3']);
+    expect(shadows.remove(5)).toBe(false);
+    expect(shadows.add('preset:nope')).toMatch(/nope/);
+    expect(shadows.tokens()).toEqual(['hatchback', 'hatchback']);
+  });
+});
+
+describe('ShadowFleet', () => {
+  it('seek restores each shadow’s state at a keyframe, and the steps after it repeat exactly', () => {
+    const cfg = compileConfig(presetParams('hatchback'));
+    const fleet = new ShadowFleet(100);
+    const rec = {
+      preset: 'hatchback',
+      params: {},
+      initial: { speed: 0, gear: 1, x: 0, y: 0, heading: 0 },
+      dt: 0.001,
+      duration: 0,
+      controls: [],
+    };
+    fleet.add(
+      { label: 'a', source: 'preset:hatchback', presetId: 'hatchback', params: cfg.params },
+      rec,
+      0,
+    );
+    const c = { ...neutralControls(), throttle: 1, steer: 0.3 };
+    const sh = fleet.shadows[0]!;
+    for (let k = 1; k <= 250; k++) fleet.step(c, 0.001, k);
+    const at250 = structuredClone(sh.state);
+    for (let k = 251; k <= 400; k++) fleet.step(c, 0.001, k);
+    fleet.seek(200);
+    for (let k = 201; k <= 250; k++) fleet.step(c, 0.001, k);
+    expect(sh.state).toEqual(at250);
+    // And it is the plain physics step: the same 250 steps on a fresh car.
+    const ref = createState(cfg, {});
+    for (let k = 0; k < 250; k++) step(ref, c, cfg, 0.001);
+    const refCopy = structuredClone(sh.state);
+    copyState(refCopy, ref);
+    expect(sh.state).toEqual(refCopy);
+  });
+});
