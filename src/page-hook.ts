@@ -112,6 +112,16 @@ export type SandboxHook = {
   readonly skidSegments: number;
   readonly smokePuffs: number;
   readonly canvasPx: { readonly width: number; readonly height: number };
+  /**
+   * The view's dynamic resolution (src/render/render-scale.ts): the backing store is drawn at
+   * `scale` × its full-resolution size `fullPx` (CSS box × devicePixelRatio), after `changes`
+   * level changes; `canvasPx` is what it is now.
+   */
+  readonly renderScale: {
+    readonly scale: number;
+    readonly changes: number;
+    readonly fullPx: { readonly width: number; readonly height: number };
+  };
   frameStats(): FrameStatsSnapshot;
   /**
    * The last `n` frames (oldest first): the App's work, the whole frame (with the frame
@@ -175,6 +185,11 @@ export function createTestHook(app: App, canvas: HTMLCanvasElement): SandboxHook
     skidSegments: () => app.renderer.skids.count,
     smokePuffs: () => app.renderer.smoke.count,
     canvasPx: () => ({ width: canvas.width, height: canvas.height }),
+    renderScale: () => ({
+      scale: app.renderer.renderScale,
+      changes: app.renderScale.changes,
+      fullPx: app.renderer.fullResolutionPx,
+    }),
   };
   for (const [name, get] of Object.entries(getters)) {
     Object.defineProperty(hook, name, { get, enumerable: true });

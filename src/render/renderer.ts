@@ -4,7 +4,8 @@
  *
  * The canvas's backing store is sized in device pixels (CSS size × devicePixelRatio), so the
  * view is crisp on high-DPI screens; `resize` is called by the owner when the element's size
- * or the pixel ratio changes, never per frame.
+ * or the pixel ratio changes, never per frame. `setRenderScale` draws at a fraction of that
+ * (dynamic resolution, ./render-scale.ts), which the browser scales up to the element.
  */
 import type { CarConfig } from '../physics/config';
 import type { CarState } from '../physics/state';
@@ -42,7 +43,12 @@ export class Renderer {
   private readonly ctx: CanvasRenderingContext2D;
   private cssW = 1;
   private cssH = 1;
+  /** Device pixels per CSS pixel drawn: the display's ratio × the render scale. */
   private dpr = 1;
+  private baseDpr = 1;
+  private scale = 1;
+  private devW: number | undefined;
+  private devH: number | undefined;
   private readonly view: ViewBounds = { xMin: 0, xMax: 0, yMin: 0, yMax: 0 };
   private readonly corner = { x: 0, y: 0 };
   /** Simulated time of the effects (skid marks and smoke fade with it), s. */
@@ -103,14 +109,44 @@ export class Renderer {
 
   /**
    * Sets the drawing size: `cssW` × `cssH` CSS pixels at `dpr`. The backing store becomes
-   * `devW` × `devH` device pixels (default: the CSS size × dpr, rounded).
+   * `devW` × `devH` device pixels (default: the CSS size × dpr, rounded), times the render
+   * scale.
    */
   resize(cssW: number, cssH: number, dpr: number, devW?: number, devH?: number): void {
     this.cssW = Math.max(1, cssW);
     this.cssH = Math.max(1, cssH);
-    this.dpr = dpr > 0 ? dpr : 1;
-    const w = Math.max(1, Math.round(devW ?? this.cssW * this.dpr));
-    const h = Math.max(1, Math.round(devH ?? this.cssH * this.dpr));
+    this.baseDpr = dpr > 0 ? dpr : 1;
+    this.devW = devW;
+    this.devH = devH;
+    this.fitBackingStore();
+  }
+
+  /** The backing store's size at full resolution (render scale 1), device px. */
+  get fullResolutionPx(): { width: number; height: number } {
+    return {
+      width: Math.max(1, Math.round(this.devW ?? this.cssW * this.baseDpr)),
+      height: Math.max(1, Math.round(this.devH ?? this.cssH * this.baseDpr)),
+    };
+  }
+
+  /** The fraction of the full resolution the view is drawn at, (0, 1] (./render-scale.ts). */
+  get renderScale(): number {
+    return this.scale;
+  }
+
+  /** Draws at `scale` × the full resolution from the next frame on, (0, 1]. */
+  setRenderScale(scale: number): void {
+    const s = Math.min(1, Math.max(0.25, scale));
+    if (s === this.scale) return;
+    this.scale = s;
+    this.fitBackingStore();
+  }
+
+  private fitBackingStore(): void {
+    const s = this.scale;
+    this.dpr = this.baseDpr * s;
+    const w = Math.max(1, Math.round(s === 1 && this.devW ? this.devW : this.cssW * this.dpr));
+    const h = Math.max(1, Math.round(s === 1 && this.devH ? this.devH : this.cssH * this.dpr));
     if (this.canvas.width !== w) this.canvas.width = w;
     if (this.canvas.height !== h) this.canvas.height = h;
   }

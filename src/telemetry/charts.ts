@@ -84,6 +84,13 @@ let mountCount = 0;
  * The telemetry panel: builds the charts into `container` (DOM handed in) and draws the
  * recorder's samples. Create with `mountTelemetry`.
  */
+/**
+ * How often the legends' numbers are rewritten, ms. Each rewrite is a DOM text change that
+ * the browser lays out and paints: at every chart update (10 to 15 a second) it was a fifth of
+ * the main thread at 4× CPU throttling (bench/browser-bench.ts); four a second reads as live.
+ */
+const LEGEND_INTERVAL_MS = 250;
+
 export class TelemetryCharts {
   /** The panel's root element (inside the container). */
   readonly element: HTMLElement;
@@ -121,6 +128,9 @@ export class TelemetryCharts {
   /** Absolute sample number under the time cursor, −1 when none. */
   private hoverAbs = -1;
   private readonly legendOpts = { idx: 0 };
+  /** Whether this update also writes the legends' numbers (every LEGEND_INTERVAL_MS). */
+  private legendDue = true;
+  private lastLegendMs = Number.NEGATIVE_INFINITY;
 
   private readonly timings: TimingRing;
   private redrawCountValue = 0;
@@ -248,6 +258,8 @@ export class TelemetryCharts {
       if (nowMs - this.lastDrawMs < this.minIntervalMs) return false;
       if (!this.dirty && this.recorder.version === this.drawnVersion) return false;
       this.lastDrawMs = nowMs;
+      this.legendDue = nowMs - this.lastLegendMs >= LEGEND_INTERVAL_MS;
+      if (this.legendDue) this.lastLegendMs = nowMs;
       this.beginCycle();
     }
     const budget = this.frameBudgetMs;
@@ -273,6 +285,7 @@ export class TelemetryCharts {
   redraw(): void {
     if (this.destroyed) return;
     const t0 = this.now();
+    this.legendDue = true;
     this.beginCycle();
     for (const e of this.order) if (e.visible) this.drawEntry(e);
     this.endCycle();
@@ -542,16 +555,16 @@ export class TelemetryCharts {
             u.setData(reader.data(group), false);
             u.setScale('x', xr);
             const n = reader.count;
-            // Not hovering: the legend shows the newest values.
-            if (n > 0 && !(u.cursor.left! >= 0)) {
+            // Not hovering: the legend shows the newest values (a few times a second).
+            if (n > 0 && this.legendDue && !(u.cursor.left! >= 0)) {
               legendOpts.idx = n - 1;
               u.setLegend(legendOpts, false);
             }
           }
         : (): void => {
             u.redraw(false);
-            // Refresh the operating points in the legend.
-            if (!(u.cursor.left! >= 0)) {
+            // Refresh the operating points in the legend (a few times a second).
+            if (this.legendDue && !(u.cursor.left! >= 0)) {
               legendOpts.idx = 0;
               u.setLegend(legendOpts, false);
             }

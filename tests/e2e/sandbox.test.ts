@@ -66,7 +66,7 @@ function snapshot(page: Page) {
       helpVisible: h.helpVisible,
       skidSegments: h.skidSegments,
       smokePuffs: h.smokePuffs,
-      canvasPx: h.canvasPx,
+      canvasPx: h.renderScale.fullPx,
       stats: h.frameStats(),
     };
   });
@@ -363,7 +363,10 @@ describe.skipIf(!available)('the sandbox in headless Chromium', () => {
       mobile: false,
     });
     // 1000 px: one side column of 380 px (telemetry above the panel) beside the view.
-    await until(page, 'h.canvasPx.width === 2 * 620 && h.canvasPx.height === 1200');
+    await until(
+      page,
+      'h.renderScale.fullPx.width === 2 * 620 && h.renderScale.fullPx.height === 1200',
+    );
     // Straight from the emulated screen (2000 × 1200 device pixels).
     const shot = await cdp.send('Page.captureScreenshot', { format: 'png' });
     writeFileSync(resultPath('e2e-hidpi.png'), Buffer.from(shot.data, 'base64'));
@@ -374,14 +377,17 @@ describe.skipIf(!available)('the sandbox in headless Chromium', () => {
     const telemetryPx = Math.max(360, 0.3 * 1280);
     await until(
       page,
-      `Math.abs(h.canvasPx.width - (1280 - ${telemetryPx} - 300)) <= 1 && h.canvasPx.height === 720`,
+      `Math.abs(h.renderScale.fullPx.width - (1280 - ${telemetryPx} - 300)) <= 1 && h.renderScale.fullPx.height === 720`,
     );
     expect(await viewBox(page)).toEqual((await snapshot(page)).canvasPx);
     // Below 900 px the columns go below the view, which keeps the whole width.
     await page.setViewportSize({ width: 800, height: 720 });
-    await until(page, 'h.canvasPx.width === 800 && h.canvasPx.height === Math.round(0.6 * 720)');
+    await until(
+      page,
+      'h.renderScale.fullPx.width === 800 && h.renderScale.fullPx.height === Math.round(0.6 * 720)',
+    );
     await page.setViewportSize({ width: 1280, height: 720 });
-    await until(page, `Math.abs(h.canvasPx.width - (1280 - ${telemetryPx} - 300)) <= 1`);
+    await until(page, `Math.abs(h.renderScale.fullPx.width - (1280 - ${telemetryPx} - 300)) <= 1`);
   });
 
   it('debug overlay (F), rotating camera (C), wheel zoom, mph (U); skid marks and smoke', async () => {

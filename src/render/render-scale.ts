@@ -1,0 +1,109 @@
+/**
+ * Dynamic resolution for the driving view: when the page cannot keep up with the display, the
+ * view's backing store is drawn at fewer pixels and the browser scales it up to the element's
+ * size. The 2-D canvas is rasterised in software on the page's main thread when there is no
+ * GPU (and in part even with one), at a cost that follows the pixel count: at 4× CPU
+ * throttling on a 1400 × 900 desktop that raster is about 40 % of the main thread (README,
+ * Benchmarks). Drawing at 0.7 of the resolution halves it.
+ *
+ * The controller watches the intervals between frames. Over a window of `WINDOW` frames, a
+ * mean interval longer than that of `LOW_FPS` steps one level down; `RAISE_FRAMES` frames in a
+ * row all at the display's rate step one level up again. A step up that is followed by a step
+ * down within `RELAPSE_FRAMES` frames doubles the wait before the next try (up to 16×), so a
+ * page at the edge settles instead of flickering between two levels. After every change it
+ * waits `WINDOW` frames (the new size takes a frame or two to show in the intervals). It
+ * allocates nothing per frame.
+ */
+
+/** The scales of the backing store (a fraction of CSS px × devicePixelRatio), best first. */
+export const RENDER_SCALES: readonly number[] = [1, 0.85, 0.7, 0.6, 0.5];
+
+/** Frames per evaluation window. */
+export const WINDOW = 30;
+/** Below this frame rate over a window, draw at fewer pixels. */
+export const LOW_FPS = 52;
+/** Frames in a row, each no longer than `FAST_FRAME_MS`, before trying one level up. */
+export const RAISE_FRAMES = 180;
+/** A frame at the display's rate (60 Hz with some jitter), ms. */
+export const FAST_FRAME_MS = 18.5;
+/** A drop this soon after a raise (frames) counts as a relapse. */
+export const RELAPSE_FRAMES = 240;
+
+/** Chooses the view's render scale from the frame intervals. */
+export class AdaptiveRenderScale {
+  /** Index into RENDER_SCALES. */
+  private level = 0;
+  /** Adapts at all; off, the scale stays at 1. */
+  enabled = true;
+  private sumMs = 0;
+  private n = 0;
+  private fastRun = 0;
+  private holdFrames = 0;
+  private sinceRaise = Number.POSITIVE_INFINITY;
+  private raiseWait = RAISE_FRAMES;
+  /** Level changes made (for the benchmark and the debug overlay). */
+  changes = 0;
+
+  /** The current scale, (0, 1]. */
+  get scale(): number {
+    return this.enabled ? RENDER_SCALES[this.level]! : 1;
+  }
+
+  /**
+   * Feeds the interval since the previous frame, ms (NaN after a pause or a hidden tab: the
+   * window starts again). Returns true when the scale changed.
+   */
+  frame(intervalMs: number): boolean {
+    if (!this.enabled) return false;
+    if (!(intervalMs > 0) || !Number.isFinite(intervalMs) || intervalMs > 1000) {
+      this.restartWindow();
+      return false;
+    }
+    this.sinceRaise++;
+    if (this.holdFrames > 0) {
+      this.holdFrames--;
+      return false;
+    }
+    this.sumMs += intervalMs;
+    this.n++;
+    this.fastRun = intervalMs <= FAST_FRAME_MS ? this.fastRun + 1 : 0;
+    if (this.n >= WINDOW) {
+      const slow = this.sumMs / this.n > 1000 / LOW_FPS;
+      this.sumMs = 0;
+      this.n = 0;
+      if (slow && this.level < RENDER_SCALES.length - 1) {
+        if (this.sinceRaise < RELAPSE_FRAMES)
+          this.raiseWait = Math.min(16 * RAISE_FRAMES, 2 * this.raiseWait);
+        this.level++;
+        return this.changed();
+      }
+    }
+    if (this.fastRun >= this.raiseWait && this.level > 0) {
+      this.level--;
+      this.sinceRaise = 0;
+      return this.changed();
+    }
+    return false;
+  }
+
+  /** Back to full resolution (a resize, or the user asked). */
+  reset(): void {
+    this.level = 0;
+    this.raiseWait = RAISE_FRAMES;
+    this.sinceRaise = Number.POSITIVE_INFINITY;
+    this.restartWindow();
+  }
+
+  private changed(): boolean {
+    this.changes++;
+    this.fastRun = 0;
+    this.restartWindow();
+    this.holdFrames = WINDOW;
+    return true;
+  }
+
+  private restartWindow(): void {
+    this.sumMs = 0;
+    this.n = 0;
+  }
+}

@@ -1,0 +1,79 @@
+import { describe, expect, it } from 'vitest';
+import {
+  AdaptiveRenderScale,
+  LOW_FPS,
+  RAISE_FRAMES,
+  RENDER_SCALES,
+  WINDOW,
+} from '../../src/render/render-scale';
+
+/** Feeds `n` frames of `ms` each; returns the scales seen after each. */
+function feed(r: AdaptiveRenderScale, n: number, ms: number): number[] {
+  const out: number[] = [];
+  for (let i = 0; i < n; i++) {
+    r.frame(ms);
+    out.push(r.scale);
+  }
+  return out;
+}
+
+describe('AdaptiveRenderScale (dynamic resolution of the view)', () => {
+  it('stays at full resolution while the frames keep the display rate', () => {
+    const r = new AdaptiveRenderScale();
+    expect(new Set(feed(r, 5000, 1000 / 60))).toEqual(new Set([1]));
+    expect(r.changes).toBe(0);
+  });
+
+  it('steps down one level per window of slow frames, to the lowest level and no further', () => {
+    const r = new AdaptiveRenderScale();
+    const slow = 1000 / (LOW_FPS - 10);
+    // Each level: a hold of WINDOW frames after a change, then a window to judge.
+    const seen = feed(r, 2 * WINDOW * (RENDER_SCALES.length + 2), slow);
+    expect(seen[WINDOW - 2]).toBe(1);
+    expect(seen[WINDOW - 1]).toBe(RENDER_SCALES[1]);
+    expect(r.scale).toBe(RENDER_SCALES[RENDER_SCALES.length - 1]);
+    expect(r.changes).toBe(RENDER_SCALES.length - 1);
+    // Monotone: never up while slow.
+    for (let i = 1; i < seen.length; i++) expect(seen[i]).toBeLessThanOrEqual(seen[i - 1]!);
+  });
+
+  it('does not step down for a window just above the threshold rate', () => {
+    const r = new AdaptiveRenderScale();
+    feed(r, 10 * WINDOW, 1000 / (LOW_FPS + 1));
+    expect(r.scale).toBe(1);
+  });
+
+  it('steps up again after RAISE_FRAMES fast frames in a row', () => {
+    const r = new AdaptiveRenderScale();
+    feed(r, 2 * WINDOW, 40); // a window to judge, then the hold after the change
+    expect(r.scale).toBe(RENDER_SCALES[1]);
+    const seen = feed(r, RAISE_FRAMES, 1000 / 60);
+    expect(seen[RAISE_FRAMES - 2]).toBe(RENDER_SCALES[1]);
+    expect(seen[RAISE_FRAMES - 1]).toBe(1);
+  });
+
+  it('a drop soon after a raise doubles the wait before the next raise (no flicker)', () => {
+    const r = new AdaptiveRenderScale();
+    feed(r, 2 * WINDOW, 40); // down to level 1
+    feed(r, WINDOW + RAISE_FRAMES, 1000 / 60); // up to level 0
+    expect(r.scale).toBe(1);
+    feed(r, 2 * WINDOW, 40); // relapse: down again
+    expect(r.scale).toBe(RENDER_SCALES[1]);
+    feed(r, WINDOW + RAISE_FRAMES + 5, 1000 / 60);
+    expect(r.scale).toBe(RENDER_SCALES[1]);
+    feed(r, RAISE_FRAMES, 1000 / 60);
+    expect(r.scale).toBe(1);
+  });
+
+  it('ignores gaps (a hidden tab, a pause: NaN or over a second) and can be switched off', () => {
+    const r = new AdaptiveRenderScale();
+    for (let i = 0; i < 20 * WINDOW; i++) r.frame(i % 10 === 0 ? Number.NaN : 1000 / 60);
+    for (let i = 0; i < 20 * WINDOW; i++) r.frame(i % 10 === 0 ? 5000 : 1000 / 60);
+    expect(r.scale).toBe(1);
+    const off = new AdaptiveRenderScale();
+    off.enabled = false;
+    feed(off, 10 * WINDOW, 100);
+    expect(off.scale).toBe(1);
+    expect(off.changes).toBe(0);
+  });
+});
