@@ -5,6 +5,7 @@
  *
  *     App.onStep  ─► recorder.record(state)          every step (it samples every k-th)
  *     App.onFrame ─► charts.frame(nowMs)             every frame (draws at ~20 Hz)
+ *                    gg.frame(nowMs)                 the G–G diagram (./gg-diagram, ~15 Hz)
  *     App.onLoop  ─► charts.setPaused / redraw       pause, resume, a single step
  *     setup store ─► charts.setParams(p)             peaks, static loads, tyre curves
  *     App.onReset ─► recorder.clear()                a new run starts at t = 0
@@ -19,6 +20,7 @@ import type { CarParams } from '../physics/schema';
 import { cloneParams } from '../physics/schema';
 import type { CarState } from '../physics/state';
 import type { TelemetryCharts, TelemetryOptions, mountTelemetry } from './charts';
+import { GgDiagram } from './gg-diagram';
 import { type RecorderOptions, TelemetryRecorder } from './recorder';
 
 /** What the live telemetry reads from the sandbox (the App has all of it). */
@@ -57,6 +59,7 @@ export class LiveTelemetry {
   /** Samples of every CLI channel, taken on the physics step. */
   readonly recorder: TelemetryRecorder;
   private chartsValue: TelemetryCharts | null = null;
+  private ggValue: GgDiagram | null = null;
   private readonly offs: (() => void)[] = [];
 
   constructor(
@@ -69,7 +72,10 @@ export class LiveTelemetry {
       source.onStep(this.onStep),
       source.onFrame(this.onFrame),
       source.onLoop(this.onLoop),
-      setup.subscribe((c) => this.chartsValue?.setParams(cloneParams(c.params as CarParams))),
+      setup.subscribe((c) => {
+        this.chartsValue?.setParams(cloneParams(c.params as CarParams));
+        this.ggValue?.setParams(c.params);
+      }),
       source.onReset(this.onReset),
     );
   }
@@ -79,8 +85,13 @@ export class LiveTelemetry {
     return this.chartsValue;
   }
 
+  /** The G–G diagram (built with the charts), or null before `mount`. */
+  get gg(): GgDiagram | null {
+    return this.ggValue;
+  }
+
   /**
-   * Builds the charts into `container` with `build` (`mountTelemetry` of ./charts, handed in
+   * Builds the charts and the G–G diagram into `container` with `build` (`mountTelemetry` of ./charts, handed in
    * so that the page can load uPlot after its first frame); once, later calls return the same
    * charts.
    */
@@ -91,6 +102,7 @@ export class LiveTelemetry {
       params: cloneParams(this.setup.params as CarParams),
     });
     this.chartsValue = charts;
+    this.ggValue = new GgDiagram(container, this.recorder, { params: this.setup.params });
     if (this.source.paused) charts.setPaused(true);
     return charts;
   }
@@ -101,6 +113,8 @@ export class LiveTelemetry {
     this.offs.length = 0;
     this.chartsValue?.destroy();
     this.chartsValue = null;
+    this.ggValue?.destroy();
+    this.ggValue = null;
   }
 
   private readonly onStep = (state: Readonly<CarState>): void => {
@@ -109,13 +123,17 @@ export class LiveTelemetry {
 
   private readonly onFrame = (info: { readonly nowMs: number }): void => {
     this.chartsValue?.frame(info.nowMs);
+    // Paused, the recorder stands still and the diagram has nothing new to draw.
+    this.ggValue?.frame(info.nowMs);
   };
 
   private readonly onLoop = (e: 'pause' | 'resume' | 'step'): void => {
     const c = this.chartsValue;
     if (!c) return;
-    if (e === 'step') c.redraw();
-    else c.setPaused(e === 'pause');
+    if (e === 'step') {
+      c.redraw();
+      this.ggValue?.redraw();
+    } else c.setPaused(e === 'pause');
   };
 
   private readonly onReset = (): void => {
