@@ -12,6 +12,8 @@ import { type PageHook, createPageHook } from './page-hook';
 import './style.css';
 import { LiveTelemetry } from './telemetry/live';
 import { LivePanel } from './ui/live-panel';
+import { mountLapPanel } from './ui/lap-panel';
+import { LapSession, createLapsHook } from './ui/lap-session';
 import { SetupPersistence, persistSetup } from './ui/setup-persistence';
 import { SetupStore } from './ui/setup-store';
 
@@ -69,7 +71,17 @@ const telemetry = new LiveTelemetry(app, setup, {
 });
 persistSetup(setup, persistence);
 const panel = new LivePanel(app, setup, { notes: start.notes });
-window.__sandbox = createPageHook(app, canvas, telemetry, setup, persistence);
+// Laps, sectors and the best-lap ghost: their details in the Compare section.
+const laps = new LapSession(app, { storage });
+const lapPanel = mountLapPanel(byId('compare', HTMLElement), laps);
+window.__sandbox = createPageHook(
+  app,
+  canvas,
+  telemetry,
+  setup,
+  persistence,
+  createLapsHook(laps, () => lapPanel.map.draws),
+);
 app.start();
 // uPlot and lil-gui load after the first frame, so that the car is on screen first; their
 // columns are laid out from the start, so nothing moves when they fill in.

@@ -20,6 +20,7 @@ import type { LiveTelemetry } from './telemetry/live';
 import { setupToObject } from './ui/setup-codec';
 import { type SetupPersistence, fragmentOf } from './ui/setup-persistence';
 import type { SetupStore } from './ui/setup-store';
+import type { LapsHook } from './ui/lap-session';
 
 /** Frame figures for tests and tools. */
 export interface FrameStatsSnapshot {
@@ -304,6 +305,8 @@ export interface PageHook extends SandboxHook {
   readonly telemetry: TelemetryHook;
   readonly setup: SetupHook;
   readonly run: RunHook;
+  /** The laps, the best lap's ghost and the live delta (src/ui/lap-session.ts); null without. */
+  readonly laps: LapsHook | null;
 }
 
 /** Builds the page's hook (frozen; every member reads, none writes the simulation). */
@@ -313,6 +316,7 @@ export function createPageHook(
   telemetry: LiveTelemetry,
   store: SetupStore,
   persistence: SetupPersistence,
+  laps: LapsHook | null = null,
 ): PageHook {
   const rec = telemetry.recorder;
   const tm: TelemetryHook = Object.freeze({
@@ -401,6 +405,7 @@ export function createPageHook(
       telemetry: { value: tm, enumerable: true },
       setup: { value: setup, enumerable: true },
       run: { value: run, enumerable: true },
+      laps: { value: laps, enumerable: true },
     }) as PageHook,
   );
 }

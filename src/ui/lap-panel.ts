@@ -1,0 +1,272 @@
+/**
+ * The "Laps" part of the Compare section (README, Laps and the best-lap ghost): the current
+ * lap's time and the live delta to the ghost, the sector times of the current and the best
+ * lap, the track map with its speed legend, the table of laps (the best highlighted, invalid
+ * ones with the reason) and Export / Import / Clear of the best lap. It redraws on the lap
+ * session's ticks (a few a second), never per frame.
+ *
+ * A file that is not a ghost is refused in a role="alert" line naming what was wrong, and
+ * nothing changes.
+ */
+import { TrackMap, type MapCar, SPEED_COLOURS, SPEED_SCALE_MAX_MPS } from '../render/track-map';
+import { fitCanvas } from '../render/canvas-fit';
+import { ghostToJson, parseGhostJson } from '../sim/ghost-file';
+import type { LapRecord } from '../sim/laps';
+import { downloadText } from '../telemetry/download';
+import { GHOST_COLOUR, type LapSession } from './lap-session';
+import './lap-panel.css';
+
+/** Colour of the driver's dot on the map. */
+export const DRIVER_COLOUR = '#ffffff';
+/** Width of the track map, CSS px. */
+export const MAP_WIDTH_PX = 220;
+
+/** The mounted panel. */
+export interface LapPanel {
+  /** The <details> element. */
+  readonly root: HTMLDetailsElement;
+  /** The track map (add other cars with `map.addCars`). */
+  readonly map: TrackMap;
+  /** Redraws now (the session's ticks do it a few times a second). */
+  refresh(): void;
+  /** Removes the panel and its listeners. */
+  dispose(): void;
+}
+
+function el<K extends keyof HTMLElementTagNameMap>(
+  doc: Document,
+  tag: K,
+  props: Partial<HTMLElementTagNameMap[K]> = {},
+): HTMLElementTagNameMap[K] {
+  return Object.assign(doc.createElement(tag), props);
+}
+
+/** A time for the tables: "36.512", "1:02.345" past a minute, "—" when there is none. */
+export function formatLapS(s: number): string {
+  if (!Number.isFinite(s)) return '—';
+  if (s < 60) return s.toFixed(3);
+  const m = Math.floor(s / 60);
+  return `${m}:${(s - 60 * m).toFixed(3).padStart(6, '0')}`;
+}
+
+/** The live delta: "−0.42 s" (ahead), "+0.42 s" (behind), "—" when there is none. */
+export function formatDeltaS(s: number): string {
+  if (!Number.isFinite(s)) return '—';
+  const r = Math.round(s * 100) / 100;
+  return `${r < 0 ? '−' : '+'}${Math.abs(r).toFixed(2)} s`;
+}
+
+/** Builds the panel into `host` (the page's `#compare` section). */
+export function mountLapPanel(host: HTMLElement, session: LapSession): LapPanel {
+  const doc = host.ownerDocument;
+  const win = doc.defaultView!;
+  const root = el(doc, 'details', { className: 'laps', open: true });
+  root.style.setProperty('--laps-ghost', GHOST_COLOUR);
+  root.style.setProperty('--laps-you', DRIVER_COLOUR);
+  const summary = el(doc, 'summary', { textContent: 'Laps' });
+
+  const now = el(doc, 'div', { className: 'laps-now' });
+  const lapLabel = el(doc, 'span', { className: 'laps-label', textContent: 'Lap' });
+  const lapTime = el(doc, 'output', { className: 'laps-time' });
+  lapTime.setAttribute('aria-label', 'Current lap time');
+  const deltaLabel = el(doc, 'span', { className: 'laps-label', textContent: 'Δ best' });
+  const delta = el(doc, 'output', { className: 'laps-delta' });
+  delta.setAttribute('aria-label', 'Delta to the best lap');
+  now.append(lapLabel, lapTime, deltaLabel, delta);
+  const state = el(doc, 'p', { className: 'laps-state' });
+
+  const sectors = el(doc, 'table', { className: 'laps-sectors' });
+  sectors.createCaption().textContent = 'Sector times, s';
+  const sh = sectors.createTHead().insertRow();
+  for (const h of ['', 'S1', 'S2', 'S3'])
+    sh.append(el(doc, 'th', { textContent: h, scope: 'col' }));
+  const sb = sectors.createTBody();
+  const sectorRow = (name: string): HTMLTableCellElement[] => {
+    const r = sb.insertRow();
+    r.append(el(doc, 'th', { textContent: name, scope: 'row' }));
+    return [r.insertCell(), r.insertCell(), r.insertCell()];
+  };
+  const curCells = sectorRow('Current');
+  const bestCells = sectorRow('Best');
+
+  const mapBox = el(doc, 'figure', { className: 'laps-map' });
+  const canvas = el(doc, 'canvas');
+  canvas.style.width = `${MAP_WIDTH_PX}px`;
+  canvas.style.height = `${TrackMap.heightFor(MAP_WIDTH_PX)}px`;
+  canvas.setAttribute('role', 'img');
+  canvas.setAttribute(
+    'aria-label',
+    'Track map: the circuit with every car as a dot and your path of this and the last lap coloured by speed',
+  );
+  const legend = el(doc, 'figcaption', { className: 'laps-legend' });
+  const bar = el(doc, 'span', { className: 'laps-scale' });
+  bar.style.background = `linear-gradient(to right, ${SPEED_COLOURS.join(', ')})`;
+  const kmh = Math.round(SPEED_SCALE_MAX_MPS * 3.6);
+  legend.append(
+    el(doc, 'span', { textContent: 'Speed 0' }),
+    bar,
+    el(doc, 'span', { textContent: `${kmh} km/h` }),
+    el(doc, 'span', { className: 'laps-dot laps-dot-you', textContent: 'you' }),
+    el(doc, 'span', { className: 'laps-dot laps-dot-ghost', textContent: 'best lap' }),
+  );
+  mapBox.append(canvas, legend);
+
+  const table = el(doc, 'table', { className: 'laps-table' });
+  table.createCaption().textContent = 'Laps (times in s)';
+  const th = table.createTHead().insertRow();
+  for (const h of ['Lap', 'Time', 'S1', 'S2', 'S3', 'Valid']) {
+    th.append(el(doc, 'th', { textContent: h, scope: 'col' }));
+  }
+  const tbody = table.createTBody();
+  const empty = el(doc, 'p', { className: 'laps-empty', textContent: 'No laps yet.' });
+
+  const buttons = el(doc, 'div', { className: 'laps-buttons' });
+  const exportBtn = el(doc, 'button', { type: 'button', textContent: 'Export best lap' });
+  const importBtn = el(doc, 'button', { type: 'button', textContent: 'Import best lap' });
+  const clearBtn = el(doc, 'button', { type: 'button', textContent: 'Clear best lap' });
+  const file = el(doc, 'input', { type: 'file', accept: '.json,application/json', hidden: true });
+  file.setAttribute('aria-label', 'Best lap file to import');
+  buttons.append(exportBtn, importBtn, clearBtn, file);
+  const ghostLine = el(doc, 'p', { className: 'laps-ghost' });
+  ghostLine.setAttribute('role', 'status');
+  const alert = el(doc, 'p', { className: 'laps-alert' });
+  alert.setAttribute('role', 'alert');
+
+  root.append(summary, now, state, sectors, mapBox, table, empty, buttons, ghostLine, alert);
+  host.append(root);
+
+  const map = new TrackMap(canvas, () =>
+    session.last.length > 0 ? [session.last, session.current] : [session.current],
+  );
+  const car = session.driver;
+  const you: readonly MapCar[] = [
+    {
+      get xM() {
+        return car.xM;
+      },
+      get yM() {
+        return car.yM;
+      },
+      colour: DRIVER_COLOUR,
+    },
+  ];
+  const removeDriver = map.addCars(() => you);
+  const ghost: readonly MapCar[] = [session.ghostCar];
+  const none: readonly MapCar[] = [];
+  const removeGhost = map.addCars(() => (session.ghostShown ? ghost : none));
+  const stopFit = fitCanvas(win, canvas, map);
+
+  let rowsShown = -1;
+  let bestShown = -2;
+  const renderRows = (): void => {
+    const laps = session.timer.laps;
+    const best = session.timer.bestIndex;
+    if (laps.length === rowsShown && best === bestShown) return;
+    rowsShown = laps.length;
+    bestShown = best;
+    tbody.replaceChildren();
+    // Newest first.
+    for (let i = laps.length - 1; i >= 0; i--) tbody.append(lapRow(laps[i]!, i === best));
+    table.hidden = laps.length === 0;
+    empty.hidden = laps.length > 0;
+  };
+  const lapRow = (lap: LapRecord, best: boolean): HTMLTableRowElement => {
+    const r = el(doc, 'tr');
+    if (best) r.className = 'laps-best';
+    if (!lap.valid) r.classList.add('laps-invalid');
+    r.append(el(doc, 'th', { textContent: String(lap.number), scope: 'row' }));
+    for (const v of [lap.timeS, ...lap.sectorsS]) r.insertCell().textContent = formatLapS(v);
+    const valid = r.insertCell();
+    valid.textContent = lap.valid ? (best ? 'yes · best' : 'yes') : 'invalid';
+    if (!lap.valid) valid.title = lap.reason;
+    return r;
+  };
+
+  const refresh = (): void => {
+    const t = session.timer;
+    const running = t.running;
+    const lapS = session.currentLapS;
+    lapTime.textContent = running ? formatLapS(lapS) : '—';
+    lapLabel.textContent = running ? `Lap ${t.laps.length + 1}` : 'Lap';
+    const d = session.deltaS;
+    delta.textContent = formatDeltaS(d);
+    delta.classList.toggle('laps-ahead', d < 0);
+    delta.classList.toggle('laps-behind', d > 0);
+    state.textContent = !running
+      ? 'Cross the start line (the chequered line) driving east to start a lap.'
+      : t.invalidReason !== ''
+        ? `This lap will not count: ${t.invalidReason}.`
+        : t.nextLine === 0
+          ? 'Sector 1'
+          : t.nextLine === 1
+            ? 'Sector 2'
+            : 'Sector 3';
+    state.classList.toggle('laps-warn', running && t.invalidReason !== '');
+    const splits = t.splitsS;
+    const cur = running
+      ? [splits[0]!, splits[1]! - splits[0]!, Number.NaN]
+      : [Number.NaN, Number.NaN, Number.NaN];
+    for (let k = 0; k < 3; k++) curCells[k]!.textContent = formatLapS(cur[k]!);
+    const best = t.best?.sectorsS ?? session.ghost?.sectorsS;
+    for (let k = 0; k < 3; k++) bestCells[k]!.textContent = formatLapS(best?.[k] ?? Number.NaN);
+    renderRows();
+    const g = session.ghost;
+    ghostLine.textContent =
+      session.note !== ''
+        ? session.note
+        : g
+          ? `Best lap to race: ${formatLapS(g.lapTimeS)} s on ${g.presetId}.`
+          : 'No best lap yet: finish a valid lap, or import one.';
+    exportBtn.disabled = g === null;
+    clearBtn.disabled = g === null;
+    map.draw();
+  };
+
+  exportBtn.addEventListener('click', () => {
+    const g = session.ghost;
+    if (!g) return;
+    const name = `best-lap-${g.presetId}-${g.lapTimeS.toFixed(3)}s.json`;
+    downloadText(doc, name, ghostToJson(g), 'application/json');
+  });
+  importBtn.addEventListener('click', () => file.click());
+  file.addEventListener('change', () => {
+    const f = file.files?.[0];
+    file.value = '';
+    if (!f) return;
+    void f.text().then(
+      (text) => {
+        const r = parseGhostJson(text);
+        if (r.error !== undefined) {
+          alert.textContent = `${f.name} was not imported: ${r.error}.`;
+          return;
+        }
+        alert.textContent = '';
+        session.setGhost(r.ghost);
+        refresh();
+      },
+      (e: unknown) => {
+        alert.textContent = `${f.name} could not be read: ${e instanceof Error ? e.message : String(e)}.`;
+      },
+    );
+  });
+  clearBtn.addEventListener('click', () => {
+    alert.textContent = '';
+    session.setGhost(null);
+    refresh();
+  });
+
+  const stopTicks = session.onTick(refresh);
+  refresh();
+  return {
+    root,
+    map,
+    refresh,
+    dispose() {
+      stopTicks();
+      stopFit();
+      removeDriver();
+      removeGhost();
+      root.remove();
+    },
+  };
+}
