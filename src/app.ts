@@ -20,13 +20,16 @@
  *    recording (a keyframe index, src/sim/keyframes.ts); a listener that follows the recording
  *    (a shadow car) restores its own state at that index, then follows the steps re-simulated
  *    from there through `onStep` like any other steps.
+ * Replay (`app.replay`, src/sim/replay.ts): in its "replay" mode the steps take their controls
+ * from the recording instead of the input and the recording is not extended; play and pause
+ * are the loop's `resume()` and `pause()`, `stepFrame()` steps it one frame forward.
  * `app.state` and `app.controls` are the same objects for the App's whole life (a reset
  * rewrites them in place), so a listener may keep references to them.
  */
-import { EngineSound, type AudioContextFactory } from './audio/engine-sound';
+import { EngineSound } from './audio/engine-sound';
 import type { InputAction } from './input/bindings';
 import { DriverInput } from './input/driver';
-import { GamepadInput, type PadSource } from './input/gamepad';
+import { GamepadInput } from './input/gamepad';
 import { KeyboardInput } from './input/keyboard';
 import { steerRefSpeedMps } from './input/shaping';
 import type { TouchInput } from './input/touch';
@@ -49,78 +52,22 @@ import { fitCanvas } from './render/canvas-fit';
 import { FrameView } from './render/frame-view';
 import type { SpeedUnit } from './render/hud';
 import { Renderer } from './render/renderer';
-import { FixedStepLoop, FrameStats, type LoopOptions } from './sim/loop';
+import { FixedStepLoop, FrameStats } from './sim/loop';
 import { ACTIONS } from './ui/actions';
-import { HelpOverlay, type HelpStorage } from './ui/help-overlay';
+import { HelpOverlay } from './ui/help-overlay';
 import { type SetupChange, SetupStore } from './ui/setup-store';
-import { setupToObject } from './ui/setup-codec';
 import { DriveRecording } from './sim/drive-recording';
+import { Replay } from './sim/replay';
+import { ScenarioRun } from './sim/runner';
+import type { Scenario } from './sim/scenario';
+import { quantizeControls } from './sim/control-stream';
+import { type SetupFile, setupToObject } from './ui/setup-codec';
+import { setupOf } from './ui/setup-core';
+import type { AppElements, AppEnv, AppOptions, FrameInfo, FrameListener } from './app-types';
+import type { LoopEvent, StepListener } from './app-types';
+import { ordinal, subscribe } from './app-util';
 
-/** The DOM elements the App draws into (handed in; the App creates none of its own). */
-export interface AppElements {
-  /** The view; its backing store follows its CSS box × devicePixelRatio. */
-  canvas: HTMLCanvasElement;
-  /** Container of the help overlay. */
-  help: HTMLElement;
-}
-
-/** The browser services the App uses (handed in, so that tests can replace them). */
-export interface AppEnv {
-  /** Key, focus and resize events, requestAnimationFrame, devicePixelRatio. */
-  window: Window;
-  /** Remembers that the help was seen (default none). */
-  storage?: HelpStorage;
-  /** The Gamepad API (default none). */
-  getGamepads?: PadSource | null;
-  /** Makes the AudioContext on the first M (default none: no sound). */
-  createAudioContext?: AudioContextFactory | null;
-  /** The on-screen touch controls (default none). */
-  touch?: TouchInput | null;
-  /** Monotonic clock, ms (default performance.now). */
-  now?: () => number;
-}
-
-/** Options of the App. */
-export interface AppOptions {
-  /** The page's setup store; default a store of its own on the default preset. */
-  setup?: SetupStore;
-  /** Where the car starts and resets to. Default: the start line, heading east, first gear. */
-  start?: Partial<InitialState>;
-  /** Loop options; dtS defaults to the model's DEFAULT_DT_S. */
-  loop?: Partial<LoopOptions>;
-}
-
-/**
- * Called after every physics step with the new state, the config, the step's length, s (the
- * one the physics took, which is the recording's: dt to within an ulp), and the controls that
- * step ran with (its gear request included), so that a listener can take the same step.
- */
-export type StepListener = (
-  state: Readonly<CarState>,
-  cfg: CarConfig,
-  dtS: number,
-  controls: Readonly<Controls>,
-) => void;
-
-/** What happened in a frame. */
-export interface FrameInfo {
-  /** The frame's clock time (performance.now() at its start), ms. */
-  nowMs: number;
-  /** Physics steps taken. */
-  steps: number;
-  /** Simulated time advanced, s. */
-  simDtS: number;
-  /** Interpolation factor used for drawing, [0, 1). */
-  alpha: number;
-  /** Main-thread time of this frame up to the frame listeners, ms. */
-  workMs: number;
-}
-
-/** Called after every drawn frame. */
-export type FrameListener = (info: Readonly<FrameInfo>) => void;
-
-/** A change of the loop: paused, resumed, or one frame stepped while paused. */
-export type LoopEvent = 'pause' | 'resume' | 'step';
+export type * from './app-types';
 
 /** Where the car starts: on the start line of the circuit, heading east, in first gear. */
 export const START: Readonly<InitialState> = {
@@ -130,22 +77,6 @@ export const START: Readonly<InitialState> = {
   yM: -3.5,
   headingRad: 0,
 };
-
-/** 1st, 2nd, 3rd, 4th… (gears). */
-function ordinal(n: number): string {
-  const tens = n % 100;
-  const suffix = tens >= 11 && tens <= 13 ? 'th' : (['th', 'st', 'nd', 'rd'][n % 10] ?? 'th');
-  return `${n}${suffix}`;
-}
-
-/** Adds `fn` to `list`; returns the function that removes it. */
-function subscribe<T>(list: T[], fn: T): () => void {
-  list.push(fn);
-  return () => {
-    const i = list.indexOf(fn);
-    if (i >= 0) list.splice(i, 1);
-  };
-}
 
 /** The sandbox. Construct, then `start()`. */
 export class App {
@@ -203,6 +134,8 @@ export class App {
    * bit (src/sim/drive-recording.ts; the hook's `run.scenario()`).
    */
   readonly recording = new DriveRecording();
+  /** The replay of the recording (modes live and replay, the transport, keyframes). */
+  readonly replay: Replay;
   private simSinceDrawS = 0;
   private rafId = 0;
   private running = false;
@@ -222,6 +155,14 @@ export class App {
     this.state = createState(this.cfgValue, this.start0);
     this.view = new FrameView(this.state, this.cfgValue);
     this.loop = new FixedStepLoop({ dtS: DEFAULT_DT_S, ...options.loop });
+    this.replay = new Replay({
+      state: this.state,
+      controls: this.controls,
+      recording: this.recording,
+      takeStep: (dtS) => this.takeStep(dtS),
+      emitSeek: (j) => this.emitSeek(j),
+      afterJump: () => this.afterJump(),
+    });
     this.startRecording(this.start0);
 
     this.keyboard = new KeyboardInput(
@@ -266,6 +207,13 @@ export class App {
     const p = change.params as CarParams;
     const oldR = this.cfgValue.params.wheels.radiusM;
     this.cfgValue = compileConfig(p);
+    // A loaded recording sets the setup it was driven on; the car and recording are its own.
+    if (change.cause === 'recording') {
+      this.fitShaping();
+      return null;
+    }
+    // Another setup is another drive: the replay ends, live from the car as it is.
+    this.replay.leave();
     const s = this.state;
     // Keep each wheel's surface speed ω·r when the radius changes (no spurious slip).
     const ratio = oldR / p.wheels.radiusM;
@@ -305,6 +253,7 @@ export class App {
   private startRecording(from: InitialState): void {
     const file = setupToObject(this.setup.setup);
     this.recording.start(file.preset, file.params, from, this.loop.options.dtS);
+    this.replay.restart();
     // Listeners subscribe after construction: the first recording is announced to nobody.
     for (const fn of this.recordingListeners) fn(from);
   }
@@ -313,12 +262,65 @@ export class App {
    * Tells the `onSeek` listeners that the car now is at step `stepIndex` of the recording (the
    * replay calls it after restoring the car's state from a keyframe).
    */
-  protected emitSeek(stepIndex: number): void {
+  emitSeek(stepIndex: number): void {
     for (const fn of this.seekListeners.slice()) fn(stepIndex);
+  }
+
+  /**
+   * Replaces the recording by a parsed scenario file `sc` (`file`: its preset and params as
+   * written): the page's setup becomes the file's (cause 'recording'), the car its start state
+   * (as the runner builds it), and the replay starts, paused at step 0. Throws the setup
+   * store's ValidationError, changing nothing, when the setup is refused.
+   */
+  loadRecording(sc: Scenario, file: SetupFile): void {
+    const start = new ScenarioRun(sc).state;
+    this.setup.apply(
+      { kind: 'setup', setup: setupOf(sc.presetId, sc.params) },
+      'recording',
+      `The setup of the recording: ${sc.presetId}`,
+    );
+    this.replay.leave();
+    this.recording.load(sc, file);
+    copyState(this.state, start);
+    Object.assign(this.controls, neutralControls());
+    this.input.reset();
+    this.loop.clear();
+    this.replay.restart();
+    this.afterJump();
+    const from = this.recording.initialState;
+    for (const fn of this.recordingListeners) fn(from);
+    for (const fn of this.resetListeners) fn();
+    this.enterReplay();
+  }
+
+  /** Enters replay, paused, where the car is (at the end of the drive, coming from live). */
+  enterReplay(): void {
+    this.pause();
+    this.replay.enter();
+  }
+
+  /**
+   * Leaves the replay at the car's step and drives on live from there: the recording is cut
+   * there and extended, so it stays a scenario of the whole drive.
+   */
+  driveFromHere(): void {
+    if (this.replay.mode !== 'replay') return;
+    this.replay.driveFromHere();
+    this.input.reset();
+    this.loop.resync();
+    this.resume();
+  }
+
+  /** The car jumped (a seek, a load): no interpolation from the old pose, no trail across. */
+  private afterJump(): void {
+    this.view.savePose();
+    this.view.clearActivity();
+    this.renderer.skids.breakTrails();
   }
 
   /** Puts the car back at the start, at rest, and releases the controls. */
   reset(): void {
+    this.replay.leave();
     copyState(this.state, createState(this.cfgValue, this.start0));
     Object.assign(this.controls, neutralControls());
     this.startRecording(this.start0);
@@ -343,6 +345,7 @@ export class App {
   private setPaused(paused: boolean): void {
     if (paused === this.loop.paused) return;
     this.loop.setPaused(paused);
+    this.replay.resync();
     this.emitLoop(paused ? 'pause' : 'resume');
   }
 
@@ -431,7 +434,8 @@ export class App {
   runFrame(nowMs: number): void {
     const t0 = this.now();
     this.input.sample(this.onAction);
-    const steps = this.loop.frame(nowMs, this.stepFn);
+    const steps =
+      this.replay.mode === 'live' ? this.loop.frame(nowMs, this.stepFn) : this.replayFrame(nowMs);
     const s = this.state;
     const cfg = this.cfgValue;
     this.sound.update(s.engineRpm, s.throttle, cfg.params.engine.redlineRpm, LIMITER_BAND_RPM);
@@ -470,24 +474,46 @@ export class App {
     }
   };
 
+  /** A replay frame: the steps due at the replay's speed while playing; pauses at the end. */
+  private replayFrame(nowMs: number): number {
+    this.loop.resync();
+    if (this.loop.paused) return 0;
+    const n = this.replay.frame(nowMs);
+    if (this.replay.atEnd) this.pause();
+    return n;
+  }
+
   private readonly stepFn = (dtS: number): void => {
+    if (this.replay.mode === 'replay') {
+      this.replay.stepOnce();
+      return;
+    }
     const s = this.state;
-    this.view.savePose();
     const gear = this.input.stepControls(s.gear, s.vLongMps, dtS, this.controls);
     if (gear !== s.gear) this.selectGear(gear);
+    // On the recording's grid, so that an hour packs into a few MB (src/sim/control-stream.ts).
+    quantizeControls(this.controls);
     // The runner's step (dt to within an ulp), so that the CLI reproduces the drive bit for bit.
     const dt = this.recording.nextStepS;
     this.recording.record(this.controls);
-    step(s, this.controls, this.cfgValue, dt);
+    this.takeStep(dt);
+    this.replay.afterStep();
+  };
+
+  /** One physics step of `dtS` with `this.controls`, the view's pose and the step listeners. */
+  private takeStep(dtS: number): void {
+    const s = this.state;
+    this.view.savePose();
+    step(s, this.controls, this.cfgValue, dtS);
     this.view.afterStep();
     this.simSinceDrawS += dtS;
     for (let i = 0; i < this.stepListeners.length; i++)
-      this.stepListeners[i]!(s, this.cfgValue, dt, this.controls);
+      this.stepListeners[i]!(s, this.cfgValue, dtS, this.controls);
     this.controls.gearRequest = NO_GEAR_REQUEST;
-  };
+  }
 
   private draw(): void {
-    const a = this.loop.alpha;
+    const a = this.replay.mode === 'live' ? this.loop.alpha : this.replay.alpha;
     const simDt = this.simSinceDrawS;
     this.simSinceDrawS = 0;
     this.frameInfo.simDtS = simDt;

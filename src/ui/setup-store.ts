@@ -21,7 +21,7 @@ import { sameValue, valueAt } from './param-values';
 import { type DecodedSetup, type IgnoredPart, type Setup, setupOf } from './setup-core';
 
 /** Who asked for a change. */
-export type SetupCause = 'start' | 'panel' | 'keys' | 'link' | 'import' | 'hook';
+export type SetupCause = 'start' | 'panel' | 'keys' | 'link' | 'import' | 'hook' | 'recording';
 
 /** What a change asks for. */
 export type SetupPatch =

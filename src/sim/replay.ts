@@ -1,0 +1,231 @@
+/**
+ * The replay of a recorded drive (README, Recording a drive): modes "live" (the driver's input
+ * drives the car and extends the recording) and "replay" (each physics step takes its controls
+ * from the recording, which is not extended; the view, telemetry and step listeners run as
+ * usual). The transport: play at 0.1× to 4×, one frame forward or back, jump anywhere.
+ *
+ * A jump to step n restores the car from its keyframes (./keyframes: the host offers every
+ * step's state, live and replaying) at the last keyframe j ≤ max(0, n − windowSteps), tells
+ * the seek listeners (they restore their own state at j), and re-simulates from j to n with
+ * the recorded controls through the host's step, so that the shadow cars and the telemetry's
+ * window (10 s by default) follow. Keyframes not made yet (a loaded recording) are made on
+ * the way: the re-simulation starts at the last one there is.
+ *
+ * Pure and DOM-free: the host (the App) owns the car, the view and the listeners. Playing
+ * allocates nothing per step.
+ */
+import type { CarState, Controls } from '../physics/state';
+import type { ControlCursor } from './control-stream';
+import type { DriveRecording } from './drive-recording';
+import { Keyframes } from './keyframes';
+
+/** The replay's speeds, × real time. */
+export const REPLAY_SPEEDS: readonly number[] = [0.1, 0.25, 0.5, 1, 2, 4];
+
+/** Live driving or replaying the recording. */
+export type ReplayMode = 'live' | 'replay';
+
+/** What the replay drives: the App's car, controls, recording and step. */
+export interface ReplayHost {
+  /** The driver's car (restored in place by a jump). */
+  readonly state: CarState;
+  /** The controls the step runs with (written from the recording before each step). */
+  readonly controls: Controls;
+  readonly recording: DriveRecording;
+  /**
+   * Takes one physics step of `dtS` seconds with `controls` and runs what follows a step (the
+   * view, the step listeners); the recording's position is already after it.
+   */
+  takeStep(dtS: number): void;
+  /** Tells the seek listeners that the car is now at step `stepIndex`. */
+  emitSeek(stepIndex: number): void;
+  /** The car jumped: the view forgets its interpolation and trails. */
+  afterJump(): void;
+}
+
+/** Options of a Replay. */
+export interface ReplayOptions {
+  /** Spacing of the keyframes, steps (default 1000). */
+  keyframeSteps?: number;
+  /** Steps re-simulated before a jump's target (the telemetry window), ≥ 0. Default 10 000. */
+  windowSteps?: number;
+  /** Longest real frame counted, s (as the loop's clamp). Default 0.1. */
+  maxFrameS?: number;
+}
+
+/** Tolerance on "a whole step is due", s (as the loop's). */
+const DUE_EPS_S = 1e-9;
+
+/** The replay controller of one car and its recording. */
+export class Replay {
+  /** Snapshots of the driver's car on the recording's step indices. */
+  readonly keyframes: Keyframes;
+  /** Steps re-simulated before a jump's target, so that the telemetry's window refills. */
+  windowSteps: number;
+  private modeValue: ReplayMode = 'live';
+  private speedValue = 1;
+  private cursorValue: ControlCursor | null = null;
+  private cursorEpoch = -1;
+  private accS = 0;
+  private alphaValue = 0;
+  private lastMs = Number.NaN;
+  private readonly maxFrameS: number;
+
+  constructor(
+    private readonly host: ReplayHost,
+    options: ReplayOptions = {},
+  ) {
+    this.keyframes = new Keyframes(options.keyframeSteps);
+    this.windowSteps = options.windowSteps ?? 10_000;
+    this.maxFrameS = options.maxFrameS ?? 0.1;
+  }
+
+  get mode(): ReplayMode {
+    return this.modeValue;
+  }
+
+  /** Playback speed, × real time (one of REPLAY_SPEEDS). */
+  get speed(): number {
+    return this.speedValue;
+  }
+
+  set speed(x: number) {
+    if (!REPLAY_SPEEDS.includes(x))
+      throw new RangeError(
+        `replay speed: ${x} is not allowed; expected one of ${REPLAY_SPEEDS.join(', ')}`,
+      );
+    this.speedValue = x;
+  }
+
+  /** The step index of the car (the recording's position). */
+  get stepIndex(): number {
+    return this.host.recording.stepCount;
+  }
+
+  /** Steps in the recording. */
+  get lengthSteps(): number {
+    return this.host.recording.lengthSteps;
+  }
+
+  /** Whether the car is at the end of the recording. */
+  get atEnd(): boolean {
+    return this.stepIndex >= this.lengthSteps;
+  }
+
+  /** Interpolation factor for drawing between the last two states, [0, 1). */
+  get alpha(): number {
+    return this.alphaValue;
+  }
+
+  /** A new recording starts with the car at its step 0: the keyframes start again. */
+  restart(): void {
+    this.keyframes.clear();
+    this.keyframes.offer(0, this.host.state);
+  }
+
+  /** Offers the car's state after a step (live or replayed) to the keyframes. */
+  afterStep(): void {
+    this.keyframes.offer(this.host.recording.stepCount, this.host.state);
+  }
+
+  /** Enters replay mode where the car is (the end of the drive, when coming from live). */
+  enter(): void {
+    this.modeValue = 'replay';
+    this.resync();
+  }
+
+  /** Back to live driving at the current step: the recording is cut there (drive from here). */
+  driveFromHere(): void {
+    const k = this.stepIndex;
+    this.host.recording.truncate(k);
+    this.keyframes.truncate(k);
+    this.modeValue = 'live';
+  }
+
+  /** Leaves replay mode without touching the recording (a reset or new setup follows). */
+  leave(): void {
+    this.modeValue = 'live';
+  }
+
+  /** Forgets the frame clock (after a pause, or entering replay), so no time is owed. */
+  resync(): void {
+    this.lastMs = Number.NaN;
+    this.accS = 0;
+    this.alphaValue = 0;
+  }
+
+  private cursor(): ControlCursor {
+    const rec = this.host.recording;
+    if (this.cursorValue === null || this.cursorEpoch !== rec.epoch) {
+      this.cursorValue = rec.cursor();
+      this.cursorEpoch = rec.epoch;
+    }
+    return this.cursorValue;
+  }
+
+  /**
+   * Takes the recorded step at the car's step index (its controls and length from the
+   * recording); false at the end of the recording.
+   */
+  stepOnce(): boolean {
+    const rec = this.host.recording;
+    const k = rec.stepCount;
+    if (k >= rec.lengthSteps) return false;
+    this.cursor().controlsAt(k, this.host.controls);
+    const dt = rec.stepS(k);
+    rec.setPosition(k + 1);
+    this.host.takeStep(dt);
+    this.afterStep();
+    return true;
+  }
+
+  /**
+   * Plays for one frame at clock time `nowMs` (ms): takes the steps due at the replay's
+   * speed. Returns the steps taken; at the end of the recording it stops (`atEnd`).
+   */
+  frame(nowMs: number): number {
+    const last = this.lastMs;
+    this.lastMs = nowMs;
+    if (Number.isNaN(last)) return 0;
+    let elapsedS = (nowMs - last) / 1000;
+    if (!(elapsedS > 0)) elapsedS = 0;
+    if (elapsedS > this.maxFrameS) elapsedS = this.maxFrameS;
+    const dt = this.host.recording.stepLengthS;
+    let acc = this.accS + elapsedS * this.speedValue;
+    let n = 0;
+    while (acc >= dt - DUE_EPS_S) {
+      if (!this.stepOnce()) {
+        acc = 0;
+        break;
+      }
+      acc -= dt;
+      n++;
+    }
+    if (acc < 0) acc = 0;
+    this.accS = acc;
+    const a = acc / dt;
+    this.alphaValue = a > 0 ? (a < 1 ? a : 1 - Number.EPSILON) : 0;
+    return n;
+  }
+
+  /**
+   * Jumps to step `n` (clamped to the recording): restores the last keyframe at or before
+   * n − windowSteps, tells the seek listeners, and re-simulates from there to n through the
+   * host's step (so its listeners follow). Returns the keyframe step it restarted from.
+   */
+  seek(n: number): number {
+    const rec = this.host.recording;
+    const target = Math.max(0, Math.min(rec.lengthSteps, Math.round(n)));
+    const j = this.keyframes.before(Math.max(0, target - this.windowSteps));
+    if (j < 0)
+      throw new RangeError('replay: no keyframe at step 0 (the recording was not started)');
+    this.keyframes.restore(j, this.host.state);
+    rec.setPosition(j);
+    this.host.emitSeek(j);
+    this.host.afterJump();
+    while (rec.stepCount < target) this.stepOnce();
+    this.host.afterJump();
+    this.resync();
+    return j;
+  }
+}
