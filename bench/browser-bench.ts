@@ -14,6 +14,10 @@
  *    style recalculations per second (a forced layout shows as a layout count that follows
  *    the redraws).
  *
+ * With `--trace`, each profile also traces 3 s (CDP Tracing) and lists the main thread's
+ * busiest trace events by self time (./trace-breakdown.ts): the view's raster, script,
+ * layout, paint.
+ *
  * Options: --seconds S, --throttle R (the rates to profile, comma-separated; default 1,4),
  * --viewports desktop,phone, --out FILE (test-results/browser-bench.json). `--minutes N` runs
  * the soak instead: N minutes of the drive on the desktop viewport, with
@@ -33,6 +37,7 @@ import { writeFileSync } from 'node:fs';
 import { loadavg } from 'node:os';
 import type { CDPSession, Page } from 'playwright-core';
 import { type DeviceOptions, resultPath, startSession } from '../tests/e2e/harness';
+import { type BreakdownRow, mainThreadBreakdown } from './trace-breakdown';
 
 function arg(name: string, fallback: number): number {
   const i = process.argv.indexOf(`--${name}`);
@@ -157,6 +162,10 @@ interface Profile {
     layouts: number;
     styleRecalcs: number;
   };
+  /** The view's render scale at the end of the window (dynamic resolution), and its changes. */
+  renderScale: { scale: number; changes: number };
+  /** With --trace: the main thread's busiest trace events, self ms per s (./trace-breakdown.ts). */
+  breakdown?: BreakdownRow[];
 }
 
 /** Profiles every throttling rate on one viewport (one browser, warmed up once). */
@@ -203,6 +212,7 @@ async function profileViewport(name: string, rates: number[], seconds: number): 
         const h = window.__sandbox!;
         const n = h.frameStats().frames - f0;
         return {
+          renderScale: { scale: h.renderScale.scale, changes: h.renderScale.changes },
           log: h.frameLog(n),
           redraws: h.telemetry.redrawDurations(),
           count: h.telemetry.redrawCount,
@@ -240,7 +250,9 @@ async function profileViewport(name: string, rates: number[], seconds: number): 
           layouts: dm('LayoutCount') / span,
           styleRecalcs: dm('RecalcStyleCount') / span,
         },
+        renderScale: r.renderScale,
       };
+      if (process.argv.includes('--trace')) p.breakdown = await mainThreadBreakdown(cdp, 3000);
       out.push(p);
       const ps = p.perSecond;
       console.log(
@@ -248,8 +260,11 @@ async function profileViewport(name: string, rates: number[], seconds: number): 
           `whole frame p50 ${p.wholeFrameMs.p50.toFixed(2)} ms, p95 ${p.wholeFrameMs.p95.toFixed(2)} ms; ` +
           `redraw p95 ${p.telemetryRedrawMs.p95.toFixed(2)} ms, ${p.chartUpdatesPerS.toFixed(1)} chart updates/s; ` +
           `main thread per s: busy ${ps.busyMs.toFixed(0)} ms (script ${ps.scriptMs.toFixed(0)}, layout ${ps.layoutMs.toFixed(1)}, style ${ps.styleMs.toFixed(1)}), ` +
-          `${ps.layouts.toFixed(1)} layouts/s, ${ps.styleRecalcs.toFixed(1)} style recalcs/s`,
+          `${ps.layouts.toFixed(1)} layouts/s, ${ps.styleRecalcs.toFixed(1)} style recalcs/s; ` +
+          `view drawn at ${p.renderScale.scale} of full resolution (${p.renderScale.changes} changes)`,
       );
+      for (const row of p.breakdown ?? [])
+        console.log(`    ${row.msPerS.toFixed(1).padStart(7)} ms/s  ${row.name}`);
     }
     await cdp.send('Emulation.setCPUThrottlingRate', { rate: 1 });
     await d.release();
