@@ -16,6 +16,8 @@ import { mountLapPanel } from './ui/lap-panel';
 import { LapSession, createLapsHook } from './ui/lap-session';
 import { SetupPersistence, persistSetup } from './ui/setup-persistence';
 import { SetupStore } from './ui/setup-store';
+import { ShadowCars, choiceOfToken } from './ui/shadow-cars';
+import { mountShadowPanel } from './ui/shadow-panel';
 
 declare global {
   interface Window {
@@ -74,6 +76,23 @@ const panel = new LivePanel(app, setup, { notes: start.notes });
 // Laps, sectors and the best-lap ghost: their details in the Compare section.
 const laps = new LapSession(app, { storage });
 const lapPanel = mountLapPanel(byId('compare', HTMLElement), laps);
+// Shadow cars: the driver's inputs on other setups, in the Compare section; the link's first.
+const shadows = new ShadowCars(app, setup);
+const shadowPanel = mountShadowPanel(byId('compare', HTMLElement), shadows, setup);
+const addLinkShadows = (tokens: readonly string[], notes: readonly string[]): void => {
+  const said = [...notes];
+  for (const t of tokens) {
+    const why = shadows.add(choiceOfToken(t));
+    if (why) said.push(why);
+  }
+  if (said.length > 0) shadowPanel.say(said.join(' '));
+};
+addLinkShadows(start.shadows, []);
+shadows.onChange(() => persistence.setShadows(shadows.tokens()));
+persistence.onShadowLinkChange((tokens, notes) => {
+  for (let k = shadows.shadows.length - 1; k >= 0; k--) shadows.remove(k);
+  addLinkShadows(tokens, notes);
+});
 window.__sandbox = createPageHook(
   app,
   canvas,
@@ -81,8 +100,16 @@ window.__sandbox = createPageHook(
   setup,
   persistence,
   createLapsHook(laps, () => lapPanel.map.draws),
+  shadows,
 );
 app.start();
+// The comparison charts (uPlot) after the first frame, as the telemetry's.
+import('./telemetry/compare-charts')
+  .then((cc) => {
+    const charts = cc.mountCompareCharts(shadowPanel.chartsHost, shadows);
+    app!.onFrame((f) => charts.frame(f.nowMs));
+  })
+  .catch((e: unknown) => console.error('The comparison charts failed to load:', e));
 // uPlot and lil-gui load after the first frame, so that the car is on screen first; their
 // columns are laid out from the start, so nothing moves when they fill in.
 Promise.all([import('./telemetry/charts'), import('./ui/panel')])
@@ -92,8 +119,10 @@ Promise.all([import('./telemetry/charts'), import('./ui/panel')])
     panel.mount(byId('panel', HTMLElement), ui.mountPanel);
     performance.mark('sandbox:side-mounted');
     // The test-track lab: a button above the panel, its dialog, its worker.
-    return import('./ui/lab-panel').then((lab) => {
-      window.__lab = lab.mountLab(byId('panel', HTMLElement), { source: setup });
+    return Promise.all([import('./ui/lab-panel'), import('./ui/lab-watch')]).then(([lab, w]) => {
+      // A result's Watch button flies its run on the view, the camera following it.
+      const watcher = new w.LabWatch(app!, byId('view', HTMLElement));
+      window.__lab = lab.mountLab(byId('panel', HTMLElement), { source: setup, watcher });
     });
   })
   .catch((e: unknown) => console.error('The telemetry and the parameter panel failed to load:', e));

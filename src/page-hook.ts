@@ -300,6 +300,23 @@ export interface RunHook {
   readonly durationS: number;
 }
 
+/** One shadow car as the hook shows it (src/ui/shadow-cars.ts). */
+export interface ShadowHookEntry {
+  readonly label: string;
+  /** Its setup choice (`preset:hatchback`, `current`, …) and its preset. */
+  readonly source: string;
+  readonly preset: string;
+  readonly colour: string;
+  /** Pose, m and rad (as the driver's xM, yM, headingRad). */
+  readonly xM: number;
+  readonly yM: number;
+  readonly headingRad: number;
+  readonly speedMps: number;
+  /** Ahead (+) or behind (−) along the driver's path, m and s, at the last sample; NaN before. */
+  readonly deltaM: number;
+  readonly deltaS: number;
+}
+
 /** The whole page's hook. */
 export interface PageHook extends SandboxHook {
   readonly telemetry: TelemetryHook;
@@ -307,6 +324,8 @@ export interface PageHook extends SandboxHook {
   readonly run: RunHook;
   /** The laps, the best lap's ghost and the live delta (src/ui/lap-session.ts); null without. */
   readonly laps: LapsHook | null;
+  /** The shadow cars now, in order (empty with none). */
+  readonly shadows: readonly ShadowHookEntry[];
 }
 
 /** Builds the page's hook (frozen; every member reads, none writes the simulation). */
@@ -317,6 +336,7 @@ export function createPageHook(
   store: SetupStore,
   persistence: SetupPersistence,
   laps: LapsHook | null = null,
+  shadows: { info(): ShadowHookEntry[] } | null = null,
 ): PageHook {
   const rec = telemetry.recorder;
   const tm: TelemetryHook = Object.freeze({
@@ -406,6 +426,7 @@ export function createPageHook(
       setup: { value: setup, enumerable: true },
       run: { value: run, enumerable: true },
       laps: { value: laps, enumerable: true },
+      shadows: { get: () => shadows?.info() ?? [], enumerable: true },
     }) as PageHook,
   );
 }

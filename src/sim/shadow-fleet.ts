@@ -22,10 +22,8 @@ import {
   copyState,
   createState,
   neutralControls,
-  NO_GEAR_REQUEST,
 } from '../physics/state';
 import { step } from '../physics/step';
-import type { RecordedScenario } from './drive-recording';
 import { Keyframes } from './keyframes';
 
 /** Most shadow cars at once. */
@@ -44,6 +42,19 @@ export interface ShadowSpec {
   readonly presetId: string;
   /** Its whole parameter set (copied by `add`). */
   readonly params: Readonly<CarParams>;
+}
+
+/**
+ * The recording a shadow follows (src/sim/drive-recording.ts's DriveRecording): where it
+ * starts, each step's length and a cursor over each step's controls.
+ */
+export interface FollowedDrive {
+  /** The start state of the recording. */
+  readonly initialState: Readonly<InitialState>;
+  /** The length of step `k`, s. */
+  stepS(k: number): number;
+  /** A reader of the recorded controls. */
+  cursor(): { controlsAt(k: number, out: Controls): void };
 }
 
 /** One shadow car. */
@@ -84,25 +95,18 @@ export class ShadowFleet {
   }
 
   /**
-   * Adds a shadow on `spec`'s setup at the start of `recording` and drives it through the
+   * Adds a shadow on `spec`'s setup at the start of `drive` and drives it through the
    * recording's first `steps` steps (the driver's step index now), so that it is where that
    * setup would be had it driven from the start. Throws a RangeError when the fleet is full
    * (MAX_SHADOWS); the config compiler's error for parameters that do not compile.
    */
-  add(spec: ShadowSpec, recording: RecordedScenario, steps: number): Shadow {
+  add(spec: ShadowSpec, drive: FollowedDrive, steps: number): Shadow {
     if (this.full) {
       throw new RangeError(`shadow cars: already ${MAX_SHADOWS}, the most there can be`);
     }
     const params = structuredClone(spec.params) as CarParams;
     const cfg = compileConfig(params);
-    const i = recording.initial;
-    const from: InitialState = {
-      speedMps: i.speed,
-      gear: i.gear,
-      xM: i.x,
-      yM: i.y,
-      headingRad: i.heading,
-    };
+    const from = drive.initialState;
     const shadow: Shadow = {
       label: spec.label,
       source: spec.source,
@@ -113,7 +117,7 @@ export class ShadowFleet {
       keyframes: new Keyframes(this.everySteps),
     };
     shadow.keyframes.offer(0, shadow.state);
-    catchUp(shadow, recording, steps, this.stepControls);
+    catchUp(shadow, drive, steps, this.stepControls);
     this.list.push(shadow);
     return shadow;
   }
@@ -170,34 +174,16 @@ export class ShadowFleet {
 }
 
 /**
- * Drives `shadow` through the first `steps` steps of `recording` as the page took them: step
- * k runs for (k + 1)·dt − k·dt under the pedals of the last event at or before k·dt, with the
- * gear of an event at (k + 1)·dt as its gear request (src/sim/drive-recording.ts's mapping),
- * offering keyframes on the way. `c` is scratch.
+ * Drives `shadow` through the first `steps` steps of `drive` as the page took them (each
+ * step's controls and length from the recording), offering keyframes on the way. `c` is
+ * scratch.
  */
-function catchUp(shadow: Shadow, recording: RecordedScenario, steps: number, c: Controls): void {
-  const dt = recording.dt;
-  const events = recording.controls;
-  Object.assign(c, neutralControls());
-  // Pedals apply from the step of their event's time; a gear from the step before it.
-  let pedal = 0;
-  let gear = 0;
-  const stepOf = (t: number): number => Math.round(t / dt);
+function catchUp(shadow: Shadow, drive: FollowedDrive, steps: number, c: Controls): void {
+  const cursor = drive.cursor();
   for (let k = 0; k < steps; k++) {
-    while (pedal < events.length && stepOf(events[pedal]!.t) <= k) {
-      const e = events[pedal++]!;
-      if (e.throttle !== undefined) c.throttle = e.throttle;
-      if (e.brake !== undefined) c.brake = e.brake;
-      if (e.steer !== undefined) c.steer = e.steer;
-      if (e.handbrake !== undefined) c.handbrake = e.handbrake;
-    }
-    c.gearRequest = NO_GEAR_REQUEST;
-    while (gear < events.length && stepOf(events[gear]!.t) <= k + 1) {
-      const e = events[gear++]!;
-      if (e.gear !== undefined && stepOf(e.t) === k + 1) c.gearRequest = e.gear;
-    }
-    step(shadow.state, c, shadow.cfg, (k + 1) * dt - k * dt);
+    cursor.controlsAt(k, c);
+    step(shadow.state, c, shadow.cfg, drive.stepS(k));
     shadow.keyframes.offer(k + 1, shadow.state);
   }
-  c.gearRequest = NO_GEAR_REQUEST;
+  Object.assign(c, neutralControls());
 }

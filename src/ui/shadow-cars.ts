@@ -137,7 +137,7 @@ export class ShadowCars {
     try {
       this.fleet.add(
         { label, source: choice, presetId: r.setup.presetId, params: r.setup.params },
-        this.app.recording.scenario(),
+        this.app.recording,
         this.app.recording.stepCount,
       );
     } catch (e) {

@@ -1,7 +1,7 @@
 // @vitest-environment happy-dom
 import 'vitest-canvas-mock';
 import fc from 'fast-check';
-import { afterEach, describe, expect, it } from 'vitest';
+import { afterEach, assert, describe, expect, it } from 'vitest';
 import { App, START } from '../../src/app';
 import { compileConfig } from '../../src/physics/config';
 import { DEFAULT_PRESET, presetParams } from '../../src/physics/presets';
@@ -148,17 +148,14 @@ describe('ShadowFleet', () => {
   it('seek restores each shadow’s state at a keyframe, and the steps after it repeat exactly', () => {
     const cfg = compileConfig(presetParams('hatchback'));
     const fleet = new ShadowFleet(100);
-    const rec = {
-      preset: 'hatchback',
-      params: {},
-      initial: { speed: 0, gear: 1, x: 0, y: 0, heading: 0 },
-      dt: 0.001,
-      duration: 0,
-      controls: [],
+    const drive = {
+      initialState: { speedMps: 0, gear: 1, xM: 0, yM: 0, headingRad: 0 },
+      stepS: () => 0.001,
+      cursor: () => ({ controlsAt: () => assert.fail('no steps to catch up') }),
     };
     fleet.add(
       { label: 'a', source: 'preset:hatchback', presetId: 'hatchback', params: cfg.params },
-      rec,
+      drive,
       0,
     );
     const c = { ...neutralControls(), throttle: 1, steer: 0.3 };
