@@ -40,6 +40,8 @@ import { LabError, type LabOutcome, type LabSetup } from './types';
 
 /** ISO 4138: the radius, m. */
 export const SKIDPAD_RADIUS_M = 40;
+/** The circle's centre, m: the car starts at the origin heading east and turns left round it. */
+export const SKIDPAD_CENTRE_M: Readonly<{ x: number; y: number }> = { x: 0, y: SKIDPAD_RADIUS_M };
 /** The lateral acceleration the run starts at, g; its rise per second, g/s; settling time, s. */
 export const SKIDPAD_START_G = 0.08;
 export const SKIDPAD_RAMP_G_PER_S = 0.04;
@@ -131,7 +133,13 @@ export function runSkidpad(
   s.yawRateRadps = v0 / R;
   const c: Controls = neutralControls();
   // The driver starts from the bicycle model's steer for the first level (L/R + K·a).
-  const driver = new CircleDriver(cfg, R, 0, R, steerForLateralRad(cfg, v0, a0));
+  const driver = new CircleDriver(
+    cfg,
+    R,
+    SKIDPAD_CENTRE_M.x,
+    SKIDPAD_CENTRE_M.y,
+    steerForLateralRad(cfg, v0, a0),
+  );
   c.steer = driver.deltaRad / maxAngle;
 
   // Sums over each steady point's averaging window: count, a_y in g, δ less the Ackermann

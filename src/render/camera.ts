@@ -19,6 +19,15 @@ export const MAX_PX_PER_M = 150;
 /** Default zoom, CSS pixels per metre. */
 export const DEFAULT_PX_PER_M = 16;
 
+/** A pose the camera can follow instead of the driver's car (a lab run being watched). */
+export interface CameraFollow {
+  /** Position, m. */
+  xM: number;
+  yM: number;
+  /** Heading, rad, counter-clockwise from east (used in rotating mode). */
+  headingRad: number;
+}
+
 /** A 2-D affine transform in the canvas's (a, b, c, d, e, f) order. */
 export interface Affine {
   a: number;
@@ -44,6 +53,11 @@ export class Camera {
    * (rotating mode shows more road ahead).
    */
   focusDropRotating = 0.25;
+  /**
+   * When set, `update` follows this pose instead of the car it is given (its owner moves it
+   * each frame; set back to null to follow the car again).
+   */
+  follow: CameraFollow | null = null;
   /** The world-to-canvas (device pixel) transform of the last `update`. */
   readonly world: Affine = { a: 1, b: 0, c: 0, d: -1, e: 0, f: 0 };
 
@@ -59,8 +73,9 @@ export class Camera {
   }
 
   /**
-   * Follows a car at (xM, yM) heading `headingRad` and rebuilds the transform for a canvas of
-   * `widthPx` × `heightPx` device pixels at `dpr` device pixels per CSS pixel.
+   * Follows a car at (xM, yM) heading `headingRad` (or `follow`, when set) and rebuilds the
+   * transform for a canvas of `widthPx` × `heightPx` device pixels at `dpr` device pixels per
+   * CSS pixel.
    */
   update(
     xM: number,
@@ -70,6 +85,12 @@ export class Camera {
     heightPx: number,
     dpr: number,
   ): void {
+    const f = this.follow;
+    if (f) {
+      xM = f.xM;
+      yM = f.yM;
+      headingRad = f.headingRad;
+    }
     this.xM = xM;
     this.yM = yM;
     const rotating = this.mode === 'rotating';

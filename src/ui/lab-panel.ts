@@ -4,7 +4,8 @@
  * lecture chapter, the current one with one number changed), runs them in the lab's worker (./lab-runner) with a progress bar and a
  * Cancel button, reads the results as tables (./lab-table: measured, theory, difference per
  * setup), plots a test's curves with the setups overlaid (./lab-plots), and exports CSV and
- * JSON (./lab-export). The page keeps drawing meanwhile: the runs are in the worker.
+ * JSON (./lab-export). The page keeps drawing meanwhile: the runs are in the worker. Under each
+ * table, a Watch button per setup flies that run on the track (./lab-watch) at the chosen speed.
  */
 import './lab.css';
 import { LAB_TESTS, type LabReport, type TestName } from '../lab/lab';
@@ -22,6 +23,7 @@ import {
   resolveLabSetup,
 } from './lab-setups';
 import { type LabColumn, buildResultTables } from './lab-table';
+import { type LabWatcher, WATCH_SPEEDS, watchRunOf } from './lab-watch';
 
 /** Options of the lab panel. */
 export interface LabPanelOptions {
@@ -33,6 +35,8 @@ export interface LabPanelOptions {
   readonly makeWorker?: () => LabWorkerLike;
   /** Setups chosen at first, by choice id. Default: the current setup only. */
   readonly initialSetups?: readonly string[];
+  /** Flies a result's run on the page's view (./lab-watch). Without one, no Watch buttons. */
+  readonly watcher?: LabWatcher;
 }
 
 /** The lab's dialog and its state. */
@@ -59,6 +63,7 @@ export class LabPanel {
   private readonly variants: string[] = [];
   private readonly variantParam: HTMLSelectElement;
   private readonly variantValue: HTMLInputElement;
+  private readonly watchSpeed: HTMLSelectElement;
   private plot: LabPlot | null = null;
   private tablesPending = false;
   private jobSetups: LabJobSetup[] = [];
@@ -197,6 +202,18 @@ export class LabPanel {
         downloadText(this.doc, 'lab.json', labExportJson(this.columns), 'application/json'),
       ),
     );
+    this.watchSpeed = el('select', 'lab-watch-speed');
+    for (const x of WATCH_SPEEDS) {
+      const o = el('option', '', `${x}×`);
+      o.value = String(x);
+      this.watchSpeed.append(o);
+    }
+    this.watchSpeed.value = '1';
+    if (options.watcher) {
+      const speedLabel = el('label', 'lab-watch-pick');
+      speedLabel.append(el('span', '', 'Watch runs at'), this.watchSpeed);
+      this.exports.append(speedLabel);
+    }
     this.exports.hidden = true;
     this.tables = el('div', 'lab-tables');
     results.append(this.exports, this.tables);
@@ -218,6 +235,11 @@ export class LabPanel {
   /** The results so far, one column per setup of the last run. */
   get columns(): readonly LabColumn[] {
     return this.columnsValue;
+  }
+
+  /** What flies a result's run on the view (./lab-watch), if the page gave one. */
+  get watcher(): LabWatcher | undefined {
+    return this.options.watcher;
   }
 
   /** Whether a run is under way. */
@@ -423,6 +445,43 @@ export class LabPanel {
     this.plot = null;
   }
 
+  /**
+   * Closes the dialog and flies `test`'s run on setup `setupIndex` on the track (the run goes
+   * on in the worker); says why not when that run has no path.
+   */
+  watch(test: TestName, setupIndex: number): void {
+    const col = this.columnsValue[setupIndex];
+    const report = col?.reports.find((r) => r.test === test);
+    const run = report && col ? watchRunOf(report, col.label) : null;
+    if (!this.options.watcher || !run) {
+      this.showError(`There is no run of ${test} on setup ${setupIndex + 1} to watch.`);
+      return;
+    }
+    this.close();
+    this.options.watcher.watch(run, Number(this.watchSpeed.value));
+  }
+
+  /** The Watch buttons under a test's table: one per setup whose run has a path. */
+  private watchButtons(test: TestName): HTMLElement | null {
+    if (!this.options.watcher) return null;
+    const row = this.doc.createElement('div');
+    row.className = 'lab-watch-row';
+    this.columnsValue.forEach((col, i) => {
+      const report = col.reports.find((r) => r.test === test);
+      if (!report?.trajectory || report.skipped) return;
+      const b = this.doc.createElement('button');
+      b.type = 'button';
+      b.className = 'lab-watch';
+      b.dataset.test = test;
+      b.dataset.setup = String(i);
+      b.textContent = `Watch on ${col.label}`;
+      b.title = `Fly this ${test} run on the track (the dialog closes; Stop watching on the view)`;
+      b.addEventListener('click', () => this.watch(test, i));
+      row.append(b);
+    });
+    return row.childElementCount > 0 ? row : null;
+  }
+
   private renderTables(): void {
     const tables = buildResultTables(this.doc, this.columnsValue).map((t) => {
       const wrap = this.doc.createElement('div');
@@ -431,7 +490,11 @@ export class LabPanel {
       wrap.setAttribute('role', 'region');
       wrap.setAttribute('aria-label', `Results of ${t.dataset.test}`);
       wrap.append(t);
-      return wrap;
+      const watch = this.watchButtons(t.dataset.test as TestName);
+      if (!watch) return wrap;
+      const group = this.doc.createElement('div');
+      group.append(wrap, watch);
+      return group;
     });
     this.tables.replaceChildren(...tables);
     this.exports.hidden = tables.length === 0;

@@ -13,6 +13,7 @@ import { labExportCsv, labExportJson } from '../../src/ui/lab-export';
 import { LabPanel } from '../../src/ui/lab-panel';
 import { availablePlots, plotPoints } from '../../src/ui/lab-plots';
 import { LabRunner, type LabWorkerLike } from '../../src/ui/lab-runner';
+import type { WatchRun } from '../../src/ui/lab-watch';
 import {
   changeChoiceId,
   labNumberParams,
@@ -539,6 +540,64 @@ describe('the lab panel (DOM)', () => {
     expect(bar.value).toBe(1);
     expect(status.textContent).toBe('Running braking on Current setup (2 of 2)…');
     lab.cancel();
+  });
+
+  it('a Watch button per setup with a path closes the dialog and flies that run', async () => {
+    const container = document.createElement('div');
+    document.body.append(container);
+    const watched: { label: string; speed: number; n: number; cones: number }[] = [];
+    const watcher = {
+      watching: false,
+      watch: (run: WatchRun, speed: number) =>
+        watched.push({
+          label: run.label,
+          speed,
+          n: run.trajectory.xM.length,
+          cones: run.cones.length,
+        }),
+      stop: () => undefined,
+    };
+    const store = new SetupStore({ presetId: 'corvette' });
+    const lab = new LabPanel(container, {
+      source: store,
+      makeWorker: () => new FakeWorker(),
+      watcher,
+    });
+    expect(lab.watcher).toBe(watcher);
+    lab.chooseTests(['braking', 'skidpad']);
+    lab.chooseSetups(['current', 'chapter:basic']);
+    lab.open();
+    lab.run();
+    await vi.waitFor(() => expect(lab.running).toBe(false));
+    const buttons = [...lab.dialog.querySelectorAll<HTMLButtonElement>('button.lab-watch')];
+    // Braking on both setups; the skidpad only on the current one (chapter 1 skipped it).
+    expect(buttons.map((b) => [b.dataset.test, b.dataset.setup])).toEqual([
+      ['braking', '0'],
+      ['braking', '1'],
+      ['skidpad', '0'],
+    ]);
+    expect(buttons[2]!.textContent).toBe('Watch on Current setup');
+    const speed = lab.dialog.querySelector<HTMLSelectElement>('.lab-watch-pick select')!;
+    expect([...speed.options].map((o) => o.value)).toEqual(['0.25', '0.5', '1', '2', '4']);
+    speed.value = '4';
+    buttons[2]!.click();
+    expect(lab.dialog.open).toBe(false);
+    const skid = lab.columns[0]!.reports.find((r) => r.test === 'skidpad')!;
+    expect(watched).toEqual([
+      {
+        label: 'skidpad · Current setup',
+        speed: 4,
+        n: skid.trajectory!.xM.length,
+        cones: 144,
+      },
+    ]);
+    expect(watched[0]!.n).toBeGreaterThan(100);
+    // No path (a skipped run): says so, watches nothing.
+    lab.watch('skidpad', 1);
+    expect(lab.dialog.querySelector('[role="alert"]')!.textContent).toMatch(/no run of skidpad/);
+    expect(watched).toHaveLength(1);
+    lab.destroy();
+    container.remove();
   });
 
   it('Cancel terminates the worker and keeps the results so far', () => {
