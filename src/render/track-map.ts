@@ -155,7 +155,7 @@ export class TrackMap implements Resizable {
     ctx.arc(this.mx(-h), this.my(r), r * k, -Math.PI / 2, Math.PI / 2, true);
     ctx.closePath();
     ctx.lineJoin = 'round';
-    ctx.strokeStyle = '#3a3f47';
+    ctx.strokeStyle = '#353a42';
     ctx.lineWidth = Math.max(3, w * k);
     ctx.stroke();
     ctx.lineWidth = 2;
@@ -175,7 +175,7 @@ export class TrackMap implements Resizable {
   private drawPath(ctx: CanvasRenderingContext2D, t: PoseTrace): void {
     const n = t.length;
     if (n < 2) return;
-    ctx.lineWidth = 2;
+    ctx.lineWidth = 3;
     ctx.lineCap = 'round';
     for (let b = 0; b < SPEED_COLOURS.length; b++) {
       ctx.beginPath();

@@ -18,8 +18,8 @@ import './lap-panel.css';
 
 /** Colour of the driver's dot on the map. */
 export const DRIVER_COLOUR = '#ffffff';
-/** Width of the track map, CSS px. */
-export const MAP_WIDTH_PX = 220;
+/** Largest width of the track map, CSS px (narrower when the panel is). */
+export const MAP_WIDTH_PX = 260;
 
 /** The mounted panel. */
 export interface LapPanel {
@@ -53,6 +53,7 @@ export function formatLapS(s: number): string {
 export function formatDeltaS(s: number): string {
   if (!Number.isFinite(s)) return '—';
   const r = Math.round(s * 100) / 100;
+  if (r === 0) return '0.00 s';
   return `${r < 0 ? '−' : '+'}${Math.abs(r).toFixed(2)} s`;
 }
 
@@ -91,8 +92,10 @@ export function mountLapPanel(host: HTMLElement, session: LapSession): LapPanel 
 
   const mapBox = el(doc, 'figure', { className: 'laps-map' });
   const canvas = el(doc, 'canvas');
-  canvas.style.width = `${MAP_WIDTH_PX}px`;
-  canvas.style.height = `${TrackMap.heightFor(MAP_WIDTH_PX)}px`;
+  // As wide as the panel allows up to MAP_WIDTH_PX, the circuit's aspect ratio.
+  canvas.style.width = '100%';
+  canvas.style.maxWidth = `${MAP_WIDTH_PX}px`;
+  canvas.style.aspectRatio = `${MAP_WIDTH_PX} / ${TrackMap.heightFor(MAP_WIDTH_PX)}`;
   canvas.setAttribute('role', 'img');
   canvas.setAttribute(
     'aria-label',
@@ -174,10 +177,13 @@ export function mountLapPanel(host: HTMLElement, session: LapSession): LapPanel 
     const r = el(doc, 'tr');
     if (best) r.className = 'laps-best';
     if (!lap.valid) r.classList.add('laps-invalid');
-    r.append(el(doc, 'th', { textContent: String(lap.number), scope: 'row' }));
+    const num = el(doc, 'th', { textContent: best ? `${lap.number} ★` : String(lap.number) });
+    num.scope = 'row';
+    if (best) num.title = 'best lap';
+    r.append(num);
     for (const v of [lap.timeS, ...lap.sectorsS]) r.insertCell().textContent = formatLapS(v);
     const valid = r.insertCell();
-    valid.textContent = lap.valid ? (best ? 'yes · best' : 'yes') : 'invalid';
+    valid.textContent = lap.valid ? 'yes' : 'invalid';
     if (!lap.valid) valid.title = lap.reason;
     return r;
   };
