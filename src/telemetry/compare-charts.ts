@@ -134,7 +134,8 @@ export function mountCompareCharts(
     size: 44,
   });
   const xAxis = (): uPlot.Axis => ({
-    ...axis('x', ''),
+    ...axis('x', '', 2),
+    grid: { show: true, stroke: 'rgba(128,128,128,0.22)', width: 1 },
     labelSize: 0,
     size: 26,
     values: (_u, splits) => splits.map((v) => `${+v.toFixed(1)} s`),
@@ -176,7 +177,7 @@ export function mountCompareCharts(
         series: chanSeries,
         scales: { x: { time: false } },
         axes: [xAxis(), axis('y', `${name}${d.unit ? ` (${d.unit})` : ''}`)],
-        legend: { show: true, live: true },
+        legend: { show: true, live: false },
         cursor: { drag: { x: false, y: false, setScale: false }, points: { size: 4 } },
       },
       [new Float64Array(0), ...chanSeries.slice(1).map(() => new Float64Array(0))],
@@ -213,7 +214,7 @@ export function mountCompareCharts(
           series: deltaSeries,
           scales: { x: { time: false } },
           axes: [xAxis(), axis('m', 'ahead (m)'), axis('s', 'ahead (s)', 1)],
-          legend: { show: true, live: true },
+          legend: { show: true, live: false },
           cursor: { drag: { x: false, y: false, setScale: false }, points: { size: 4 } },
         },
         [new Float64Array(0), ...deltaSeries.slice(1).map(() => new Float64Array(0))],

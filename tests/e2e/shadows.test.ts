@@ -1,0 +1,113 @@
+/**
+ * Shadow cars in headless Chromium: a link with `shadow=corvette` (the default preset, the
+ * driver's own setup) and `shadow=hatchback`; a keyboard drive; the same-setup shadow is
+ * exactly where the driver is (===), the hatchback more than a metre away; one added with the
+ * button and one removed with its Remove button, the fragment listing them; the comparison
+ * charts' lines; screenshots on a desktop and a phone viewport.
+ */
+import type { Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { DEFAULT_PRESET } from '../../src/physics/presets';
+import {
+  type Session,
+  browserAvailability,
+  closeHelp,
+  openPage,
+  resultPath,
+  until,
+  wait,
+} from './harness';
+
+const { available } = browserAvailability();
+const OTHER = 'hatchback';
+
+describe.skipIf(!available)('shadow cars', () => {
+  let session: Session;
+  let page: Page;
+  let errors: string[];
+
+  beforeAll(async () => {
+    ({ session, page, errors } = await openPage({ width: 1400, height: 900 }));
+    // Open the comparison link as a fresh load.
+    await page.goto(`${session.url}#shadow=${DEFAULT_PRESET}&shadow=${OTHER}`);
+    await page.reload({ waitUntil: 'load' });
+    await until(page, 'h.frameStats().frames > 5 && h.shadows.length === 2', 30_000);
+    await closeHelp(page);
+  }, 120_000);
+
+  afterAll(async () => {
+    await session?.close();
+  });
+
+  it('drives the driver’s inputs: the same setup exactly on the driver, another preset apart', async () => {
+    const labels = await page.evaluate(() => window.__sandbox!.shadows.map((s) => s.label));
+    expect(labels).toEqual([DEFAULT_PRESET, OTHER]);
+    await page.locator('#view-canvas').focus();
+    await page.keyboard.down('ArrowUp');
+    await wait(1500);
+    await page.keyboard.down('ArrowLeft');
+    await wait(600);
+    await page.keyboard.up('ArrowLeft');
+    await page.keyboard.down('ArrowRight');
+    await wait(400);
+    await page.keyboard.up('ArrowRight');
+    await wait(800);
+    await page.keyboard.up('ArrowUp');
+    await page.keyboard.press('p');
+    await until(page, 'h.paused');
+    const got = await page.evaluate(() => {
+      const h = window.__sandbox!;
+      return { x: h.xM, y: h.yM, heading: h.headingRad, shadows: h.shadows };
+    });
+    const [same, other] = got.shadows;
+    expect(Math.hypot(got.x - 4, got.y + 3.5)).toBeGreaterThan(10);
+    expect(same!.xM).toBe(got.x);
+    expect(same!.yM).toBe(got.y);
+    expect(same!.headingRad).toBe(got.heading);
+    expect(same!.deltaM).toBeCloseTo(0, 6);
+    expect(Math.hypot(other!.xM - got.x, other!.yM - got.y)).toBeGreaterThan(1);
+    // The comparison's lines: one per shadow, the hatchback behind or ahead by some metres.
+    await until(page, `document.querySelectorAll('.compare-lines p').length === 2`);
+    const lines = await page.locator('.compare-lines p').allTextContents();
+    expect(lines[0]).toMatch(new RegExp(`^${DEFAULT_PRESET}: [+−]0\\.0 m`));
+    expect(lines[1]).toMatch(
+      new RegExp(`^${OTHER}: [+−]\\d+\\.\\d m, [+−]\\d+\\.\\d\\d s at \\d+\\.\\d s$`),
+    );
+    await page.screenshot({ path: resultPath('shadows-desktop.png') });
+    await page
+      .locator('.shadow-cars')
+      .screenshot({ path: resultPath('shadows-panel-desktop.png') });
+  }, 60_000);
+
+  it('adds with the button and removes with a Remove button; the fragment lists them', async () => {
+    await page.getByLabel('Setup of the shadow car').selectOption('preset:rally-gravel');
+    await page.getByRole('button', { name: 'Add shadow car' }).click();
+    await until(page, 'h.shadows.length === 3');
+    expect(await page.getByRole('button', { name: 'Add shadow car' }).isDisabled()).toBe(true);
+    await expect
+      .poll(() => page.evaluate(() => location.hash))
+      .toBe(`#shadow=${DEFAULT_PRESET}&shadow=${OTHER}&shadow=rally-gravel`);
+    await page.getByRole('button', { name: `Remove ${OTHER}` }).click();
+    await until(page, 'h.shadows.length === 2');
+    expect(await page.evaluate(() => window.__sandbox!.shadows.map((s) => s.label))).toEqual([
+      DEFAULT_PRESET,
+      'rally-gravel',
+    ]);
+    expect(await page.evaluate(() => location.hash)).toBe(
+      `#shadow=${DEFAULT_PRESET}&shadow=rally-gravel`,
+    );
+    expect(await page.getByRole('button', { name: 'Add shadow car' }).isDisabled()).toBe(false);
+    // The chart's channel: the rear slip angle.
+    await page.getByLabel('Compare channel').selectOption('slipAngleRear');
+    await page.keyboard.press('p');
+    await page.locator('#view-canvas').focus();
+    await page.keyboard.down('ArrowUp');
+    await wait(800);
+    await page.keyboard.up('ArrowUp');
+    await page.setViewportSize({ width: 390, height: 844 });
+    await wait(500);
+    await page.screenshot({ path: resultPath('shadows-phone.png'), fullPage: true });
+    await page.locator('.shadow-cars').screenshot({ path: resultPath('shadows-panel-phone.png') });
+    expect(errors).toEqual([]);
+  }, 60_000);
+});
