@@ -162,6 +162,10 @@ export class App {
       takeStep: (dtS) => this.takeStep(dtS),
       emitSeek: (j) => this.emitSeek(j),
       afterJump: () => this.afterJump(),
+      seeked: () => {
+        this.afterJump();
+        this.emitLoop('step');
+      },
     });
     this.startRecording(this.start0);
 
@@ -283,13 +287,9 @@ export class App {
     this.recording.load(sc, file);
     copyState(this.state, start);
     Object.assign(this.controls, neutralControls());
-    this.input.reset();
-    this.loop.clear();
     this.replay.restart();
-    this.afterJump();
-    const from = this.recording.initialState;
-    for (const fn of this.recordingListeners) fn(from);
-    for (const fn of this.resetListeners) fn();
+    for (const fn of this.recordingListeners) fn(this.recording.initialState);
+    this.restarted();
     this.enterReplay();
   }
 
@@ -324,11 +324,14 @@ export class App {
     copyState(this.state, createState(this.cfgValue, this.start0));
     Object.assign(this.controls, neutralControls());
     this.startRecording(this.start0);
+    this.restarted();
+  }
+
+  /** The car was put at a start: input released, no time owed, no trail, the reset listeners. */
+  private restarted(): void {
     this.input.reset();
     this.loop.clear();
-    this.view.savePose();
-    this.view.clearActivity();
-    this.renderer.skids.breakTrails();
+    this.afterJump();
     for (const fn of this.resetListeners) fn();
   }
 

@@ -317,11 +317,30 @@ export interface ShadowHookEntry {
   readonly deltaS: number;
 }
 
+/** The replay (src/sim/replay.ts) as the hook shows it. */
+export interface ReplayHook {
+  /** 'live': driving and recording; 'replay': the steps take the recording's controls. */
+  readonly mode: 'live' | 'replay';
+  /** Replaying and not paused. */
+  readonly playing: boolean;
+  /** The step index of the car in the recording (steps from its start). */
+  readonly stepIndex: number;
+  /** The time of the car in the recording, s (stepIndex × dt). */
+  readonly timeS: number;
+  /** The recording's length, s. */
+  readonly durationS: number;
+  /** Playback speed, × real time (0.1, 0.25, 0.5, 1, 2, 4). */
+  readonly speed: number;
+  /** The last keyframe's step index (−1 with none). */
+  readonly lastKeyframe: number;
+}
+
 /** The whole page's hook. */
 export interface PageHook extends SandboxHook {
   readonly telemetry: TelemetryHook;
   readonly setup: SetupHook;
   readonly run: RunHook;
+  readonly replay: ReplayHook;
   /** The laps, the best lap's ghost and the live delta (src/ui/lap-session.ts); null without. */
   readonly laps: LapsHook | null;
   /** The shadow cars now, in order (empty with none). */
@@ -419,12 +438,36 @@ export function createPageHook(
       return app.recording.durationS;
     },
   });
+  const replay: ReplayHook = Object.freeze({
+    get mode() {
+      return app.replay.mode;
+    },
+    get playing() {
+      return app.replay.mode === 'replay' && !app.paused;
+    },
+    get stepIndex() {
+      return app.recording.stepCount;
+    },
+    get timeS() {
+      return app.recording.timeAt(app.recording.stepCount);
+    },
+    get durationS() {
+      return app.recording.durationS;
+    },
+    get speed() {
+      return app.replay.speed;
+    },
+    get lastKeyframe() {
+      return app.replay.keyframes.lastStep;
+    },
+  });
   const base = createTestHook(app, canvas);
   return Object.freeze(
     Object.create(base, {
       telemetry: { value: tm, enumerable: true },
       setup: { value: setup, enumerable: true },
       run: { value: run, enumerable: true },
+      replay: { value: replay, enumerable: true },
       laps: { value: laps, enumerable: true },
       shadows: { get: () => shadows?.info() ?? [], enumerable: true },
     }) as PageHook,

@@ -41,6 +41,8 @@ export interface ReplayHost {
   emitSeek(stepIndex: number): void;
   /** The car jumped: the view forgets its interpolation and trails. */
   afterJump(): void;
+  /** A jump is done (the car at its target): the views redraw. */
+  seeked(): void;
 }
 
 /** Options of a Replay. */
@@ -224,8 +226,8 @@ export class Replay {
     this.host.emitSeek(j);
     this.host.afterJump();
     while (rec.stepCount < target) this.stepOnce();
-    this.host.afterJump();
     this.resync();
+    this.host.seeked();
     return j;
   }
 }

@@ -9,6 +9,7 @@
  *     App.onLoop  ─► charts.setPaused / redraw       pause, resume, a single step
  *     setup store ─► charts.setParams(p)             peaks, static loads, tyre curves
  *     App.onReset ─► recorder.clear()                a new run starts at t = 0
+ *     App.onSeek  ─► recorder.clear()                the replay jumped; its steps refill the window
  *
  * The recorder records every step the loop takes, single steps while paused included: it
  * follows the loop, and there is nothing to record while the loop stands. The charts are a
@@ -35,6 +36,8 @@ export interface TelemetrySource {
   onLoop(fn: (e: 'pause' | 'resume' | 'step') => void): () => void;
   /** Subscribes to resets of the car; returns the unsubscribe function. */
   onReset(fn: () => void): () => void;
+  /** Subscribes to the replay's jumps (the App's onSeek); returns the unsubscribe function. */
+  onSeek?(fn: (stepIndex: number) => void): () => void;
 }
 
 /** The setup the charts follow (the page's setup store). */
@@ -77,6 +80,7 @@ export class LiveTelemetry {
         this.ggValue?.setParams(c.params);
       }),
       source.onReset(this.onReset),
+      source.onSeek?.(this.onReset) ?? (() => {}),
     );
   }
 
