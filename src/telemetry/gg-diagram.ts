@@ -197,7 +197,9 @@ export class GgDiagram {
     ctx.font = '10px system-ui, sans-serif';
     ctx.textAlign = 'center';
     ctx.textBaseline = 'top';
+    // Labelled rings, but not the outermost (the axis's end carries "right" there).
     for (let i = 0; i < this.ticks.length; i++) {
+      if (this.ticks[i]! > this.rangeGValue - 0.25) break;
       ctx.fillText(this.tickLabels[i]!, cx + this.ticks[i]! * k, cy + 2);
     }
     ctx.textBaseline = 'alphabetic';

@@ -28,6 +28,8 @@ export interface WatchHost {
   readonly renderer: {
     addLayer(layer: ViewLayer): () => void;
     readonly camera: Camera;
+    /** The HUD's chips as last drawn (CSS px): the bar goes below them. */
+    readonly hudLayout?: { readonly chipRects: ReadonlyMap<string, { y: number; height: number }> };
   };
   /** Subscribes to every drawn frame (its clock time, ms); returns the unsubscribe function. */
   onFrame(fn: (info: { readonly nowMs: number }) => void): () => void;
@@ -103,6 +105,7 @@ export class LabWatch implements LabWatcher {
   private speed = 1;
   private lastMs = NaN;
   private lastClockMs = -Infinity;
+  private barTopPx = -1;
   private offs: (() => void)[] = [];
 
   constructor(
@@ -218,8 +221,21 @@ export class LabWatch implements LabWatcher {
     if (info.nowMs - this.lastClockMs >= 250) {
       this.lastClockMs = info.nowMs;
       this.clock.textContent = `${this.tS.toFixed(1)} / ${this.durationS.toFixed(1)} s`;
+      this.placeBar();
     }
   };
+
+  /** Puts the bar just below the HUD's chips (they wrap onto more lines on a narrow view). */
+  private placeBar(): void {
+    const chips = this.host.renderer.hudLayout?.chipRects;
+    if (!chips) return;
+    let bottom = 0;
+    for (const r of chips.values()) bottom = Math.max(bottom, r.y + r.height);
+    const top = Math.round(bottom + 8);
+    if (top === this.barTopPx) return;
+    this.barTopPx = top;
+    this.bar.style.top = `${top}px`;
+  }
 
   private place(): void {
     const run = this.run;

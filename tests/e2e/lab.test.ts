@@ -15,6 +15,7 @@ import {
   openPage,
   resultPath,
   until,
+  wait,
 } from './harness';
 
 const { available } = browserAvailability();
@@ -145,6 +146,46 @@ describe.skipIf(!available)('the lab on a desktop', () => {
 
   it('has no accessibility violations with results shown', async () => {
     expect(await axeViolations(page)).toEqual([]);
+  });
+
+  it('watches the skidpad run on the track at 4×, the camera on it, its cones down; the G–G diagram beside', async () => {
+    const watch = page.locator('button.lab-watch[data-test="skidpad"][data-setup="0"]');
+    await watch.scrollIntoViewIfNeeded();
+    await page.locator('.lab-watch-pick select').selectOption('4');
+    await watch.click();
+    await until(page, '!lab.dialog.open && lab.watcher.watching && lab.watcher.timeS > 6');
+    const w = await page.evaluate(() => {
+      const watcher = window.__lab!.watcher as unknown as {
+        carPose: { xM: number; yM: number };
+        playbackSpeed: number;
+      };
+      return { ...watcher.carPose, speed: watcher.playbackSpeed };
+    });
+    expect(w.speed).toBe(4);
+    // On the skid pad's 40 m circle round (0, 40).
+    expect(Math.abs(Math.hypot(w.xM, w.yM - 40) - 40)).toBeLessThan(2.5);
+    const bar = page.getByRole('group', { name: 'Watching a lab run' });
+    await expect(bar.innerText()).resolves.toContain('skidpad · Current setup');
+    await page.screenshot({ path: resultPath('lab-desktop-watch-skidpad.png') });
+    await bar.getByRole('button', { name: 'Stop watching' }).click();
+    await until(page, '!lab.watcher.watching');
+    await expect(bar.isHidden()).resolves.toBe(true);
+    // The G–G diagram, after a few seconds of accelerating and turning left.
+    await page.locator('#view-canvas').focus();
+    await page.keyboard.down('ArrowUp');
+    await wait(2000);
+    await page.keyboard.down('ArrowLeft');
+    await wait(1500);
+    await page.keyboard.up('ArrowLeft');
+    await page.keyboard.up('ArrowUp');
+    const gg = page.locator('.tm-gg canvas');
+    await gg.scrollIntoViewIfNeeded();
+    const box = (await gg.boundingBox())!;
+    expect(box.width).toBeGreaterThan(100);
+    expect(box.height).toBe(box.width);
+    await page.locator('.tm-gg').screenshot({ path: resultPath('gg-diagram.png') });
+    await page.getByRole('button', { name: 'Test-track lab…' }).click();
+    await until(page, 'lab.dialog.open');
   });
 
   it('Cancel stops a long run and keeps what it had', async () => {
