@@ -31,9 +31,11 @@ export interface LapRecord {
   readonly reason: string;
 }
 
-/** What one update did (flags; several may be set in one step). */
+/** Flag of `LapTimer.update`'s result: a lap started (the finish line crossed forwards). */
 export const LAP_STARTED = 1;
+/** Flag of `LapTimer.update`'s result: a lap was finished and added to the table. */
 export const LAP_FINISHED = 2;
+/** Flag of `LapTimer.update`'s result: a sector line was crossed in order. */
 export const SECTOR_CROSSED = 4;
 
 /**

@@ -12,6 +12,7 @@ import { TrackMap, type MapCar, SPEED_COLOURS, SPEED_SCALE_MAX_MPS } from '../re
 import { fitCanvas } from '../render/canvas-fit';
 import { ghostToJson, parseGhostJson } from '../sim/ghost-file';
 import type { LapRecord } from '../sim/laps';
+import type { PoseTrace } from '../sim/pose-trace';
 import { downloadText } from '../telemetry/download';
 import { GHOST_COLOUR, type LapSession } from './lap-session';
 import './lap-panel.css';
@@ -114,7 +115,9 @@ export function mountLapPanel(host: HTMLElement, session: LapSession): LapPanel 
   );
   mapBox.append(canvas, legend);
 
+  const tableBox = el(doc, 'div', { className: 'laps-table-box' });
   const table = el(doc, 'table', { className: 'laps-table' });
+  tableBox.append(table);
   table.createCaption().textContent = 'Laps (times in s)';
   const th = table.createTHead().insertRow();
   for (const h of ['Lap', 'Time', 'S1', 'S2', 'S3', 'Valid']) {
@@ -135,12 +138,17 @@ export function mountLapPanel(host: HTMLElement, session: LapSession): LapPanel 
   const alert = el(doc, 'p', { className: 'laps-alert' });
   alert.setAttribute('role', 'alert');
 
-  root.append(summary, now, state, sectors, mapBox, table, empty, buttons, ghostLine, alert);
+  root.append(summary, now, state, sectors, mapBox, tableBox, empty, buttons, ghostLine, alert);
   host.append(root);
 
-  const map = new TrackMap(canvas, () =>
-    session.last.length > 0 ? [session.last, session.current] : [session.current],
-  );
+  // The paths to draw (reused: the map asks a few times a second).
+  const paths: PoseTrace[] = [];
+  const map = new TrackMap(canvas, () => {
+    paths.length = 0;
+    if (session.last.length > 0) paths.push(session.last);
+    paths.push(session.current);
+    return paths;
+  });
   const car = session.driver;
   const you: readonly MapCar[] = [
     {
@@ -170,7 +178,7 @@ export function mountLapPanel(host: HTMLElement, session: LapSession): LapPanel 
     tbody.replaceChildren();
     // Newest first.
     for (let i = laps.length - 1; i >= 0; i--) tbody.append(lapRow(laps[i]!, i === best));
-    table.hidden = laps.length === 0;
+    tableBox.hidden = laps.length === 0;
     empty.hidden = laps.length > 0;
   };
   const lapRow = (lap: LapRecord, best: boolean): HTMLTableRowElement => {
@@ -208,11 +216,17 @@ export function mountLapPanel(host: HTMLElement, session: LapSession): LapPanel 
             ? 'Sector 2'
             : 'Sector 3';
     state.classList.toggle('laps-warn', running && t.invalidReason !== '');
+    // The current lap's finished sectors, and the one in progress running (in italics).
     const splits = t.splitsS;
-    const cur = running
-      ? [splits[0]!, splits[1]! - splits[0]!, Number.NaN]
-      : [Number.NaN, Number.NaN, Number.NaN];
-    for (let k = 0; k < 3; k++) curCells[k]!.textContent = formatLapS(cur[k]!);
+    for (let k = 0; k < 3; k++) {
+      const from = k === 0 ? 0 : splits[k - 1]!;
+      const to = k < 2 ? splits[k]! : Number.NaN;
+      const inProgress = running && k === t.nextLine;
+      curCells[k]!.textContent = formatLapS(
+        !running ? Number.NaN : inProgress ? lapS - from : to - from,
+      );
+      curCells[k]!.classList.toggle('laps-running', inProgress);
+    }
     const best = t.best?.sectorsS ?? session.ghost?.sectorsS;
     for (let k = 0; k < 3; k++) bestCells[k]!.textContent = formatLapS(best?.[k] ?? Number.NaN);
     renderRows();

@@ -126,6 +126,7 @@ export class LapSession {
     this.matcher.restart();
     this.note = '';
     this.save();
+    this.labelGhost();
     this.updateGhostCar();
     this.tick();
   }
@@ -144,6 +145,7 @@ export class LapSession {
     this.current.clear();
     this.savePose();
     this.deltaS = Number.NaN;
+    this.labelGhost();
     this.updateGhostCar();
   }
 
@@ -203,6 +205,7 @@ export class LapSession {
     if (g === null || g.presetId !== preset || lap.timeS < g.lapTimeS) {
       this.ghost = ghostFromTrace(done, preset, lap.timeS, lap.sectorsS);
       this.note = '';
+      this.labelGhost();
       // Stored on the next tick, outside the physics step.
       this.savePending = true;
     }
@@ -214,6 +217,13 @@ export class LapSession {
     if (!saveGhost(this.storage, this.ghost)) {
       this.note = 'The best lap could not be stored (local storage is full or switched off).';
     }
+  }
+
+  /** Labels the ghost car: "Best lap", with its preset when that is not the car's. */
+  private labelGhost(): void {
+    const g = this.ghost;
+    const preset = this.app.setup.presetId;
+    this.car.label = g === null || g.presetId === preset ? 'Best lap' : `Best lap (${g.presetId})`;
   }
 
   /** Places the ghost car at the current lap time (hidden when no lap runs or it has finished). */
