@@ -79,6 +79,8 @@ const lapPanel = mountLapPanel(byId('compare', HTMLElement), laps);
 // Shadow cars: the driver's inputs on other setups, in the Compare section; the link's first.
 const shadows = new ShadowCars(app, setup);
 const shadowPanel = mountShadowPanel(byId('compare', HTMLElement), shadows, setup);
+// The shadow cars on the track map too (their view layer's cars: position and colour).
+lapPanel.map.addCars(() => shadows.layer.cars);
 const addLinkShadows = (tokens: readonly string[], notes: readonly string[]): void => {
   const said = [...notes];
   for (const t of tokens) {
