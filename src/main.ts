@@ -12,6 +12,7 @@ import { type PageHook, createPageHook } from './page-hook';
 import './style.css';
 import { LiveTelemetry } from './telemetry/live';
 import { LivePanel } from './ui/live-panel';
+import { mountReplayBar } from './ui/replay-bar';
 import { mountLapPanel } from './ui/lap-panel';
 import { LapSession, createLapsHook } from './ui/lap-session';
 import { SetupPersistence, persistSetup } from './ui/setup-persistence';
@@ -95,6 +96,9 @@ persistence.onShadowLinkChange((tokens, notes) => {
   for (let k = shadows.shadows.length - 1; k >= 0; k--) shadows.remove(k);
   addLinkShadows(tokens, notes);
 });
+// The replay's transport bar on the view; a seek re-simulates the telemetry's window.
+app.replay.windowSteps = Math.round(telemetry.recorder.windowS / app.loop.options.dtS);
+mountReplayBar(byId('replay', HTMLElement), byId('view', HTMLElement), app);
 window.__sandbox = createPageHook(
   app,
   canvas,

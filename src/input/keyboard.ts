@@ -59,13 +59,14 @@ export function isTextEntry(t: EventTarget | null): boolean {
 }
 
 /**
- * True for an element inside an open modal dialog (the lab): its keys are the dialog's (Space
- * ticks, arrows move through a list), not the car's.
+ * True for an element inside an open modal dialog (the lab), or marked `data-own-keys` (the
+ * replay's timeline and speed): its keys are the element's (Space ticks, arrows move through a
+ * list or along a slider), not the car's.
  */
 export function inModalDialog(t: EventTarget | null): boolean {
   const el = t as (Partial<Element> & { closest?: (s: string) => Element | null }) | null;
   if (!el || typeof el.closest !== 'function') return false;
-  return el.closest('dialog[open], [aria-modal="true"]') !== null;
+  return el.closest('dialog[open], [aria-modal="true"], [data-own-keys]') !== null;
 }
 
 /** Keyboard state and listeners; call `dispose()` to detach. */
