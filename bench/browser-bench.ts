@@ -18,6 +18,12 @@
  * busiest trace events by self time (./trace-breakdown.ts): the view's raster, script,
  * layout, paint.
  *
+ * Then the lab case (`labBench`): on the desktop viewport at 1×, the drive going on, the page's
+ * test-track lab (`window.__lab`) runs every test on two setups (the current one and the
+ * hatchback) in its worker, and the frame intervals over the run give the fps, the worst
+ * 1-second window's fps and the longest frame (the target: no 1 s window below 55 fps);
+ * `--no-lab` leaves it out, `--viewports ''` runs it alone.
+ *
  * Options: --seconds S, --throttle R (the rates to profile, comma-separated; default 1,4),
  * --viewports desktop,phone, --out FILE (test-results/browser-bench.json). `--minutes N` runs
  * the soak instead: N minutes of the drive on the desktop viewport, with
@@ -289,13 +295,144 @@ async function main(): Promise<void> {
   for (const v of listArg('viewports', 'desktop,phone')) {
     profiles.push(...(await profileViewport(v, rates, seconds)));
   }
-  const result = { profiles, loadAverage: loadavg() };
+  const lab = process.argv.includes('--no-lab') ? null : await labBench();
+  const result = { profiles, lab, loadAverage: loadavg() };
   writeFileSync(outPath, `${JSON.stringify(result, null, 2)}\n`);
   console.log(`written to ${outPath} (machine load average ${loadavg()[0]!.toFixed(2)})`);
   for (const p of profiles) {
     if (p.cpuThrottle === 4 && (p.fps < 58 || p.over25MsPct >= 1)) {
       console.log(`  below the 4× target on ${p.viewport}: ≥ 58 fps and < 1 % over 25 ms`);
     }
+  }
+}
+
+/** What the lab case measured. */
+interface LabBench {
+  viewport: string;
+  setups: string[];
+  tests: number;
+  runs: number;
+  /** The lab's own time for the job, s (the worker's, on the page's clock). */
+  labSeconds: number;
+  frames: number;
+  fps: number;
+  /** The fewest frames in any 1 s window of the run (a window ending at each frame). */
+  worst1sFps: number;
+  longestFrameMs: number;
+  over25MsPct: number;
+}
+
+/**
+ * The lab case: the page's lab runs every test on two setups in its worker while the car is
+ * driven; the rAF intervals over the run (read every 2 s from the page's frame log, which
+ * keeps 1024 frames) give the fps, the worst 1-second window and the longest frame.
+ */
+async function labBench(): Promise<LabBench> {
+  const vp = VIEWPORTS.desktop!;
+  const session = await startSession(vp.viewport, vp.device);
+  try {
+    const page: Page = session.context.pages()[0] ?? (await session.context.newPage());
+    const errors: string[] = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    await page.goto(session.url, { waitUntil: 'load' });
+    await page.waitForFunction(
+      () => window.__sandbox?.telemetry.mounted === true && !!window.__lab,
+    );
+    if (await page.evaluate(() => window.__sandbox!.helpVisible)) await page.keyboard.press('h');
+    const d = driver(page);
+    const t0 = Date.now();
+    const drive = async (ms: number): Promise<void> => {
+      const end = Date.now() + ms;
+      while (Date.now() < end) {
+        await d.drive((Date.now() - t0) / 1000);
+        await wait(250);
+      }
+    };
+    await drive(5000);
+    const setups = ['current', 'preset:hatchback'];
+    const start = await page.evaluate((ids) => {
+      const lab = window.__lab!;
+      lab.chooseTests([
+        'acceleration',
+        'braking',
+        'topSpeed',
+        'coastDown',
+        'skidpad',
+        'stepSteer',
+        'laneChange',
+        'sineWithDwell',
+      ]);
+      lab.chooseSetups(ids);
+      lab.run();
+      return {
+        frames: window.__sandbox!.frameStats().frames,
+        tests: lab.chosenTests().length,
+        atMs: performance.now(),
+      };
+    }, setups);
+    const intervals: number[] = [];
+    let lastFrames = start.frames;
+    let running = true;
+    let endMs = start.atMs;
+    while (running) {
+      await d.drive((Date.now() - t0) / 1000);
+      await wait(250);
+      const r = await page.evaluate((f0) => {
+        const h = window.__sandbox!;
+        const frames = h.frameStats().frames;
+        return {
+          frames,
+          intervalMs: h.frameLog(frames - f0).intervalMs,
+          running: window.__lab!.running,
+          nowMs: performance.now(),
+        };
+      }, lastFrames);
+      lastFrames = r.frames;
+      intervals.push(...r.intervalMs.filter((x) => Number.isFinite(x)));
+      running = r.running;
+      endMs = r.nowMs;
+      if (Date.now() - t0 > 300_000) throw new Error('the lab took more than 5 minutes');
+    }
+    await d.release();
+    const runs = await page.evaluate(() =>
+      window.__lab!.columns.reduce((n, c) => n + c.reports.length, 0),
+    );
+    // The worst 1 s window: for each frame, the frames that ended in the second up to it.
+    let worst = Infinity;
+    let acc = 0;
+    let lo = 0;
+    let t = 0;
+    for (let i = 0; i < intervals.length; i++) {
+      t += intervals[i]!;
+      acc += intervals[i]!;
+      while (acc - intervals[lo]! >= 1000) acc -= intervals[lo++]!;
+      if (t >= 1000) worst = Math.min(worst, ((i - lo + 1) * 1000) / acc);
+    }
+    const sum = intervals.reduce((a, b) => a + b, 0);
+    const out: LabBench = {
+      viewport: vp.label,
+      setups,
+      tests: start.tests,
+      runs,
+      labSeconds: (endMs - start.atMs) / 1000,
+      frames: intervals.length,
+      fps: (1000 * intervals.length) / sum,
+      worst1sFps: worst,
+      longestFrameMs: Math.max(...intervals),
+      over25MsPct: (100 * intervals.filter((x) => x > 25).length) / intervals.length,
+    };
+    console.log(
+      `lab, ${out.tests} tests × ${setups.length} setups (${out.runs} runs, ${out.labSeconds.toFixed(1)} s) while driving, ${vp.label}: ` +
+        `${out.fps.toFixed(1)} fps, worst 1 s window ${out.worst1sFps.toFixed(1)} fps, longest frame ${out.longestFrameMs.toFixed(1)} ms, ` +
+        `${out.over25MsPct.toFixed(2)} % over 25 ms${out.worst1sFps < 55 ? ' (below the 55 fps target)' : ''}`,
+    );
+    if (errors.length > 0) {
+      console.error(`page errors in the lab case: ${errors.join('; ')}`);
+      process.exitCode = 1;
+    }
+    return out;
+  } finally {
+    await session.close();
   }
 }
 

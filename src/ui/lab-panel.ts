@@ -251,6 +251,8 @@ export class LabPanel {
   open(): void {
     this.fillPickers(this.pickers.map((p) => p.value));
     if (!this.dialog.open) this.dialog.showModal();
+    // Reports that came while the dialog was closed (their tables wait for it to open).
+    if (this.tablesPending) this.scheduleTables(true);
   }
 
   /** Closes the dialog (a run goes on). */
@@ -396,10 +398,15 @@ export class LabPanel {
     }
   }
 
-  /** Redraws the tables on the next animation frame (once however many reports came). */
-  private scheduleTables(): void {
-    if (this.tablesPending) return;
+  /**
+   * Redraws the tables on the next animation frame (once however many reports came); while
+   * the dialog is closed, not until it opens (or the run ends), so that a run watched from the
+   * track costs the page's frames nothing but the messages.
+   */
+  private scheduleTables(force = false): void {
+    if (this.tablesPending && !force) return;
     this.tablesPending = true;
+    if (!this.dialog.open) return;
     const view = this.doc.defaultView;
     const later = (fn: () => void): void => {
       if (view?.requestAnimationFrame) view.requestAnimationFrame(fn);

@@ -518,6 +518,34 @@ describe('the lab panel (DOM)', () => {
     expect((lab.dialog.querySelector('.lab-exports') as HTMLElement).hidden).toBe(false);
   });
 
+  it('while the dialog is closed, reports wait to be tabled until it opens', async () => {
+    const w = new FakeWorker(false);
+    const { lab } = mount(() => w);
+    lab.chooseTests(['braking', 'coastDown']);
+    lab.run();
+    const jobId = w.posted[0]!.jobId;
+    const tables = () => lab.dialog.querySelectorAll('table.lab-table').length;
+    w.emit({
+      kind: 'report',
+      jobId,
+      setupIndex: 0,
+      report: report('braking', { stopFrom100M: 42 }, {}),
+    });
+    await new Promise((r) => setTimeout(r, 50));
+    expect(tables()).toBe(0);
+    lab.open();
+    await vi.waitFor(() => expect(tables()).toBe(1));
+    // Open, a report is tabled on the next frame.
+    w.emit({
+      kind: 'report',
+      jobId,
+      setupIndex: 0,
+      report: report('coastDown', { roadLoadA_N: 1 }, {}),
+    });
+    await vi.waitFor(() => expect(tables()).toBe(2));
+    lab.cancel();
+  });
+
   it('moves the bar within a run without re-announcing the run', () => {
     const w = new FakeWorker(false);
     const { lab } = mount(() => w);
