@@ -24,6 +24,7 @@ import { DEFAULT_PRESET } from '../src/physics/presets';
 import { TelemetryWriter } from '../src/sim/format';
 import { runScenario } from '../src/sim/runner';
 import { parseScenario } from '../src/sim/scenario';
+import { shadowBench } from './shadow-bench';
 
 const quick = process.argv.includes('--quick');
 const DT = 0.001;
@@ -321,3 +322,13 @@ async function main(): Promise<void> {
 }
 
 await main();
+// The shadow cars' cost per step (bench/shadow-bench.ts).
+await printShadowBench();
+
+async function printShadowBench(): Promise<void> {
+  const { rows, json } = await shadowBench(quick);
+  const w0 = Math.max(...rows.map((r) => r[0].length));
+  const w1 = Math.max(...rows.map((r) => r[1].length));
+  for (const [a, b, c] of rows) console.log(`${a.padEnd(w0)}  ${b.padEnd(w1)}  ${c}`);
+  console.log(JSON.stringify(json));
+}

@@ -42,6 +42,18 @@ export interface PathDelta {
   alongM: number;
 }
 
+/** A point of the driver's path: where, when, how fast (a CarState has these fields). */
+export interface TrailPoint {
+  /** Time, s. */
+  timeS: number;
+  /** Position, m. */
+  xM: number;
+  yM: number;
+  /** Body-frame velocity, m/s (its magnitude is the speed). */
+  vLongMps: number;
+  vLatMps: number;
+}
+
 /** A fresh answer (NaN until the first projection). */
 export function pathDelta(): PathDelta {
   return { deltaM: Number.NaN, deltaS: Number.NaN, offsetM: Number.NaN, alongM: Number.NaN };
@@ -53,6 +65,9 @@ export class PathTrail {
   private readonly ys: Float64Array;
   private readonly ss: Float64Array;
   private readonly ts: Float64Array;
+  /** Scratch of `project`: each segment's distance² and projection parameter. */
+  private readonly d2s: Float64Array;
+  private readonly us: Float64Array;
   private head = 0;
   private count = 0;
   /** Speed at the newest point, m/s. */
@@ -69,6 +84,8 @@ export class PathTrail {
     this.ys = new Float64Array(capacity);
     this.ss = new Float64Array(capacity);
     this.ts = new Float64Array(capacity);
+    this.d2s = new Float64Array(capacity);
+    this.us = new Float64Array(capacity);
   }
 
   /** Points kept. */
@@ -90,16 +107,22 @@ export class PathTrail {
   }
 
   /**
-   * The driver is at (xM, yM) at time `timeS`, s, moving at `speedMps` (≥ 0, for the time
-   * ahead of the path's end). Times must not decrease.
+   * The driver is at `p` (position, time and velocity; a CarState is one). Times must not
+   * decrease. Read from an object, not passed as numbers: doubles passed to a call that is not
+   * inlined are boxed, and this runs on the physics step.
    */
-  push(timeS: number, xM: number, yM: number, speedMps: number): void {
+  push(p: Readonly<TrailPoint>): void {
+    const timeS = p.timeS;
+    const xM = p.xM;
+    const yM = p.yM;
     this.timeNow = timeS;
-    this.speedNow = Math.abs(speedMps);
+    this.speedNow = Math.sqrt(p.vLongMps * p.vLongMps + p.vLatMps * p.vLatMps);
     let s = 0;
     if (this.count > 0) {
       const last = this.slot(this.count - 1);
-      const d = Math.hypot(xM - this.xs[last]!, yM - this.ys[last]!);
+      const dx = xM - this.xs[last]!;
+      const dy = yM - this.ys[last]!;
+      const d = Math.sqrt(dx * dx + dy * dy);
       if (!(d > MIN_SPACING_M)) {
         // Still there: the point's time is the last time the driver was there.
         this.ts[last] = timeS;
@@ -107,87 +130,119 @@ export class PathTrail {
       }
       s = this.ss[last]! + d;
     }
-    const p = this.head;
-    this.xs[p] = xM;
-    this.ys[p] = yM;
-    this.ss[p] = s;
-    this.ts[p] = timeS;
-    this.head = p + 1 === this.capacity ? 0 : p + 1;
+    const h = this.head;
+    this.xs[h] = xM;
+    this.ys[h] = yM;
+    this.ss[h] = s;
+    this.ts[h] = timeS;
+    this.head = h + 1 === this.capacity ? 0 : h + 1;
     if (this.count < this.capacity) this.count++;
   }
 
   /**
-   * Projects the car at (xM, yM) onto the path and writes its deltas into `out` (whose
+   * Projects the car at `car`'s position onto the path and writes its deltas into `out` (whose
    * `alongM` from the last call for the same car is the continuity hint; NaN for none).
-   * With fewer than two points, the deltas are the straight distance along nothing: NaN.
+   * With fewer than two points there is no path: every field NaN. One pass over the points
+   * and one over the distances it kept; no calls in the loops (a double returned from a call
+   * that is not inlined is boxed).
    */
-  project(xM: number, yM: number, out: PathDelta): void {
+  project(car: Readonly<{ xM: number; yM: number }>, out: PathDelta): void {
+    const xM = car.xM;
+    const yM = car.yM;
     const n = this.count;
     if (n < 2) {
       out.deltaM = out.deltaS = out.offsetM = out.alongM = Number.NaN;
       return;
     }
-    // Pass 1: the nearest distance² over every segment.
+    const cap = this.capacity;
+    const xs = this.xs;
+    const ys = this.ys;
+    const ss = this.ss;
+    const d2s = this.d2s;
+    const us = this.us;
+    const first = this.slot(0);
+    // Pass 1: each segment's distance² (the first and last extend beyond the path's ends:
+    // a car behind the oldest point or ahead of the driver) and the nearest.
     let best = Infinity;
+    let pa = first;
     for (let i = 0; i < n - 1; i++) {
-      const d2 = this.segment(i, xM, yM);
+      const pb = pa + 1 === cap ? 0 : pa + 1;
+      const ax = xs[pa]!;
+      const ay = ys[pa]!;
+      const dx = xs[pb]! - ax;
+      const dy = ys[pb]! - ay;
+      const l2 = dx * dx + dy * dy;
+      const u = l2 > 0 ? ((xM - ax) * dx + (yM - ay) * dy) / l2 : 0;
+      let w = u;
+      if (w > 1 && i !== n - 2) w = 1;
+      if (w < 0 && i !== 0) w = 0;
+      const ex = xM - (ax + w * dx);
+      const ey = yM - (ay + w * dy);
+      const d2 = ex * ex + ey * ey;
+      d2s[i] = d2;
+      us[i] = u;
       if (d2 < best) best = d2;
+      pa = pb;
     }
     // Pass 2: among the passes nearly as near (segments nearer than both neighbours), the
     // one nearest along the path to the hint.
     const hint = out.alongM;
-    const limit = (Math.sqrt(best) + AMBIGUITY_M) ** 2;
-    let pick = -1;
+    const reach = Math.sqrt(best) + AMBIGUITY_M;
+    const limit = reach * reach;
+    let pick = 0;
     let pickCost = Infinity;
-    let prev = Infinity;
-    let cur = this.segment(0, xM, yM);
+    pa = first;
     for (let i = 0; i < n - 1; i++) {
-      const next = i + 1 < n - 1 ? this.segment(i + 1, xM, yM) : Infinity;
-      const d2 = cur;
-      const localMin = d2 <= prev && d2 <= next;
-      prev = cur;
-      cur = next;
-      if (d2 > limit || !localMin) continue;
-      const cost = Number.isNaN(hint) ? d2 : Math.abs(this.along(i, xM, yM) - hint);
-      if (cost < pickCost) {
-        pickCost = cost;
-        pick = i;
+      const pb = pa + 1 === cap ? 0 : pa + 1;
+      const d2 = d2s[i]!;
+      const prev = i > 0 ? d2s[i - 1]! : Infinity;
+      const next = i < n - 2 ? d2s[i + 1]! : Infinity;
+      if (d2 <= limit && d2 <= prev && d2 <= next) {
+        let cost = d2;
+        if (hint === hint) {
+          const u = us[i]!;
+          const w = u < 0 ? 0 : u > 1 ? 1 : u;
+          const along = ss[pa]! + w * (ss[pb]! - ss[pa]!);
+          cost = along > hint ? along - hint : hint - along;
+        }
+        if (cost < pickCost) {
+          pickCost = cost;
+          pick = i;
+        }
       }
+      pa = pb;
     }
-    const u = this.param(pick, xM, yM);
+    const u = us[pick]!;
     const a = this.slot(pick);
     const b = this.slot(pick + 1);
-    const s0 = this.ss[a]!;
-    const segLen = this.ss[b]! - s0;
-    const sNow = this.ss[this.slot(n - 1)]!;
+    const s0 = ss[a]!;
+    const segLen = ss[b]! - s0;
+    const sNow = ss[this.slot(n - 1)]!;
+    const ts = this.ts;
     let along: number;
     let timeAt: number;
     if (pick === n - 2 && u > 1) {
       // Ahead of the path: along the last segment's line, at the speed now.
       along = s0 + u * segLen;
-      const ahead = along - sNow;
       timeAt =
         this.speedNow >= MIN_EXTRAPOLATION_SPEED_MPS
-          ? this.timeNow + ahead / this.speedNow
+          ? this.timeNow + (along - sNow) / this.speedNow
           : Number.NaN;
     } else if (pick === 0 && u < 0) {
       // Behind the oldest point: along the first segment's line, at its speed.
       along = s0 + u * segLen;
-      const dtSeg = this.ts[b]! - this.ts[a]!;
+      const dtSeg = ts[b]! - ts[a]!;
       const v = dtSeg > 0 ? segLen / dtSeg : 0;
-      timeAt = v >= MIN_EXTRAPOLATION_SPEED_MPS ? this.ts[a]! + (u * segLen) / v : Number.NaN;
+      timeAt = v >= MIN_EXTRAPOLATION_SPEED_MPS ? ts[a]! + (u * segLen) / v : Number.NaN;
     } else {
-      const w = Math.min(1, Math.max(0, u));
+      const w = u < 0 ? 0 : u > 1 ? 1 : u;
       along = s0 + w * segLen;
-      timeAt = this.ts[a]! + w * (this.ts[b]! - this.ts[a]!);
+      timeAt = ts[a]! + w * (ts[b]! - ts[a]!);
     }
-    const px = this.xs[a]! + u * (this.xs[b]! - this.xs[a]!);
-    const py = this.ys[a]! + u * (this.ys[b]! - this.ys[a]!);
     out.alongM = along;
     out.deltaM = along - sNow;
     out.deltaS = timeAt - this.timeNow;
-    out.offsetM =
-      u >= 0 && u <= 1 ? Math.hypot(xM - px, yM - py) : Math.sqrt(this.segment(pick, xM, yM));
+    out.offsetM = Math.sqrt(d2s[pick]!);
   }
 
   /** Physical slot of ordered point i (0 = oldest). */
@@ -195,43 +250,5 @@ export class PathTrail {
     let p = this.head - this.count + i;
     if (p < 0) p += this.capacity;
     return p;
-  }
-
-  /**
-   * Position of the projection of (x, y) on the line of segment i (ordered points i, i + 1):
-   * 0 at its start, 1 at its end, unclamped.
-   */
-  private param(i: number, x: number, y: number): number {
-    const a = this.slot(i);
-    const b = this.slot(i + 1);
-    const ax = this.xs[a]!;
-    const ay = this.ys[a]!;
-    const dx = this.xs[b]! - ax;
-    const dy = this.ys[b]! - ay;
-    const l2 = dx * dx + dy * dy;
-    return l2 > 0 ? ((x - ax) * dx + (y - ay) * dy) / l2 : 0;
-  }
-
-  /** Distance along the path of the nearest point of segment i to (x, y), m. */
-  private along(i: number, x: number, y: number): number {
-    const u = Math.min(1, Math.max(0, this.param(i, x, y)));
-    const a = this.slot(i);
-    return this.ss[a]! + u * (this.ss[this.slot(i + 1)]! - this.ss[a]!);
-  }
-
-  /**
-   * Distance² from (x, y) to segment i, the ends included; the first and last segments extend
-   * beyond the path's ends (a car ahead of the driver or behind the oldest point).
-   */
-  private segment(i: number, x: number, y: number): number {
-    let u = this.param(i, x, y);
-    const last = i === this.count - 2;
-    if (u > 1 && !last) u = 1;
-    if (u < 0 && i !== 0) u = 0;
-    const a = this.slot(i);
-    const b = this.slot(i + 1);
-    const px = this.xs[a]! + u * (this.xs[b]! - this.xs[a]!);
-    const py = this.ys[a]! + u * (this.ys[b]! - this.ys[a]!);
-    return (x - px) * (x - px) + (y - py) * (y - py);
   }
 }

@@ -95,8 +95,7 @@ export class CompareRecorder {
     if (stepIndex % this.every !== 0) return;
     const row = this.row;
     const t = driver.timeS;
-    const speed = Math.hypot(driver.vLongMps, driver.vLatMps);
-    this.trail.push(t, driver.xM, driver.yM, speed);
+    this.trail.push(driver);
     writeSample(driver, row, 0);
     row[DELTA_M_COLUMN] = 0;
     row[DELTA_S_COLUMN] = 0;
@@ -106,7 +105,7 @@ export class CompareRecorder {
       const s = shadows[k]!.state;
       const d = this.deltas[k]!;
       const lastS = d.deltaS;
-      this.trail.project(s.xM, s.yM, d);
+      this.trail.project(s, d);
       // The time is unknown ahead of a car at rest: the chart holds the last value.
       if (Number.isNaN(d.deltaS)) d.deltaS = Number.isNaN(lastS) ? 0 : lastS;
       writeSample(s, row, 0);

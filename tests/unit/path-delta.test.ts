@@ -2,6 +2,15 @@ import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { PathTrail, pathDelta } from '../../src/sim/path-delta';
 
+/** A driver's point at time t, position (x, y), moving at v forward. */
+const pt = (timeS: number, xM: number, yM: number, v: number) => ({
+  timeS,
+  xM,
+  yM,
+  vLongMps: v,
+  vLatMps: 0,
+});
+
 /** The driver on a straight line east at `v` m/s, sampled at 100 Hz for `seconds`. */
 function straight(v: number, seconds: number, headingRad = 0): PathTrail {
   const trail = new PathTrail(4000);
@@ -9,7 +18,7 @@ function straight(v: number, seconds: number, headingRad = 0): PathTrail {
   const s = Math.sin(headingRad);
   for (let k = 0; k <= seconds * 100; k++) {
     const t = k / 100;
-    trail.push(t, 10 + v * t * c, -5 + v * t * s, v);
+    trail.push(pt(t, 10 + v * t * c, -5 + v * t * s, v));
   }
   return trail;
 }
@@ -32,7 +41,7 @@ describe('PathTrail on a straight path', () => {
           const x = 10 + along * c - side * s;
           const y = -5 + along * s + side * c;
           const out = pathDelta();
-          trail.project(x, y, out);
+          trail.project({ xM: x, yM: y }, out);
           const tol = 1e-9 * (1 + v * seconds);
           expect(out.deltaM).toBeCloseTo(d, 6);
           expect(Math.abs(out.deltaM - d)).toBeLessThan(tol * 10);
@@ -46,12 +55,12 @@ describe('PathTrail on a straight path', () => {
   it('is NaN with fewer than two points, and ignores a car at rest piling up points', () => {
     const trail = new PathTrail(10);
     const out = pathDelta();
-    trail.project(1, 1, out);
+    trail.project({ xM: 1, yM: 1 }, out);
     expect(out.deltaM).toBeNaN();
-    for (let k = 0; k < 100; k++) trail.push(k / 100, 0, 0, 0);
+    for (let k = 0; k < 100; k++) trail.push(pt(k / 100, 0, 0, 0));
     expect(trail.length).toBe(1);
-    trail.push(1, 1, 0, 1);
-    trail.project(0.5, 0, out);
+    trail.push(pt(1, 1, 0, 1));
+    trail.project({ xM: 0.5, yM: 0 }, out);
     expect(out.deltaM).toBeCloseTo(-0.5, 12);
     // The driver left (0, 0) at t = 0.99 (the last time it was there), reached (1, 0) at 1.
     expect(out.deltaS).toBeCloseTo(-0.005, 12);
@@ -66,13 +75,13 @@ describe('PathTrail on a circle', () => {
     for (let k = 0; k <= 1000; k++) {
       const t = k / 100;
       const a = omega * t;
-      trail.push(t, R * Math.cos(a), R * Math.sin(a), R * omega);
+      trail.push(pt(t, R * Math.cos(a), R * Math.sin(a), R * omega));
     }
     const now = omega * 10;
     for (const theta of [0.05, 0.3, 1, 2.5, 4.5]) {
       const a = now - theta;
       const out = pathDelta();
-      trail.project(R * Math.cos(a), R * Math.sin(a), out);
+      trail.project({ xM: R * Math.cos(a), yM: R * Math.sin(a) }, out);
       // Chords of 0.005 rad: the polyline is shorter than the arc by a factor 1 − Δ²/24.
       expect(out.deltaM).toBeCloseTo(-R * theta, 2);
       expect(out.deltaS).toBeCloseTo(-theta / omega, 4);
@@ -90,10 +99,10 @@ describe('PathTrail on a circle', () => {
     for (let k = 0; k <= Math.round(2 * lap * 100); k++) {
       const t = k / 100;
       const a = (v * t) / R;
-      trail.push(t, R * Math.cos(a), R * Math.sin(a), v);
+      trail.push(pt(t, R * Math.cos(a), R * Math.sin(a), v));
       if (t < 2) continue;
       const b = (v * t - 10) / R;
-      trail.project(R * Math.cos(b), R * Math.sin(b), out);
+      trail.project({ xM: R * Math.cos(b), yM: R * Math.sin(b) }, out);
       expect(out.deltaM).toBeGreaterThan(-10.1);
       expect(out.deltaM).toBeLessThan(-9.9);
     }
