@@ -38,37 +38,49 @@ export const LAP_FINISHED = 2;
 /** Flag of `LapTimer.update`'s result: a sector line was crossed in order. */
 export const SECTOR_CROSSED = 4;
 
+/** A position at a time: m, m, s (the car after a physics step). */
+export interface TimedPoint {
+  xM: number;
+  yM: number;
+  tS: number;
+}
+
+/** A fresh TimedPoint (NaN: none yet). */
+export function timedPoint(): TimedPoint {
+  return { xM: Number.NaN, yM: Number.NaN, tS: Number.NaN };
+}
+
 /**
- * Where the segment from (x0, y0) to (x1, y1) crosses `line`: the fraction of the segment, in
- * [0, 1], with the sign of the crossing's direction (+ with the lap, − against it) in `dir`;
- * or NaN when it does not cross. The half-open rule (from behind the line to on or past it
+ * Where the segment from `a` to `b` crosses `line`: the fraction of the segment, in (0, 1],
+ * with the sign of the crossing's direction (+ with the lap, − against it) in `dir`; or NaN
+ * when it does not cross. The half-open rule (from behind the line to on or past it
  * forwards, from on or past it to behind backwards) makes a car at rest on a line cross it
- * once. Allocates nothing.
+ * once. Allocates nothing (the points are objects, so no number is boxed for the call).
  */
 export function crossingFraction(
   line: TimingLine,
-  x0: number,
-  y0: number,
-  x1: number,
-  y1: number,
+  a: Readonly<TimedPoint>,
+  b: Readonly<TimedPoint>,
   dir: { sign: number },
 ): number {
   // Signed distances along the lap's direction from the line.
-  const d0 = (x0 - line.xM) * line.tx + (y0 - line.yM) * line.ty;
-  const d1 = (x1 - line.xM) * line.tx + (y1 - line.yM) * line.ty;
+  const d0 = (a.xM - line.xM) * line.tx + (a.yM - line.yM) * line.ty;
+  const d1 = (b.xM - line.xM) * line.tx + (b.yM - line.yM) * line.ty;
   let sign: number;
   if (d0 < 0 && d1 >= 0) sign = 1;
   else if (d0 >= 0 && d1 < 0) sign = -1;
   else return Number.NaN;
   const u = d0 === d1 ? 0 : d0 / (d0 - d1);
   // Where along the line (its left normal is (−ty, tx)) the crossing is.
-  const qx = x0 + u * (x1 - x0) - line.xM;
-  const qy = y0 + u * (y1 - y0) - line.yM;
+  const qx = a.xM + u * (b.xM - a.xM) - line.xM;
+  const qy = a.yM + u * (b.yM - a.yM) - line.yM;
   const along = -qx * line.ty + qy * line.tx;
   if (Math.abs(along) > line.halfLengthM) return Number.NaN;
   dir.sign = sign;
   return u;
 }
+
+const NOWHERE: Readonly<TimedPoint> = Object.freeze(timedPoint());
 
 /** The lap timer (see the file comment). */
 export class LapTimer {
@@ -86,9 +98,8 @@ export class LapTimer {
   invalidReason = '';
   /** Time of the last crossing's lap event (start or finish), s. */
   lastEventS = Number.NaN;
-  private px = Number.NaN;
-  private py = Number.NaN;
-  private pt = Number.NaN;
+  /** The car's previous position and time. */
+  private readonly prev = timedPoint();
   private readonly dir = { sign: 0 };
 
   /** Whether a lap is being timed. */
@@ -112,17 +123,17 @@ export class LapTimer {
   }
 
   /**
-   * Forgets the lap in progress and restarts from the car at (xM, yM) at time `tS` (a reset,
-   * a seek, a new recording); the finished laps stay.
+   * Forgets the lap in progress and restarts from the car at `from` (a reset, a seek, a new
+   * recording); the finished laps stay.
    */
-  drop(xM: number, yM: number, tS: number): void {
+  drop(from: Readonly<TimedPoint>): void {
     this.lapStartS = Number.NaN;
     this.invalidReason = '';
     this.nextLine = 0;
     this.splitsS.fill(Number.NaN);
-    this.px = xM;
-    this.py = yM;
-    this.pt = tS;
+    this.prev.xM = from.xM;
+    this.prev.yM = from.yM;
+    this.prev.tS = from.tS;
   }
 
   /** Forgets everything: the lap in progress, the table and the best lap. */
@@ -130,62 +141,69 @@ export class LapTimer {
     this.laps.length = 0;
     this.bestIndex = -1;
     this.lastEventS = Number.NaN;
-    this.drop(Number.NaN, Number.NaN, Number.NaN);
+    this.drop(NOWHERE);
   }
 
   /**
-   * The car is at (xM, yM) at time `tS`, s (the end of a physics step). Returns what happened
-   * (LAP_STARTED | LAP_FINISHED | SECTOR_CROSSED flags, 0 for nothing). A non-finite input
-   * drops the lap in progress. Allocates nothing unless a lap finishes.
+   * The car is at `p` (the end of a physics step). Returns what happened (LAP_STARTED |
+   * LAP_FINISHED | SECTOR_CROSSED flags, 0 for nothing). A non-finite input drops the lap in
+   * progress. Allocates nothing unless a lap finishes.
    */
-  update(xM: number, yM: number, tS: number): number {
-    if (!Number.isFinite(xM) || !Number.isFinite(yM) || !Number.isFinite(tS)) {
-      this.drop(Number.NaN, Number.NaN, Number.NaN);
+  update(p: Readonly<TimedPoint>): number {
+    if (!Number.isFinite(p.xM) || !Number.isFinite(p.yM) || !Number.isFinite(p.tS)) {
+      this.drop(NOWHERE);
       return 0;
     }
-    const x0 = this.px;
-    const y0 = this.py;
-    const t0 = this.pt;
-    this.px = xM;
-    this.py = yM;
-    this.pt = tS;
-    if (Number.isNaN(x0) || Number.isNaN(t0) || !(tS > t0)) return 0;
+    const a = this.prev;
+    const t0 = a.tS;
     let events = 0;
-    for (let k = 0; k < TIMING_LINES.length; k++) {
-      const u = crossingFraction(TIMING_LINES[k]!, x0, y0, xM, yM, this.dir);
-      if (Number.isNaN(u)) continue;
-      const tc = t0 + u * (tS - t0);
-      if (this.dir.sign < 0) {
-        if (this.running && this.invalidReason === '') {
-          this.invalidReason = `crossed the ${TIMING_LINES[k]!.name} line backwards`;
-        }
-        continue;
-      }
-      if (k === FINISH_LINE) {
-        if (this.running) {
-          this.finishLap(tc);
-          events |= LAP_FINISHED;
-        }
-        this.lapStartS = tc;
-        this.lastEventS = tc;
-        this.nextLine = 0;
-        this.invalidReason = '';
-        this.splitsS.fill(Number.NaN);
-        events |= LAP_STARTED;
-      } else if (this.running) {
-        if (k === this.nextLine) {
-          this.splitsS[k] = tc - this.lapStartS;
-          this.nextLine = k + 1;
-          events |= SECTOR_CROSSED;
-        } else if (this.invalidReason === '') {
-          this.invalidReason =
-            k < this.nextLine
-              ? `crossed the ${TIMING_LINES[k]!.name} line twice`
-              : `missed the ${TIMING_LINES[this.nextLine]!.name} line`;
-        }
+    if (!Number.isNaN(a.xM) && !Number.isNaN(t0) && p.tS > t0) {
+      for (let k = 0; k < TIMING_LINES.length; k++) {
+        const u = crossingFraction(TIMING_LINES[k]!, a, p, this.dir);
+        if (Number.isNaN(u)) continue;
+        events |= this.crossed(k, t0 + u * (p.tS - t0));
       }
     }
+    a.xM = p.xM;
+    a.yM = p.yM;
+    a.tS = p.tS;
     return events;
+  }
+
+  /** Line k was crossed at time `tc` in the direction `this.dir.sign`; returns the events. */
+  private crossed(k: number, tc: number): number {
+    if (this.dir.sign < 0) {
+      if (this.running && this.invalidReason === '') {
+        this.invalidReason = `crossed the ${TIMING_LINES[k]!.name} line backwards`;
+      }
+      return 0;
+    }
+    if (k === FINISH_LINE) {
+      let events = LAP_STARTED;
+      if (this.running) {
+        this.finishLap(tc);
+        events |= LAP_FINISHED;
+      }
+      this.lapStartS = tc;
+      this.lastEventS = tc;
+      this.nextLine = 0;
+      this.invalidReason = '';
+      this.splitsS.fill(Number.NaN);
+      return events;
+    }
+    if (!this.running) return 0;
+    if (k === this.nextLine) {
+      this.splitsS[k] = tc - this.lapStartS;
+      this.nextLine = k + 1;
+      return SECTOR_CROSSED;
+    }
+    if (this.invalidReason === '') {
+      this.invalidReason =
+        k < this.nextLine
+          ? `crossed the ${TIMING_LINES[k]!.name} line twice`
+          : `missed the ${TIMING_LINES[this.nextLine]!.name} line`;
+    }
+    return 0;
   }
 
   /** Ends the lap in progress at time `tS` and adds it to the table. */

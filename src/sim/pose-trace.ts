@@ -5,6 +5,7 @@
  * The best lap's trace becomes the ghost (./ghost-file.ts, ./ghost-player.ts); the track map
  * draws the current and the last lap's traces coloured by speed.
  */
+import type { TimedPoint } from './laps';
 
 /** Sample interval of lap traces and ghosts, s of lap time. */
 export const TRACE_DT_S = 0.01;
@@ -14,6 +15,17 @@ const STRIDE = 4;
 
 /** The longest lap a trace holds, s (60 000 samples, 1.9 MB); beyond it it stops recording. */
 export const MAX_TRACE_S = 600;
+
+/** A pose at a time (the car after a physics step): s, m, m, rad, m/s. */
+export interface TimedPose extends TimedPoint {
+  headingRad: number;
+  speedMps: number;
+}
+
+/** A fresh TimedPose (NaN: none yet). */
+export function timedPose(): TimedPose {
+  return { tS: Number.NaN, xM: Number.NaN, yM: Number.NaN, headingRad: 0, speedMps: 0 };
+}
 
 /** Wraps an angle difference into (−π, π], rad. */
 export function wrapAngle(a: number): number {
@@ -63,26 +75,16 @@ export class PoseTrace {
   }
 
   /**
-   * A physics step took the car from pose 0 at clock time t0S to pose 1 at t1S: writes every
-   * sample whose lap time falls in (t0S, t1S] (and the lap's first one, at its start), each
-   * interpolated linearly (the heading the short way round). `untilS` stops the samples at
-   * that clock time (the lap's end), default t1S.
+   * A physics step took the car from `a` to `b`: writes every sample whose lap time falls in
+   * (a.tS, b.tS] (and the lap's first one, at its start), each interpolated linearly (the
+   * heading the short way round). `untilS` stops the samples at that clock time (the lap's
+   * end), default b.tS. Allocates nothing unless the trace grows.
    */
-  add(
-    t0S: number,
-    x0: number,
-    y0: number,
-    h0: number,
-    v0: number,
-    t1S: number,
-    x1: number,
-    y1: number,
-    h1: number,
-    v1: number,
-    untilS = t1S,
-  ): void {
+  add(a: Readonly<TimedPose>, b: Readonly<TimedPose>, untilS = b.tS): void {
+    const t0S = a.tS;
+    const t1S = b.tS;
     if (!this.recording || !(t1S > t0S)) return;
-    const dh = wrapAngle(h1 - h0);
+    const dh = wrapAngle(b.headingRad - a.headingRad);
     const span = t1S - t0S;
     const limit = Math.min(untilS, t1S);
     for (;;) {
@@ -93,23 +95,34 @@ export class PoseTrace {
         return;
       }
       const u = Math.max(0, (tS - t0S) / span);
-      this.push(x0 + u * (x1 - x0), y0 + u * (y1 - y0), h0 + u * dh, v0 + u * (v1 - v0));
+      const i = this.reserve();
+      const d = this.data;
+      d[i] = a.xM + u * (b.xM - a.xM);
+      d[i + 1] = a.yM + u * (b.yM - a.yM);
+      d[i + 2] = a.headingRad + u * dh;
+      d[i + 3] = a.speedMps + u * (b.speedMps - a.speedMps);
     }
   }
 
-  /** Appends one sample. */
-  push(xM: number, yM: number, headingRad: number, speedMps: number): void {
+  /** Makes room for one more sample and counts it; returns its offset in `data`. */
+  private reserve(): number {
     const i = this.length * STRIDE;
     if (i + STRIDE > this.data.length) {
       const next = new Float64Array(this.data.length * 2);
       next.set(this.data);
       this.data = next;
     }
+    this.length++;
+    return i;
+  }
+
+  /** Appends one sample: m, m, rad, m/s. */
+  push(xM: number, yM: number, headingRad: number, speedMps: number): void {
+    const i = this.reserve();
     this.data[i] = xM;
     this.data[i + 1] = yM;
     this.data[i + 2] = headingRad;
     this.data[i + 3] = speedMps;
-    this.length++;
   }
 
   /** Sample k's x, m. */

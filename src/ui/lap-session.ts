@@ -23,7 +23,7 @@ import {
 } from '../sim/ghost-file';
 import { GhostMatcher, ghostPoseAt } from '../sim/ghost-player';
 import { LAP_FINISHED, LAP_STARTED, LapTimer } from '../sim/laps';
-import { PoseTrace } from '../sim/pose-trace';
+import { PoseTrace, type TimedPose, timedPose } from '../sim/pose-trace';
 
 /** The ghost car's colour. */
 export const GHOST_COLOUR = '#c792ff';
@@ -58,10 +58,9 @@ export class LapSession {
   private readonly cleanups: (() => void)[] = [];
   private steps = 0;
   private readonly dtS: number;
-  private px = 0;
-  private py = 0;
-  private ph = 0;
-  private pv = 0;
+  /** The car before and after the step being followed (objects: no number boxed per step). */
+  private readonly prev = timedPose();
+  private readonly cur = timedPose();
   private lastTickMs = Number.NEGATIVE_INFINITY;
   private savePending = false;
 
@@ -139,57 +138,44 @@ export class LapSession {
 
   /** The car is at step `k` of a recording now: drop the lap in progress. */
   private restartAt(k: number): void {
-    const s = this.app.state;
     this.steps = k;
-    this.timer.drop(s.xM, s.yM, this.timeS);
+    this.readCar(this.prev);
+    this.timer.drop(this.prev);
     this.current.clear();
-    this.savePose();
     this.deltaS = Number.NaN;
     this.labelGhost();
     this.updateGhostCar();
   }
 
-  private savePose(): void {
+  /** Writes the car's pose now and the time of the last step's end into `p`. */
+  private readCar(p: TimedPose): void {
     const s = this.app.state;
-    this.px = s.xM;
-    this.py = s.yM;
-    this.ph = s.headingRad;
-    this.pv = Math.hypot(s.vLongMps, s.vLatMps);
+    p.tS = this.steps * this.dtS;
+    p.xM = s.xM;
+    p.yM = s.yM;
+    p.headingRad = s.headingRad;
+    p.speedMps = Math.sqrt(s.vLongMps * s.vLongMps + s.vLatMps * s.vLatMps);
   }
 
   private readonly onStep = (): void => {
-    const s = this.app.state;
-    const t0 = this.timeS;
+    const a = this.prev;
+    const b = this.cur;
     this.steps++;
-    const t1 = this.timeS;
-    const v = Math.hypot(s.vLongMps, s.vLatMps);
-    const ev = this.timer.update(s.xM, s.yM, t1);
-    const tc = this.timer.lastEventS;
-    const cur = this.current;
-    const started = (ev & LAP_STARTED) !== 0;
-    cur.add(
-      t0,
-      this.px,
-      this.py,
-      this.ph,
-      this.pv,
-      t1,
-      s.xM,
-      s.yM,
-      s.headingRad,
-      v,
-      started ? tc : t1,
-    );
-    if ((ev & LAP_FINISHED) !== 0) this.lapFinished();
-    if (started) {
-      this.current.begin(tc);
-      this.current.add(t0, this.px, this.py, this.ph, this.pv, t1, s.xM, s.yM, s.headingRad, v);
+    this.readCar(b);
+    const ev = this.timer.update(b);
+    if ((ev & LAP_STARTED) !== 0) {
+      // The old lap's samples up to the crossing; the new lap's from it.
+      this.current.add(a, b, this.timer.lastEventS);
+      if ((ev & LAP_FINISHED) !== 0) this.lapFinished();
+      this.current.begin(this.timer.lastEventS);
       this.matcher.restart();
     }
-    this.px = s.xM;
-    this.py = s.yM;
-    this.ph = s.headingRad;
-    this.pv = v;
+    this.current.add(a, b);
+    a.tS = b.tS;
+    a.xM = b.xM;
+    a.yM = b.yM;
+    a.headingRad = b.headingRad;
+    a.speedMps = b.speedMps;
   };
 
   /** A lap was finished: keep its trace as the last lap's, and as the ghost if it is the best. */

@@ -44,7 +44,11 @@ function tracedLap(v: number, dt: number, offsetS: number): { trace: PoseTrace; 
     const x0 = p.xM;
     const y0 = p.yM;
     centrePointAt(s1, p);
-    trace.add(t, x0, y0, heading(s0), v, t + dt, p.xM, p.yM, heading(s1), v, 3 + lapS);
+    trace.add(
+      { tS: t, xM: x0, yM: y0, headingRad: heading(s0), speedMps: v },
+      { tS: t + dt, xM: p.xM, yM: p.yM, headingRad: heading(s1), speedMps: v },
+      3 + lapS,
+    );
   }
   trace.end();
   return { trace, lapS };

@@ -18,6 +18,9 @@ import {
 } from '../../src/sim/circuit';
 import { LAP_FINISHED, LAP_STARTED, LapTimer } from '../../src/sim/laps';
 
+/** The car at (xM, yM) at time tS. */
+const at = (xM: number, yM: number, tS: number) => ({ xM, yM, tS });
+
 const L = 4 * 120 + 2 * Math.PI * 70;
 const p = centrePoint();
 
@@ -28,7 +31,7 @@ function drive(timer: LapTimer, s: (tS: number) => number, t0: number, t1: numbe
   for (let k = 0; k <= n; k++) {
     const t = t0 + k * dt;
     centrePointAt(s(t), p);
-    events |= timer.update(p.xM, p.yM, t);
+    events |= timer.update(at(p.xM, p.yM, t));
   }
   return events;
 }
@@ -101,8 +104,8 @@ describe('lap timer', () => {
   it('interpolates the crossing within a long step', () => {
     const timer = new LapTimer();
     // 10 m/s from x = −0.37 in steps of 0.1 s: the line is reached at t = 0.037 s.
-    timer.update(-0.37, -2, 0);
-    expect(timer.update(0.63, -2, 0.1)).toBe(LAP_STARTED);
+    timer.update(at(-0.37, -2, 0));
+    expect(timer.update(at(0.63, -2, 0.1))).toBe(LAP_STARTED);
     expect(timer.lapStartS).toBeCloseTo(0.037, 12);
   });
 
@@ -146,7 +149,7 @@ describe('lap timer', () => {
     const go = (x0: number, y0: number, x1: number, y1: number) => {
       const n = Math.ceil(Math.hypot(x1 - x0, y1 - y0) / 0.02);
       for (let k = 0; k <= n; k++) {
-        timer.update(x0 + ((x1 - x0) * k) / n, y0 + ((y1 - y0) * k) / n, t);
+        timer.update(at(x0 + ((x1 - x0) * k) / n, y0 + ((y1 - y0) * k) / n, t));
         t += dt;
       }
     };
@@ -158,7 +161,7 @@ describe('lap timer', () => {
     const q = centrePoint();
     for (let s = 3 * 120 + 70 * Math.PI; s <= L + 5; s += 0.02) {
       centrePointAt(s, q);
-      timer.update(q.xM, q.yM, t);
+      timer.update(at(q.xM, q.yM, t));
       t += dt;
     }
     expect(timer.laps.length).toBe(1);
@@ -173,7 +176,7 @@ describe('lap timer', () => {
     expect(timer.running).toBe(true);
     // Reset: back to 5 m behind the line.
     centrePointAt(-5, p);
-    timer.drop(p.xM, p.yM, 0);
+    timer.drop(at(p.xM, p.yM, 0));
     expect(timer.running).toBe(false);
     const ev = drive(timer, (t) => -5 + 20 * t, 0, 1, 0.001);
     expect(ev).toBe(LAP_STARTED);
@@ -199,7 +202,7 @@ describe('lap timer', () => {
     const timer = new LapTimer();
     drive(timer, (t) => -5 + 20 * t, 0, 2, 0.001);
     expect(timer.running).toBe(true);
-    expect(timer.update(Number.NaN, 0, 3)).toBe(0);
+    expect(timer.update(at(Number.NaN, 0, 3))).toBe(0);
     expect(timer.running).toBe(false);
   });
 });
