@@ -24,6 +24,10 @@
  * 1-second window's fps and the longest frame (the target: no 1 s window below 55 fps);
  * `--no-lab` leaves it out, `--viewports ''` runs it alone.
  *
+ * Then the shadow cars' case (./shadow-browser-bench.ts): three `shadow=` cars, every chart
+ * and the comparison charts, driven live and then replayed, fps and the whole frame's p95
+ * (the target: 60 fps, p95 < 8 ms); `--no-shadows` leaves it out.
+ *
  * Options: --seconds S, --throttle R (the rates to profile, comma-separated; default 1,4),
  * --viewports desktop,phone, --out FILE (test-results/browser-bench.json). `--minutes N` runs
  * the soak instead: N minutes of the drive on the desktop viewport, with
@@ -44,6 +48,7 @@ import { loadavg } from 'node:os';
 import type { CDPSession, Page } from 'playwright-core';
 import { type DeviceOptions, resultPath, startSession } from '../tests/e2e/harness';
 import { type BreakdownRow, mainThreadBreakdown } from './trace-breakdown';
+import { shadowBrowserBench } from './shadow-browser-bench';
 
 function arg(name: string, fallback: number): number {
   const i = process.argv.indexOf(`--${name}`);
@@ -296,7 +301,11 @@ async function main(): Promise<void> {
     profiles.push(...(await profileViewport(v, rates, seconds)));
   }
   const lab = process.argv.includes('--no-lab') ? null : await labBench();
-  const result = { profiles, lab, loadAverage: loadavg() };
+  // Three shadow cars, the replay and every chart (bench/shadow-browser-bench.ts).
+  const shadows = process.argv.includes('--no-shadows')
+    ? null
+    : await shadowBrowserBench(seconds, width, height);
+  const result = { profiles, lab, shadows, loadAverage: loadavg() };
   writeFileSync(outPath, `${JSON.stringify(result, null, 2)}\n`);
   console.log(`written to ${outPath} (machine load average ${loadavg()[0]!.toFixed(2)})`);
   for (const p of profiles) {
