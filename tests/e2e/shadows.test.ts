@@ -1,7 +1,8 @@
 /**
  * Shadow cars in headless Chromium: a link with `shadow=corvette` (the default preset, the
  * driver's own setup) and `shadow=hatchback`; a keyboard drive; the same-setup shadow is
- * exactly where the driver is (===), the hatchback more than a metre away; one added with the
+ * exactly where the driver is (===), the hatchback more than a metre away, also after the
+ * replay jumped to the start and played (the shadows follow its seeks); one added with the
  * button and one removed with its Remove button, the fragment listing them; the comparison
  * charts' lines; screenshots on a desktop and a phone viewport.
  */
@@ -77,6 +78,32 @@ describe.skipIf(!available)('shadow cars', () => {
     await page
       .locator('.shadow-cars')
       .screenshot({ path: resultPath('shadows-panel-desktop.png') });
+  }, 60_000);
+
+  it('follows the replay: after a jump to the start and playing, the same setup is still on the driver', async () => {
+    await page.getByRole('button', { name: 'Replay', exact: true }).click();
+    await until(page, "h.replay.mode === 'replay'");
+    await page.getByRole('button', { name: 'Jump to start' }).click();
+    await until(page, 'h.replay.stepIndex === 0');
+    const start = await page.evaluate(() => window.__sandbox!.shadows.map((s) => s.xM));
+    expect(start).toEqual([4, 4]);
+    await page.getByRole('button', { name: 'Play' }).click();
+    await until(page, 'h.replay.timeS > 2.5');
+    await page.getByRole('button', { name: 'Pause' }).click();
+    await until(page, 'h.paused');
+    const got = await page.evaluate(() => {
+      const h = window.__sandbox!;
+      return { x: h.xM, y: h.yM, heading: h.headingRad, shadows: h.shadows };
+    });
+    expect(got.x).toBeGreaterThan(10);
+    expect(got.shadows[0]!.xM).toBe(got.x);
+    expect(got.shadows[0]!.yM).toBe(got.y);
+    expect(got.shadows[0]!.headingRad).toBe(got.heading);
+    expect(Math.hypot(got.shadows[1]!.xM - got.x, got.shadows[1]!.yM - got.y)).toBeGreaterThan(0.1);
+    await page.getByRole('button', { name: 'Drive from here' }).click();
+    await until(page, "h.replay.mode === 'live'");
+    await page.keyboard.press('p');
+    await until(page, 'h.paused');
   }, 60_000);
 
   it('adds with the button and removes with a Remove button; the fragment lists them', async () => {
