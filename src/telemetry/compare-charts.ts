@@ -88,7 +88,7 @@ export function mountCompareCharts(
   select.setAttribute('aria-label', 'Compare channel');
   for (const c of CHANNELS) {
     if (c.name === 't') continue;
-    select.append(new Option(`${c.name}${c.unit ? ` (${display(c.name).unit})` : ''}`, c.name));
+    select.append(option(doc, `${c.name}${c.unit ? ` (${display(c.name).unit})` : ''}`, c.name));
   }
   select.value = channelIndex(options.channel ?? '') > 0 ? options.channel! : 'speed';
   head.append(select);
@@ -335,4 +335,12 @@ function signed(v: number, digits: number): string {
   if (!Number.isFinite(v)) return '—';
   const s = Math.abs(v).toFixed(digits);
   return v < 0 && Number(s) !== 0 ? `−${s}` : `+${s}`;
+}
+
+/** An <option> saying `text` for `value` (no Option constructor: test DOMs lack it). */
+function option(doc: Document, text: string, value: string): HTMLOptionElement {
+  const o = doc.createElement('option');
+  o.textContent = text;
+  o.value = value;
+  return o;
 }

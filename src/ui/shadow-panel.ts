@@ -62,7 +62,7 @@ export function mountShadowPanel(
   pick.setAttribute('aria-label', 'Setup of the shadow car');
   const param = el(doc, 'select', { className: 'shadow-param' });
   param.setAttribute('aria-label', 'Parameter to change');
-  for (const p of labNumberParams()) param.append(new Option(p.text, p.name));
+  for (const p of labNumberParams()) param.append(option(doc, p.text, p.name));
   const value = el(doc, 'input', { className: 'shadow-value', type: 'number', step: 'any' });
   value.setAttribute('aria-label', 'New value');
   const change = el(doc, 'div', { className: 'shadow-change', hidden: true });
@@ -79,24 +79,30 @@ export function mountShadowPanel(
   host.append(root);
 
   let note = '';
+  const fullText = `At most ${MAX_SHADOWS} shadow cars: remove one to add another.`;
+  /** The line under the button: why it is disabled, else the last thing said. */
+  const showMessage = (): void => {
+    const text = shadows.full && note === '' ? fullText : note;
+    if (msg.textContent !== text) msg.textContent = text;
+  };
   const say = (text: string): void => {
     note = text;
-    msg.textContent = text;
+    showMessage();
   };
 
   const fillPicker = (): void => {
     const keep = pick.value;
     pick.replaceChildren();
     const presets = el(doc, 'optgroup', { label: 'Presets' });
-    for (const p of PRESETS) presets.append(new Option(shortName(p.name), `preset:${p.id}`));
+    for (const p of PRESETS) presets.append(option(doc, shortName(p.name), `preset:${p.id}`));
     const mine = el(doc, 'optgroup', { label: 'The current setup' });
-    mine.append(new Option('The current setup (a copy)', 'current'));
+    mine.append(option(doc, 'The current setup (a copy)', 'current'));
     const i = chapterIndex(setup.params);
     const below = i > 0 ? MODEL_CHAPTERS[i - 1] : undefined;
     if (below) {
-      mine.append(new Option(`At the chapter below: ${i}. ${below.title}`, `chapter:${below.id}`));
+      mine.append(option(doc, `At the chapter below: ${i}. ${below.title}`, `chapter:${below.id}`));
     }
-    mine.append(new Option('With one number changed…', CHANGE));
+    mine.append(option(doc, 'With one number changed…', CHANGE));
     pick.append(presets, mine);
     const values = Array.from(pick.options, (o) => o.value);
     pick.value = values.includes(keep) ? keep : values[0]!;
@@ -118,9 +124,8 @@ export function mountShadowPanel(
   const render = (): void => {
     const full = shadows.full;
     add.disabled = full;
-    add.title = full ? `At most ${MAX_SHADOWS} shadow cars: remove one to add another.` : '';
-    if (full) msg.textContent = add.title;
-    else msg.textContent = note;
+    add.title = full ? fullText : '';
+    showMessage();
     list.replaceChildren(
       ...shadows.shadows.map((s, k) => {
         const li = el(doc, 'li');
@@ -179,4 +184,12 @@ export function mountShadowPanel(
       root.remove();
     },
   };
+}
+
+/** An <option> saying `text` for `value` (no Option constructor: test DOMs lack it). */
+function option(doc: Document, text: string, value: string): HTMLOptionElement {
+  const o = doc.createElement('option');
+  o.textContent = text;
+  o.value = value;
+  return o;
 }
