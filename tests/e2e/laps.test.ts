@@ -1,13 +1,13 @@
 /**
- * A lap is timed in headless Chromium: reverse over the start line from the start position
- * (backwards, which starts nothing), then a path-following key controller in this test reads
- * the car's pose from the hook every ~30 ms and presses ArrowLeft/ArrowRight and ArrowUp/Down
- * to follow the circuit's centre line (pure pursuit, bends at 21 m/s, straights at 28 m/s)
- * for a whole lap. The lap time from the hook must be the lap length over the average speed
- * the hook's samples show (within 5 %); after the lap the ghost is on the track and the
- * delta is live; Export gives a file that Import takes back, and a bad file is refused with a
- * role="alert" message that changes nothing. Screenshots: desktop 1400×900, phone 390×844.
- */
+ * A lap is timed in headless Chromium. With traction and stability control on, the car
+ * reverses over the start line from the start position (backwards, which starts nothing);
+ * then a path-following key controller in this test reads the car's pose from the hook every
+ * ~30 ms and presses ArrowLeft/ArrowRight and ArrowUp/Down to follow the circuit's centre
+ * line (pure pursuit at 22 m/s) for a whole lap. The lap time from the hook must be the lap
+ * length over the average speed the hook's samples show (within 5 %); after the lap the
+ * ghost is on the track and the delta is live; Export gives a file that Import takes back,
+ * and a bad file is refused with a role="alert" message that changes nothing. Screenshots:
+ * desktop 1400×900, phone 390×844. */
 import { readFileSync, writeFileSync } from 'node:fs';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -27,6 +27,7 @@ interface Pose {
   y: number;
   heading: number;
   v: number;
+  vLong: number;
   t: number;
   lapS: number;
   count: number;
@@ -40,6 +41,7 @@ const readPose = (page: Page): Promise<Pose> =>
       y: h.yM,
       heading: h.headingRad,
       v: h.speedMps,
+      vLong: h.vLongMps,
       t: h.timeS,
       lapS: h.laps!.currentLapS,
       count: h.laps!.count,
@@ -66,24 +68,25 @@ class Keys {
 }
 
 const wrap = (a: number): number => Math.atan2(Math.sin(a), Math.cos(a));
-const onBend = (s: number): boolean => {
-  const sm = ((s % CIRCUIT_LENGTH_M) + CIRCUIT_LENGTH_M) % CIRCUIT_LENGTH_M;
-  return (
-    (sm > 120 && sm < 120 + 70 * Math.PI) || (sm > 360 + 70 * Math.PI && sm < 360 + 140 * Math.PI)
-  );
-};
+/** The controller's speed, m/s (the bends' limit is about 26 m/s at 1 g). */
+const V_TARGET_MPS = 22;
 
-/** One control decision: steer towards a point ahead on the centre line, hold the speed. */
+/**
+ * One control decision: steer towards a point ahead on the centre line (bang-bang with a dead
+ * band; the page's input shaping ramps the steering), and hold 22 m/s with the throttle alone
+ * (lifting off is enough to slow down; hard braking with the steering on would lock wheels).
+ */
 async function control(keys: Keys, p: Pose): Promise<void> {
   const tp = trackPosition(p.x, p.y, trackPositionOut());
-  const target = centrePointAt(tp.sM + 10 + 0.5 * p.v, centrePoint());
+  const target = centrePointAt(tp.sM + 15 + 0.6 * p.v, centrePoint());
   const err = wrap(Math.atan2(target.yM - p.y, target.xM - p.x) - p.heading);
-  await keys.set('ArrowLeft', err > 0.015);
-  await keys.set('ArrowRight', err < -0.015);
-  // Brake for a bend 45 m ahead.
-  const vTarget = onBend(tp.sM + 45) || onBend(tp.sM) ? 21 : 28;
-  await keys.set('ArrowUp', p.v < vTarget - 0.3);
-  await keys.set('ArrowDown', p.v > vTarget + 2);
+  // Steer only going forwards (reversing, the keys would turn the other way).
+  const forward = p.vLong > 0.5;
+  await keys.set('ArrowLeft', forward && err > 0.02);
+  await keys.set('ArrowRight', forward && err < -0.02);
+  // Off the throttle while far off line, so that the power does not turn a correction into a spin.
+  await keys.set('ArrowUp', p.v < V_TARGET_MPS - 0.3 && Math.abs(err) < 0.25);
+  await keys.set('ArrowDown', p.v > V_TARGET_MPS + 4);
 }
 
 describe.skipIf(!available)('laps', () => {
@@ -101,26 +104,43 @@ describe.skipIf(!available)('laps', () => {
 
   it('times a lap driven by keys, shows the ghost after it, exports and imports it', async () => {
     const keys = new Keys(page);
+    await page.locator('#view-canvas').focus();
+    // Traction and stability control on (keys 2 and 3), as a careful driver would.
+    await page.keyboard.press('2');
+    await page.keyboard.press('3');
+    await until(page, 'h.setup.params().aids.tcs && h.setup.params().aids.esc');
     await page.keyboard.press('r');
     await until(page, 'h.speedMps === 0 && h.laps && h.laps.count === 0');
-    await page.locator('#view-canvas').focus();
-    // Backwards over the start line: no lap starts.
+    // Backwards over the start line, straight: no lap starts.
     await keys.set('ArrowDown', true);
     await until(page, 'h.xM < -6', 20_000);
     await keys.set('ArrowDown', false);
+    // ↑ brakes the reverse, then drives forwards; no steering until the car moves forwards.
+    await keys.set('ArrowUp', true);
+    await until(page, 'h.vLongMps > 1', 20_000);
     expect(await page.evaluate(() => Number.isNaN(window.__sandbox!.laps!.currentLapS))).toBe(true);
 
     // Drive until the first lap is done; sample the speed over the lap.
     const samples: { t: number; v: number }[] = [];
+    const path: Pose[] = [];
     let p = await readPose(page);
     const t0 = Date.now();
     while (p.count < 1) {
-      if (Date.now() - t0 > 80_000) throw new Error(`no lap after 80 s: at ${JSON.stringify(p)}`);
+      if (Date.now() - t0 > 80_000) {
+        writeFileSync(resultPath('laps-drive.json'), JSON.stringify(path));
+        throw new Error(`no lap after 80 s: at ${JSON.stringify(p)}`);
+      }
+      if (Math.abs(trackPosition(p.x, p.y, trackPositionOut()).offsetM) > 12) {
+        writeFileSync(resultPath('laps-drive.json'), JSON.stringify(path));
+        throw new Error(`the controller left the track: at ${JSON.stringify(p)}`);
+      }
       await control(keys, p);
       await wait(25);
       p = await readPose(page);
+      path.push(p);
       if (Number.isFinite(p.lapS)) samples.push({ t: p.t, v: p.v });
     }
+    writeFileSync(resultPath('laps-drive.json'), JSON.stringify(path));
     const laps = await page.evaluate(() => {
       const l = window.__sandbox!.laps!;
       return { last: l.lastLapS, best: l.bestLapS, sectors: l.sectorsS, table: l.table() };
