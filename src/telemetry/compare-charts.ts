@@ -7,7 +7,8 @@
  *
  * The samples are the compare recorder's (./compare-recorder, taken on the physics step); the
  * charts and the lines are redrawn a few times a second from the frame loop (`frame`), and
- * only when a sample came in. A redraw copies the window into preallocated columns; their
+ * only when a sample came in, the delta chart in the frame after the channel chart (so that
+ * no frame draws both). A redraw copies the window into preallocated columns; their
  * views are made again only when the window's length changes (its first seconds).
  */
 import uPlot from 'uplot';
@@ -249,7 +250,9 @@ export function mountCompareCharts(
     deltaData = dd;
   };
 
-  const redraw = (): void => {
+  /** The delta chart waits for the next frame (the two charts' draws in different frames). */
+  let deltaDue = false;
+  const redraw = (both = true): void => {
     const n = viewCars;
     const len = rec.rowsFor(n);
     const c = channelIndex(select.value);
@@ -270,7 +273,8 @@ export function mountCompareCharts(
     }
     views(len);
     chanPlot?.setData(chanData);
-    deltaPlot?.setData(deltaData);
+    deltaDue = !both;
+    if (both) deltaPlot?.setData(deltaData);
     for (let k = 0; k < n; k++) {
       const d = rec.deltas[k]!;
       const label = source.shadows[k]!.label;
@@ -303,9 +307,14 @@ export function mountCompareCharts(
 
   return {
     frame(nowMs: number) {
+      if (deltaDue) {
+        deltaDue = false;
+        deltaPlot?.setData(deltaData);
+        return;
+      }
       if (rec.version === lastVersion || nowMs - lastDraw < intervalMs) return;
       lastDraw = nowMs;
-      redraw();
+      redraw(false);
     },
     redraw() {
       lastDraw = now();

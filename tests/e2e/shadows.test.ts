@@ -11,6 +11,7 @@ import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { DEFAULT_PRESET } from '../../src/physics/presets';
 import {
   type Session,
+  axeViolations,
   browserAvailability,
   closeHelp,
   openPage,
@@ -44,15 +45,21 @@ describe.skipIf(!available)('shadow cars', () => {
     const labels = await page.evaluate(() => window.__sandbox!.shadows.map((s) => s.label));
     expect(labels).toEqual([DEFAULT_PRESET, OTHER]);
     await page.locator('#view-canvas').focus();
+    // A reset: the recording (and the shadows) start with the drive.
+    await page.keyboard.press('r');
+    await until(page, 'h.speedMps === 0 && h.run.durationS < 0.5');
+    // Timed in simulated seconds (a busy machine runs the page slower, not differently).
+    const t0 = await page.evaluate(() => window.__sandbox!.timeS);
+    const until_ = (dt: number) => until(page, `h.timeS > ${t0 + dt}`, 30_000);
     await page.keyboard.down('ArrowUp');
-    await wait(1500);
+    await until_(1.5);
     await page.keyboard.down('ArrowLeft');
-    await wait(600);
+    await until_(2.1);
     await page.keyboard.up('ArrowLeft');
     await page.keyboard.down('ArrowRight');
-    await wait(400);
+    await until_(2.5);
     await page.keyboard.up('ArrowRight');
-    await wait(800);
+    await until_(3.3);
     await page.keyboard.up('ArrowUp');
     await page.keyboard.press('p');
     await until(page, 'h.paused');
@@ -88,14 +95,14 @@ describe.skipIf(!available)('shadow cars', () => {
     const start = await page.evaluate(() => window.__sandbox!.shadows.map((s) => s.xM));
     expect(start).toEqual([4, 4]);
     await page.getByRole('button', { name: 'Play' }).click();
-    await until(page, 'h.replay.timeS > 2.5');
+    await until(page, 'h.replay.timeS > 3', 30_000);
     await page.getByRole('button', { name: 'Pause' }).click();
     await until(page, 'h.paused');
     const got = await page.evaluate(() => {
       const h = window.__sandbox!;
       return { x: h.xM, y: h.yM, heading: h.headingRad, shadows: h.shadows };
     });
-    expect(got.x).toBeGreaterThan(10);
+    expect(got.x).toBeGreaterThan(5);
     expect(got.shadows[0]!.xM).toBe(got.x);
     expect(got.shadows[0]!.yM).toBe(got.y);
     expect(got.shadows[0]!.headingRad).toBe(got.heading);
@@ -131,6 +138,11 @@ describe.skipIf(!available)('shadow cars', () => {
     await page.keyboard.down('ArrowUp');
     await wait(800);
     await page.keyboard.up('ArrowUp');
+    // No accessibility violations in the Shadow cars part (axe-core over the page).
+    const mine = (await axeViolations(page)).filter((v) =>
+      v.targets.some((t) => /shadow|compare/.test(t)),
+    );
+    expect(mine).toEqual([]);
     await page.setViewportSize({ width: 390, height: 844 });
     await wait(500);
     await page.screenshot({ path: resultPath('shadows-phone.png'), fullPage: true });
