@@ -3,14 +3,17 @@
  * preview() API in this process (127.0.0.1, a free port), and drives Debian's Chromium through
  * playwright-core with a fresh profile (README, Tests). Never downloads a browser.
  */
+import { execFileSync } from 'node:child_process';
 import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { type BrowserContext, type CDPSession, type Page, chromium } from 'playwright-core';
-import { type PreviewServer, build, preview } from 'vite';
+import { type PreviewServer, preview } from 'vite';
 
 export const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '../..');
+/** Vite's command line, run with this Node. */
+const VITE_BIN = join(ROOT, 'node_modules', 'vite', 'bin', 'vite.js');
 /** Where screenshots and perf.json go (gitignored). */
 export const RESULTS_DIR = join(ROOT, 'test-results');
 
@@ -52,12 +55,25 @@ export async function buildAndServe(): Promise<{
 }> {
   const outDir = mkdtempSync(join(tmpdir(), 'sandbox-e2e-dist-'));
   const configFile = join(ROOT, 'vite.config.ts');
-  await build({
-    root: ROOT,
-    configFile,
-    logLevel: 'warn',
-    build: { outDir, emptyOutDir: true },
-  });
+  // The build runs in a child Node process: under tsx (the benchmarks) Vite's own code is
+  // transformed with esbuild's keepNames, and the preload helper Vite copies into the page as
+  // source text (Function.prototype.toString) would then call a `__name` the page lacks.
+  execFileSync(
+    process.execPath,
+    [
+      VITE_BIN,
+      'build',
+      '--config',
+      configFile,
+      '--outDir',
+      outDir,
+      '--emptyOutDir',
+      '--bypass-lock',
+      '--logLevel',
+      'warn',
+    ],
+    { cwd: ROOT, stdio: ['ignore', 'ignore', 'inherit'] },
+  );
   const server = await preview({
     root: ROOT,
     configFile,
