@@ -20,9 +20,10 @@
  *
  * Then the lab case (`labBench`): on the desktop viewport at 1×, the drive going on, the page's
  * test-track lab (`window.__lab`) runs every test on two setups (the current one and the
- * hatchback) in its worker, and the frame intervals over the run give the fps, the worst
- * 1-second window's fps and the longest frame (the target: no 1 s window below 55 fps);
- * `--no-lab` leaves it out, `--viewports ''` runs it alone.
+ * hatchback) in its worker, twice (a fresh worker, then warm), after 5 s of the drive alone
+ * for comparison; the frame intervals of each stretch give the fps, the worst 1-second
+ * window's fps and the longest frame (the target: no 1 s window below 55 fps). `--no-lab`
+ * leaves it out, `--viewports ''` runs it alone.
  *
  * Then the shadow cars' case (./shadow-browser-bench.ts): three `shadow=` cars, every chart
  * and the comparison charts, driven live and then replayed, fps and the whole frame's p95
@@ -315,26 +316,60 @@ async function main(): Promise<void> {
   }
 }
 
-/** What the lab case measured. */
-interface LabBench {
-  viewport: string;
-  setups: string[];
-  tests: number;
-  runs: number;
-  /** The lab's own time for the job, s (the worker's, on the page's clock). */
-  labSeconds: number;
+/** Frame figures of one stretch of the lab case. */
+interface FrameFigures {
+  seconds: number;
   frames: number;
   fps: number;
-  /** The fewest frames in any 1 s window of the run (a window ending at each frame). */
+  /** The fewest frames in any 1 s window of the stretch (a window ending at each frame). */
   worst1sFps: number;
   longestFrameMs: number;
   over25MsPct: number;
 }
 
+/** What the lab case measured. */
+interface LabBench {
+  viewport: string;
+  setups: string[];
+  tests: number;
+  /** Runs reported by each job. */
+  runs: number;
+  /** The drive alone for 5 s just before the lab (the machine's state at the time). */
+  alone: FrameFigures;
+  /** The first job (a fresh worker: its code is compiled as it goes). */
+  cold: FrameFigures;
+  /** The same job again on the same worker. */
+  warm: FrameFigures;
+}
+
+/** The figures of a run of rAF intervals, ms. */
+function frameFigures(intervals: number[], seconds: number): FrameFigures {
+  let worst = Infinity;
+  let acc = 0;
+  let lo = 0;
+  let t = 0;
+  for (let i = 0; i < intervals.length; i++) {
+    t += intervals[i]!;
+    acc += intervals[i]!;
+    while (acc - intervals[lo]! >= 1000) acc -= intervals[lo++]!;
+    if (t >= 1000) worst = Math.min(worst, ((i - lo + 1) * 1000) / acc);
+  }
+  const sum = intervals.reduce((a, b) => a + b, 0);
+  return {
+    seconds,
+    frames: intervals.length,
+    fps: (1000 * intervals.length) / sum,
+    worst1sFps: worst,
+    longestFrameMs: Math.max(...intervals),
+    over25MsPct: (100 * intervals.filter((x) => x > 25).length) / intervals.length,
+  };
+}
+
 /**
- * The lab case: the page's lab runs every test on two setups in its worker while the car is
- * driven; the rAF intervals over the run (read every 2 s from the page's frame log, which
- * keeps 1024 frames) give the fps, the worst 1-second window and the longest frame.
+ * The lab case: the car is driven; first 5 s of the drive alone, then the page's lab runs
+ * every test on two setups in its worker, twice (a fresh worker, then the same one warm). The
+ * rAF intervals (read every 250 ms from the page's frame log, which keeps 1024 frames) give
+ * each stretch's fps, worst 1-second window and longest frame.
  */
 async function labBench(): Promise<LabBench> {
   const vp = VIEWPORTS.desktop!;
@@ -357,83 +392,84 @@ async function labBench(): Promise<LabBench> {
         await wait(250);
       }
     };
+    /** Drives while `busy()` (or for `ms`), collecting the frame intervals. */
+    const stretch = async (opts: { ms?: number; lab?: boolean }): Promise<FrameFigures> => {
+      const setups = ['current', 'preset:hatchback'];
+      const s0 = await page.evaluate(
+        ({ lab, ids }) => {
+          if (lab) {
+            const l = window.__lab!;
+            l.chooseTests([
+              'acceleration',
+              'braking',
+              'topSpeed',
+              'coastDown',
+              'skidpad',
+              'stepSteer',
+              'laneChange',
+              'sineWithDwell',
+            ]);
+            l.chooseSetups(ids);
+            l.run();
+          }
+          return { frames: window.__sandbox!.frameStats().frames, atMs: performance.now() };
+        },
+        { lab: opts.lab ?? false, ids: setups },
+      );
+      const intervals: number[] = [];
+      let last = s0.frames;
+      let nowMs: number;
+      const endWall = Date.now() + (opts.ms ?? 300_000);
+      for (;;) {
+        await d.drive((Date.now() - t0) / 1000);
+        await wait(250);
+        const r = await page.evaluate((f0) => {
+          const h = window.__sandbox!;
+          const frames = h.frameStats().frames;
+          return {
+            frames,
+            intervalMs: h.frameLog(frames - f0).intervalMs,
+            running: window.__lab!.running,
+            nowMs: performance.now(),
+          };
+        }, last);
+        last = r.frames;
+        nowMs = r.nowMs;
+        intervals.push(...r.intervalMs.filter((x) => Number.isFinite(x)));
+        if (opts.lab ? !r.running : Date.now() >= endWall) break;
+        if (Date.now() >= endWall) throw new Error('the lab took more than 5 minutes');
+      }
+      return frameFigures(intervals, (nowMs - s0.atMs) / 1000);
+    };
     await drive(5000);
-    const setups = ['current', 'preset:hatchback'];
-    const start = await page.evaluate((ids) => {
-      const lab = window.__lab!;
-      lab.chooseTests([
-        'acceleration',
-        'braking',
-        'topSpeed',
-        'coastDown',
-        'skidpad',
-        'stepSteer',
-        'laneChange',
-        'sineWithDwell',
-      ]);
-      lab.chooseSetups(ids);
-      lab.run();
-      return {
-        frames: window.__sandbox!.frameStats().frames,
-        tests: lab.chosenTests().length,
-        atMs: performance.now(),
-      };
-    }, setups);
-    const intervals: number[] = [];
-    let lastFrames = start.frames;
-    let running = true;
-    let endMs = start.atMs;
-    while (running) {
-      await d.drive((Date.now() - t0) / 1000);
-      await wait(250);
-      const r = await page.evaluate((f0) => {
-        const h = window.__sandbox!;
-        const frames = h.frameStats().frames;
-        return {
-          frames,
-          intervalMs: h.frameLog(frames - f0).intervalMs,
-          running: window.__lab!.running,
-          nowMs: performance.now(),
-        };
-      }, lastFrames);
-      lastFrames = r.frames;
-      intervals.push(...r.intervalMs.filter((x) => Number.isFinite(x)));
-      running = r.running;
-      endMs = r.nowMs;
-      if (Date.now() - t0 > 300_000) throw new Error('the lab took more than 5 minutes');
-    }
+    const alone = await stretch({ ms: 5000 });
+    const cold = await stretch({ lab: true });
+    const warm = await stretch({ lab: true });
     await d.release();
-    const runs = await page.evaluate(() =>
-      window.__lab!.columns.reduce((n, c) => n + c.reports.length, 0),
-    );
-    // The worst 1 s window: for each frame, the frames that ended in the second up to it.
-    let worst = Infinity;
-    let acc = 0;
-    let lo = 0;
-    let t = 0;
-    for (let i = 0; i < intervals.length; i++) {
-      t += intervals[i]!;
-      acc += intervals[i]!;
-      while (acc - intervals[lo]! >= 1000) acc -= intervals[lo++]!;
-      if (t >= 1000) worst = Math.min(worst, ((i - lo + 1) * 1000) / acc);
-    }
-    const sum = intervals.reduce((a, b) => a + b, 0);
+    const info = await page.evaluate(() => ({
+      runs: window.__lab!.columns.reduce((n, c) => n + c.reports.length, 0),
+      tests: window.__lab!.chosenTests().length,
+    }));
     const out: LabBench = {
       viewport: vp.label,
-      setups,
-      tests: start.tests,
-      runs,
-      labSeconds: (endMs - start.atMs) / 1000,
-      frames: intervals.length,
-      fps: (1000 * intervals.length) / sum,
-      worst1sFps: worst,
-      longestFrameMs: Math.max(...intervals),
-      over25MsPct: (100 * intervals.filter((x) => x > 25).length) / intervals.length,
+      setups: ['current', 'preset:hatchback'],
+      tests: info.tests,
+      runs: info.runs,
+      alone,
+      cold,
+      warm,
     };
+    const line = (name: string, f: FrameFigures): string =>
+      `  ${name}: ${f.seconds.toFixed(1)} s, ${f.fps.toFixed(1)} fps, worst 1 s window ${f.worst1sFps.toFixed(1)} fps, ` +
+      `longest frame ${f.longestFrameMs.toFixed(1)} ms, ${f.over25MsPct.toFixed(2)} % over 25 ms` +
+      (name !== 'drive alone' && f.worst1sFps < 55 ? ' (below the 55 fps target)' : '');
     console.log(
-      `lab, ${out.tests} tests × ${setups.length} setups (${out.runs} runs, ${out.labSeconds.toFixed(1)} s) while driving, ${vp.label}: ` +
-        `${out.fps.toFixed(1)} fps, worst 1 s window ${out.worst1sFps.toFixed(1)} fps, longest frame ${out.longestFrameMs.toFixed(1)} ms, ` +
-        `${out.over25MsPct.toFixed(2)} % over 25 ms${out.worst1sFps < 55 ? ' (below the 55 fps target)' : ''}`,
+      [
+        `lab, ${out.tests} tests × ${out.setups.length} setups (${out.runs} runs a job) while driving, ${vp.label}:`,
+        line('drive alone', alone),
+        line('lab, fresh worker', cold),
+        line('lab, warm worker', warm),
+      ].join('\n'),
     );
     if (errors.length > 0) {
       console.error(`page errors in the lab case: ${errors.join('; ')}`);

@@ -65,39 +65,62 @@ export function lerp(a: number, b: number, f: number): number {
 export class SeriesRecorder {
   readonly columns: Record<string, number[]> = {};
   private count = 0;
-  private readonly names: readonly string[];
-  private last: number[] | undefined;
+  private readonly cols: number[][];
+  /** The last sample offered and not kept (every step offers one: no array per call). */
+  private readonly last: Float64Array;
+  private hasLast = false;
 
-  /** `names` are the columns, the first the abscissa; every `every`-th `add` is kept. */
+  /**
+   * `names` are the columns (at most SERIES_MAX_COLUMNS), the first the abscissa; every
+   * `every`-th `add` is kept.
+   */
   constructor(
     names: readonly string[],
     private readonly every: number,
   ) {
-    this.names = names;
+    if (names.length > SERIES_MAX_COLUMNS) {
+      throw new Error(`SeriesRecorder: ${names.length} columns, at most ${SERIES_MAX_COLUMNS}`);
+    }
     for (const n of names) this.columns[n] = [];
+    this.cols = names.map((n) => this.columns[n]!);
+    this.last = new Float64Array(names.length);
   }
 
-  /** Offers one sample (values in the order of the names). */
-  add(...values: number[]): void {
+  /**
+   * Offers one sample, the values in the order of the names (those beyond the columns are
+   * ignored). Allocates only when it keeps the sample.
+   */
+  add(v0: number, v1: number, v2 = 0, v3 = 0, v4 = 0, v5 = 0): void {
+    const l = this.last;
+    const n = l.length;
+    l[0] = v0;
+    if (n > 1) l[1] = v1;
+    if (n > 2) l[2] = v2;
+    if (n > 3) l[3] = v3;
+    if (n > 4) l[4] = v4;
+    if (n > 5) l[5] = v5;
     if (this.count++ % this.every === 0) {
-      this.push(values);
-      this.last = undefined;
+      this.pushLast();
+      this.hasLast = false;
     } else {
-      this.last = values;
+      this.hasLast = true;
     }
   }
 
   /** The columns, with the last offered sample appended if it was not kept. */
   done(): Record<string, number[]> {
-    if (this.last) this.push(this.last);
-    this.last = undefined;
+    if (this.hasLast) this.pushLast();
+    this.hasLast = false;
     return this.columns;
   }
 
-  private push(values: number[]): void {
-    this.names.forEach((n, i) => this.columns[n]!.push(round(values[i]!)));
+  private pushLast(): void {
+    for (let i = 0; i < this.cols.length; i++) this.cols[i]!.push(round(this.last[i]!));
   }
 }
+
+/** The most columns a SeriesRecorder keeps. */
+export const SERIES_MAX_COLUMNS = 6;
 
 /** Rounds to 6 significant digits (series only; results keep full precision). */
 export function round(x: number): number {

@@ -81,18 +81,25 @@ export function laneChangeTrack(widthM: number): Lane[] {
   ];
 }
 
-/** The driver's centre line through the lanes, y (m) at x (m). */
+/** Half-cosine from a at x0 to b at x1, evaluated at x. */
+function blend(a: number, b: number, x0: number, x1: number, x: number): number {
+  const u = (x - x0) / (x1 - x0);
+  return a + ((b - a) * (1 - Math.cos(Math.PI * u))) / 2;
+}
+
+/** The driver's centre line through the lanes, y (m) at x (m). Allocates nothing. */
 export function laneCentreLine(lanes: readonly Lane[], x: number): number {
-  const c = lanes.map((l) => (l.left + l.right) / 2);
-  const blend = (a: number, b: number, x0: number, x1: number): number => {
-    const u = (x - x0) / (x1 - x0);
-    return a + ((b - a) * (1 - Math.cos(Math.PI * u))) / 2;
-  };
-  if (x <= lanes[0]!.x1) return c[0]!;
-  if (x < lanes[1]!.x0) return blend(c[0]!, c[1]!, lanes[0]!.x1, lanes[1]!.x0);
-  if (x <= lanes[1]!.x1) return c[1]!;
-  if (x < lanes[2]!.x0) return blend(c[1]!, c[2]!, lanes[1]!.x1, lanes[2]!.x0);
-  return c[2]!;
+  const l0 = lanes[0]!;
+  const l1 = lanes[1]!;
+  const l2 = lanes[2]!;
+  const c0 = (l0.left + l0.right) / 2;
+  const c1 = (l1.left + l1.right) / 2;
+  const c2 = (l2.left + l2.right) / 2;
+  if (x <= l0.x1) return c0;
+  if (x < l1.x0) return blend(c0, c1, l0.x1, l1.x0, x);
+  if (x <= l1.x1) return c1;
+  if (x < l2.x0) return blend(c1, c2, l1.x1, l2.x0, x);
+  return c2;
 }
 
 /** The pure-pursuit preview driver (module comment). */
@@ -140,7 +147,7 @@ interface LaneRun {
   ys: number[];
 }
 
-/** Whether the outline of `s` is clear of the cones. */
+/** Whether the outline of `s` is clear of the cones (every step: allocates nothing). */
 function outlineClear(cfg: CarConfig, s: CarState, lanes: readonly Lane[]): boolean {
   const p = cfg.params;
   const half = p.chassis.widthM / 2;
@@ -148,13 +155,15 @@ function outlineClear(cfg: CarConfig, s: CarState, lanes: readonly Lane[]): bool
   const rear = -(p.chassis.cgToRearAxleM + LANE_OVERHANG_M);
   const co = Math.cos(s.headingRad);
   const si = Math.sin(s.headingRad);
-  for (const lx of [front, rear]) {
-    for (const ly of [half, -half]) {
-      const x = s.xM + lx * co - ly * si;
-      const y = s.yM + lx * si + ly * co;
-      for (const lane of lanes) {
-        if (x >= lane.x0 && x <= lane.x1 && (y > lane.left || y < lane.right)) return false;
-      }
+  // The four corners: front left, front right, rear left, rear right.
+  for (let k = 0; k < 4; k++) {
+    const lx = k < 2 ? front : rear;
+    const ly = k % 2 === 0 ? half : -half;
+    const x = s.xM + lx * co - ly * si;
+    const y = s.yM + lx * si + ly * co;
+    for (let j = 0; j < lanes.length; j++) {
+      const lane = lanes[j]!;
+      if (x >= lane.x0 && x <= lane.x1 && (y > lane.left || y < lane.right)) return false;
     }
   }
   return true;
