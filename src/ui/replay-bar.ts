@@ -48,6 +48,8 @@ export class ReplayBar {
   private readonly liveGroup: HTMLElement;
   private readonly replayGroup: HTMLElement;
   private readonly clock: HTMLElement;
+  private readonly liveClock: HTMLElement;
+  private statusTimer = 0;
   private pendingSeek = -1;
   private lastRefreshMs = Number.NEGATIVE_INFINITY;
   private shownMode = '';
@@ -77,7 +79,9 @@ export class ReplayBar {
     const save = (): HTMLButtonElement => button('Save', 'Save recording', () => this.save());
 
     this.liveGroup = el(doc, 'div', { className: 'replay-group' });
+    this.liveClock = el(doc, 'span', { className: 'replay-live-clock' });
     this.liveGroup.append(
+      this.liveClock,
       button('Replay', 'Replay', () => this.enter()),
       load(),
       save(),
@@ -172,7 +176,12 @@ export class ReplayBar {
       this.replayGroup.hidden = mode !== 'replay';
       this.root.dataset.mode = mode;
     }
-    if (mode !== 'replay') return;
+    const rec = app.recording;
+    if (mode !== 'replay') {
+      const text = `Recording ${rec.durationS.toFixed(1)} s`;
+      if (this.liveClock.textContent !== text) this.liveClock.textContent = text;
+      return;
+    }
     const playing = !app.paused;
     const want = playing ? 'Pause' : 'Play';
     if (this.playButton.getAttribute('aria-label') !== want) {
@@ -180,7 +189,6 @@ export class ReplayBar {
       this.playButton.title = `${want} (P)`;
       this.playButton.textContent = playing ? '❚❚' : '▶';
     }
-    const rec = app.recording;
     const max = String(rec.lengthSteps);
     if (this.timeline.max !== max) this.timeline.max = max;
     if (this.pendingSeek < 0) this.timeline.value = String(rec.stepCount);
@@ -269,9 +277,14 @@ export class ReplayBar {
     return true;
   }
 
+  /** Says `text` (an error in the alert line, kept; news in the status line, for 8 s). */
   private say(text: string, isError: boolean): void {
     this.alert.textContent = isError ? text : '';
     this.status.textContent = isError ? '' : text;
+    const win = this.root.ownerDocument.defaultView;
+    if (!win) return;
+    win.clearTimeout(this.statusTimer);
+    if (!isError) this.statusTimer = win.setTimeout(() => (this.status.textContent = ''), 8000);
   }
 }
 
