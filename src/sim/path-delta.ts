@@ -9,8 +9,10 @@
  *  - the time delta is the time the driver was at that point minus now (negative behind).
  *
  * Ahead of the driver there is no path yet: the point is projected onto the line of the last
- * segment (the driver's heading), and the time is that distance at the driver's speed now.
- * Behind the oldest point kept, the same along the first segment at its speed.
+ * segment (the driver's heading), and the time is that distance at the other car's speed (how
+ * long ago it was where the driver is, as a gap to a car ahead is timed; the driver's own
+ * speed would make it endless when the driver stops or spins). Behind the oldest point kept,
+ * the same along the first segment at the driver's speed there.
  *
  * Where the path passes the same place twice (laps), the nearest point is ambiguous: among
  * the passes (local minima of the distance) within `AMBIGUITY_M` of the nearest, the one
@@ -42,14 +44,19 @@ export interface PathDelta {
   alongM: number;
 }
 
-/** A point of the driver's path: where, when, how fast (a CarState has these fields). */
+/** A point of the driver's path: where and when (a CarState has these fields). */
 export interface TrailPoint {
   /** Time, s. */
   timeS: number;
   /** Position, m. */
   xM: number;
   yM: number;
-  /** Body-frame velocity, m/s (its magnitude is the speed). */
+}
+
+/** The other car as `project` reads it: position and body-frame velocity (a CarState). */
+export interface TrailCar {
+  xM: number;
+  yM: number;
   vLongMps: number;
   vLatMps: number;
 }
@@ -70,8 +77,6 @@ export class PathTrail {
   private readonly us: Float64Array;
   private head = 0;
   private count = 0;
-  /** Speed at the newest point, m/s. */
-  private speedNow = 0;
   /** Time now (the newest push, even if its point was not kept), s. */
   private timeNow = 0;
 
@@ -102,12 +107,11 @@ export class PathTrail {
   clear(): void {
     this.head = 0;
     this.count = 0;
-    this.speedNow = 0;
     this.timeNow = 0;
   }
 
   /**
-   * The driver is at `p` (position, time and velocity; a CarState is one). Times must not
+   * The driver is at `p` (position and time; a CarState is one). Times must not
    * decrease. Read from an object, not passed as numbers: doubles passed to a call that is not
    * inlined are boxed, and this runs on the physics step.
    */
@@ -116,7 +120,6 @@ export class PathTrail {
     const xM = p.xM;
     const yM = p.yM;
     this.timeNow = timeS;
-    this.speedNow = Math.sqrt(p.vLongMps * p.vLongMps + p.vLatMps * p.vLatMps);
     let s = 0;
     if (this.count > 0) {
       const last = this.slot(this.count - 1);
@@ -146,7 +149,7 @@ export class PathTrail {
    * and one over the distances it kept; no calls in the loops (a double returned from a call
    * that is not inlined is boxed).
    */
-  project(car: Readonly<{ xM: number; yM: number }>, out: PathDelta): void {
+  project(car: Readonly<TrailCar>, out: PathDelta): void {
     const xM = car.xM;
     const yM = car.yM;
     const n = this.count;
@@ -222,12 +225,10 @@ export class PathTrail {
     let along: number;
     let timeAt: number;
     if (pick === n - 2 && u > 1) {
-      // Ahead of the path: along the last segment's line, at the speed now.
+      // Ahead of the path: along the last segment's line, at the other car's speed.
       along = s0 + u * segLen;
-      timeAt =
-        this.speedNow >= MIN_EXTRAPOLATION_SPEED_MPS
-          ? this.timeNow + (along - sNow) / this.speedNow
-          : Number.NaN;
+      const v = Math.sqrt(car.vLongMps * car.vLongMps + car.vLatMps * car.vLatMps);
+      timeAt = v >= MIN_EXTRAPOLATION_SPEED_MPS ? this.timeNow + (along - sNow) / v : Number.NaN;
     } else if (pick === 0 && u < 0) {
       // Behind the oldest point: along the first segment's line, at its speed.
       along = s0 + u * segLen;
