@@ -18,7 +18,15 @@ import {
   trackPosition,
   trackPositionOut,
 } from '../../src/sim/circuit';
-import { type Session, browserAvailability, openPage, resultPath, until, wait } from './harness';
+import {
+  type Session,
+  axeViolations,
+  browserAvailability,
+  openPage,
+  resultPath,
+  until,
+  wait,
+} from './harness';
 
 const { available } = browserAvailability();
 
@@ -220,6 +228,7 @@ describe.skipIf(!available)('laps', () => {
     );
     expect(await panel.locator('tr.laps-best').count()).toBe(1);
     await panel.screenshot({ path: resultPath('laps-panel.png') });
+    writeFileSync(resultPath('laps-axe.json'), JSON.stringify(await axeViolations(page), null, 1));
 
     // The phone layout.
     await page.setViewportSize({ width: 390, height: 844 });
