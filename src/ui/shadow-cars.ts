@@ -53,7 +53,8 @@ export function choiceOfToken(token: string): string {
 
 /** The shadow cars of the page. */
 export class ShadowCars {
-  readonly fleet = new ShadowFleet();
+  /** The shadows; their keyframes on the replay's own step indices. */
+  readonly fleet: ShadowFleet;
   /** Drawn on the view (added to the renderer by the constructor). */
   readonly layer = new GhostCarsLayer();
   readonly compare: CompareRecorder;
@@ -67,6 +68,7 @@ export class ShadowCars {
     options: { readonly windowS?: number } = {},
   ) {
     const dtS = app.loop.options.dtS;
+    this.fleet = new ShadowFleet(app.replay.keyframes.everySteps);
     this.compare = new CompareRecorder({
       dtS,
       every: Math.max(1, Math.round(0.01 / dtS)),

@@ -93,6 +93,29 @@ describe('shadow cars on the App', () => {
     );
   });
 
+  it('follows the replay’s seeks: back to the middle and forward again, the same setup === the driver', () => {
+    const { app, shadows, frames } = makeApp();
+    shadows.add('current');
+    shadows.add('preset:rally-gravel');
+    press('keydown', 'ArrowUp');
+    press('keydown', 'ArrowLeft');
+    frames(200);
+    press('keyup', 'ArrowLeft');
+    frames(100);
+    press('keyup', 'ArrowUp');
+    const end = pose(app.state);
+    const rallyEnd = pose(shadows.shadows[1]!.state);
+    app.enterReplay();
+    for (const target of [2500, 1234, 0, 4999, app.recording.lengthSteps]) {
+      app.replay.seek(target);
+      expect(app.recording.stepCount).toBe(target);
+      expect(pose(shadows.shadows[0]!.state)).toEqual(pose(app.state));
+    }
+    // At the end again, each shadow is where it was at the end of the drive.
+    expect(pose(app.state)).toEqual(end);
+    expect(pose(shadows.shadows[1]!.state)).toEqual(rallyEnd);
+  });
+
   it('restarts beside the driver on a reset and on a setup change', () => {
     const { app, setup, shadows, frames } = makeApp();
     shadows.add('preset:hatchback');
