@@ -80,8 +80,9 @@ export function mountLapPanel(host: HTMLElement, session: LapSession): LapPanel 
   const sectors = el(doc, 'table', { className: 'laps-sectors' });
   sectors.createCaption().textContent = 'Sector times, s';
   const sh = sectors.createTHead().insertRow();
-  for (const h of ['', 'S1', 'S2', 'S3'])
-    sh.append(el(doc, 'th', { textContent: h, scope: 'col' }));
+  // The corner cell is a td: it heads nothing.
+  sh.append(el(doc, 'td'));
+  for (const h of ['S1', 'S2', 'S3']) sh.append(el(doc, 'th', { textContent: h, scope: 'col' }));
   const sb = sectors.createTBody();
   const sectorRow = (name: string): HTMLTableCellElement[] => {
     const r = sb.insertRow();

@@ -228,7 +228,7 @@ describe.skipIf(!available)('laps', () => {
     );
     expect(await panel.locator('tr.laps-best').count()).toBe(1);
     await panel.screenshot({ path: resultPath('laps-panel.png') });
-    writeFileSync(resultPath('laps-axe.json'), JSON.stringify(await axeViolations(page), null, 1));
+    expect(await axeViolations(page)).toEqual([]);
 
     // The phone layout.
     await page.setViewportSize({ width: 390, height: 844 });
