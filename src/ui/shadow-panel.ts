@@ -90,14 +90,18 @@ export function mountShadowPanel(
     showMessage();
   };
 
+  let shownChapter = Number.NaN;
+  /** Fills the picker; again only when the chapter below changes (a slider drags on). */
   const fillPicker = (): void => {
+    const i = chapterIndex(setup.params);
+    if (i === shownChapter) return;
+    shownChapter = i;
     const keep = pick.value;
     pick.replaceChildren();
     const presets = el(doc, 'optgroup', { label: 'Presets' });
     for (const p of PRESETS) presets.append(option(doc, shortName(p.name), `preset:${p.id}`));
     const mine = el(doc, 'optgroup', { label: 'The current setup' });
     mine.append(option(doc, 'The current setup (a copy)', 'current'));
-    const i = chapterIndex(setup.params);
     const below = i > 0 ? MODEL_CHAPTERS[i - 1] : undefined;
     if (below) {
       mine.append(option(doc, `At the chapter below: ${i}. ${below.title}`, `chapter:${below.id}`));
