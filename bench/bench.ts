@@ -25,6 +25,7 @@ import { TelemetryWriter } from '../src/sim/format';
 import { runScenario } from '../src/sim/runner';
 import { parseScenario } from '../src/sim/scenario';
 import { shadowBench } from './shadow-bench';
+import { replayBench } from './replay-bench';
 
 const quick = process.argv.includes('--quick');
 const DT = 0.001;
@@ -324,6 +325,15 @@ async function main(): Promise<void> {
 await main();
 // The shadow cars' cost per step (bench/shadow-bench.ts).
 await printShadowBench();
+// The recording's memory and the replay's seeks (bench/replay-bench.ts).
+printRows(replayBench(quick));
+
+function printRows({ rows, json }: { rows: [string, string, string][]; json: object }): void {
+  const w0 = Math.max(...rows.map((r) => r[0].length));
+  const w1 = Math.max(...rows.map((r) => r[1].length));
+  for (const [a, b, c] of rows) console.log(`${a.padEnd(w0)}  ${b.padEnd(w1)}  ${c}`);
+  console.log(JSON.stringify(json));
+}
 
 async function printShadowBench(): Promise<void> {
   const { rows, json } = await shadowBench(quick);
