@@ -217,18 +217,22 @@ export function mountLapPanel(host: HTMLElement, session: LapSession): LapPanel 
             ? 'Sector 2'
             : 'Sector 3';
     state.classList.toggle('laps-warn', running && t.invalidReason !== '');
-    // The current lap's finished sectors, and the one in progress running (in italics).
+    // The current lap's finished sectors (green when faster than the best lap's, red when
+    // slower), and the one in progress running (in italics).
+    const best = t.best?.sectorsS ?? session.ghost?.sectorsS;
     const splits = t.splitsS;
     for (let k = 0; k < 3; k++) {
       const from = k === 0 ? 0 : splits[k - 1]!;
       const to = k < 2 ? splits[k]! : Number.NaN;
       const inProgress = running && k === t.nextLine;
-      curCells[k]!.textContent = formatLapS(
-        !running ? Number.NaN : inProgress ? lapS - from : to - from,
-      );
-      curCells[k]!.classList.toggle('laps-running', inProgress);
+      const v = !running ? Number.NaN : inProgress ? lapS - from : to - from;
+      const ref = best?.[k] ?? Number.NaN;
+      const cell = curCells[k]!;
+      cell.textContent = formatLapS(v);
+      cell.classList.toggle('laps-running', inProgress);
+      cell.classList.toggle('laps-faster', !inProgress && v < ref);
+      cell.classList.toggle('laps-slower', !inProgress && v > ref);
     }
-    const best = t.best?.sectorsS ?? session.ghost?.sectorsS;
     for (let k = 0; k < 3; k++) bestCells[k]!.textContent = formatLapS(best?.[k] ?? Number.NaN);
     renderRows();
     const g = session.ghost;

@@ -131,6 +131,12 @@ describe('Laps panel', () => {
     expect(delta.classList.contains('laps-ahead')).toBe(true);
     expect(delta.textContent).toMatch(/^−\d\.\d\d s$/);
     expect(hook.mapDraws).toBeGreaterThan(10);
+    // Sector 1 done at 30 m/s (at 10.27 s against the best lap's L/3/25 = 12.26 s): green.
+    drive(30, 1);
+    const s1 = host.querySelectorAll('.laps-sectors tbody tr')[0]!.querySelectorAll('td');
+    expect(Number(s1[0]!.textContent)).toBeCloseTo(0.3 + (L / 3 - 7.5) / 30, 2);
+    expect(s1[0]!.classList.contains('laps-faster')).toBe(true);
+    expect(s1[1]!.classList.contains('laps-running')).toBe(true);
   });
 
   it('drops the lap in progress on a reset', () => {
