@@ -3,9 +3,10 @@
  * its 10 ms samples, and the live delta, the car's lap time minus the ghost's time at the
  * point of its path nearest to the car. Pure and DOM-free; allocates nothing.
  *
- * The nearest point is searched from the last match along the ghost's path (forwards, then a
- * few samples back), so that the match moves with the car round the lap and never jumps to the
- * other side of the circuit; within a sample interval the car is projected on the segment, so
+ * The nearest point is searched near the last match along the ghost's path (half a second
+ * back, three seconds or more ahead), so that the match moves with the car round the lap and
+ * never jumps to the other side of the circuit; only a lost match (a ghost loaded mid-lap)
+ * searches the whole path. Within a sample interval the car is projected on the segment, so
  * that the ghost's time there is interpolated.
  */
 import type { Ghost } from './ghost-file';
@@ -49,15 +50,26 @@ function dist2(xs: Float64Array, ys: Float64Array, k: number, xM: number, yM: nu
 
 /** How many samples back of the last match the search looks (a car that slowed or reversed a little). */
 const BACK_SAMPLES = 50;
+/**
+ * How many samples ahead of the last match the search looks at least (3 s of the ghost's lap:
+ * more than the car gains between two matches, and past any bump of the distance a wobble of
+ * the path makes); it goes on while the nearest point is in the last part of the window.
+ */
+const AHEAD_SAMPLES = 300;
 
 /** Finds the ghost's time at the point of its path nearest to the car (see the file comment). */
 export class GhostMatcher {
-  /** Sample index of the last match. */
+  /** Sample index of the last match; −1: none, the next search is over the whole path. */
   index = 0;
 
-  /** Starts a lap: the match goes back to the ghost's start. */
+  /** Starts a lap: the match goes back to the ghost's start (the car is on the line). */
   restart(): void {
     this.index = 0;
+  }
+
+  /** Forgets the match: the next search looks at the whole path (a ghost loaded mid-lap). */
+  lose(): void {
+    this.index = -1;
   }
 
   /**
@@ -69,22 +81,36 @@ export class GhostMatcher {
     if (n < 2) return Number.NaN;
     const xs = g.xM;
     const ys = g.yM;
-    let i = Math.min(Math.max(0, this.index), n - 1);
-    let best = dist2(xs, ys, i, xM, yM);
-    // Forwards while the distance falls (or stays: a ghost at rest repeats a pose).
-    while (i + 1 < n) {
-      const d = dist2(xs, ys, i + 1, xM, yM);
-      if (d > best) break;
-      best = d;
-      i++;
-    }
-    // A little back, in case the car fell behind the last match.
-    const stop = Math.max(0, i - BACK_SAMPLES);
-    for (let k = i - 1; k >= stop; k--) {
-      const d = dist2(xs, ys, k, xM, yM);
-      if (d >= best) break;
-      best = d;
-      i = k;
+    let i: number;
+    let best: number;
+    if (this.index < 0) {
+      // The whole path.
+      i = 0;
+      best = dist2(xs, ys, 0, xM, yM);
+      for (let k = 1; k < n; k++) {
+        const d = dist2(xs, ys, k, xM, yM);
+        if (d < best) {
+          best = d;
+          i = k;
+        }
+      }
+    } else {
+      const from = Math.min(this.index, n - 1);
+      i = from;
+      best = dist2(xs, ys, i, xM, yM);
+      // A little back, in case the car fell behind the last match, then forwards through the
+      // window, extended while the nearest point so far is in its last quarter.
+      let end = Math.min(n, from + AHEAD_SAMPLES);
+      for (let k = Math.max(0, from - BACK_SAMPLES); k < end; k++) {
+        const d = dist2(xs, ys, k, xM, yM);
+        if (d < best) {
+          best = d;
+          i = k;
+        }
+        if (k === end - 1 && end < n && i > end - AHEAD_SAMPLES / 4) {
+          end = Math.min(n, end + AHEAD_SAMPLES);
+        }
+      }
     }
     this.index = i;
     // Project on the segment before and after sample i; keep the nearer projection.

@@ -122,7 +122,8 @@ export class LapSession {
   /** Replaces the ghost (an import) or removes it (null), and stores that. */
   setGhost(g: Ghost | null): void {
     this.ghost = g;
-    this.matcher.restart();
+    // Mid-lap, the car is anywhere on the new ghost's path.
+    this.matcher.lose();
     this.note = '';
     this.save();
     this.labelGhost();

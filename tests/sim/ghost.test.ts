@@ -117,6 +117,20 @@ describe('ghost', () => {
     expect(b).toBe(a);
   });
 
+  it('finds a lost match anywhere on the path (a ghost loaded mid-lap)', () => {
+    const m = new GhostMatcher();
+    m.lose();
+    // The north straight, half a lap in, 2 m off the line; then on from there.
+    centrePointAt(L / 2, p);
+    expect(m.timeAt(ghost, p.xM, p.yM - 2)).toBeCloseTo(L / 2 / v, 3);
+    centrePointAt(L / 2 + 30, p);
+    expect(m.timeAt(ghost, p.xM, p.yM)).toBeCloseTo((L / 2 + 30) / v, 3);
+    // From the lap's start instead, the search stays near the start: it does not jump there.
+    m.restart();
+    centrePointAt(L / 2, p);
+    expect(m.timeAt(ghost, p.xM, p.yM)).toBeLessThan(L / 4 / v);
+  });
+
   it('goes through its file and back (to the file’s precision)', () => {
     const back = parseGhostJson(ghostToJson(ghost));
     expect(back.error).toBeUndefined();
