@@ -13,6 +13,9 @@
  * was driven on another preset (or there is none). Clearing or importing replaces it.
  */
 import type { App } from '../app';
+import { compileConfig } from '../physics/config';
+import { presetParams } from '../physics/presets';
+import { carDims } from '../render/car-view';
 import { type GhostCar, GhostCarsLayer, ghostCar } from '../render/ghost-cars';
 import {
   type Ghost,
@@ -63,6 +66,8 @@ export class LapSession {
   private readonly cur = timedPose();
   private lastTickMs = Number.NEGATIVE_INFINITY;
   private savePending = false;
+  /** The preset whose body the ghost car has ('' for the default body). */
+  private bodyPreset = '';
 
   constructor(
     private readonly app: App,
@@ -206,11 +211,21 @@ export class LapSession {
     }
   }
 
-  /** Labels the ghost car: "Best lap", with its preset when that is not the car's. */
+  /**
+   * Labels the ghost car: "Best lap", with its preset when that is not the car's; and gives it
+   * the body of its preset's car.
+   */
   private labelGhost(): void {
     const g = this.ghost;
     const preset = this.app.setup.presetId;
     this.car.label = g === null || g.presetId === preset ? 'Best lap' : `Best lap (${g.presetId})`;
+    if (g !== null && g.presetId !== this.bodyPreset) {
+      this.bodyPreset = g.presetId;
+      const cfg = compileConfig(presetParams(g.presetId));
+      const dims = carDims(cfg);
+      this.car.lengthM = cfg.wheelbaseM + dims.frontOverhangM + dims.rearOverhangM;
+      this.car.widthM = dims.bodyWidthM;
+    }
   }
 
   /** Places the ghost car at the current lap time (hidden when no lap runs or it has finished). */
