@@ -106,11 +106,13 @@ export class LabWatch implements LabWatcher {
   private lastMs = NaN;
   private lastClockMs = -Infinity;
   private barTopPx = -1;
+  /** The canvas's top within the view's host, CSS px (read when a watch starts). */
+  private canvasTopPx = 0;
   private offs: (() => void)[] = [];
 
   constructor(
     private readonly host: WatchHost,
-    viewHost: HTMLElement,
+    private readonly viewHost: HTMLElement,
   ) {
     this.cars.cars.push(this.car);
     const d = viewHost.ownerDocument;
@@ -184,6 +186,11 @@ export class LabWatch implements LabWatcher {
     );
     this.replay();
     this.bar.hidden = false;
+    // The HUD's chips are placed on the canvas, which need not start at the host's top (a bar
+    // above it); read once here, not per frame (it may force a layout).
+    this.canvasTopPx = this.viewHost.querySelector('canvas')?.offsetTop ?? 0;
+    this.barTopPx = -1;
+    this.placeBar();
   }
 
   stop(): void {
@@ -231,7 +238,7 @@ export class LabWatch implements LabWatcher {
     if (!chips) return;
     let bottom = 0;
     for (const r of chips.values()) bottom = Math.max(bottom, r.y + r.height);
-    const top = Math.round(bottom + 8);
+    const top = Math.round(this.canvasTopPx + bottom + 8);
     if (top === this.barTopPx) return;
     this.barTopPx = top;
     this.bar.style.top = `${top}px`;

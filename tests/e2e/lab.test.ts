@@ -13,6 +13,7 @@ import {
   axeViolations,
   browserAvailability,
   openPage,
+  overlaps,
   resultPath,
   until,
   wait,
@@ -246,6 +247,29 @@ describe.skipIf(!available)('the lab on a phone (390 × 844, touch)', () => {
 
   it('has no accessibility violations', async () => {
     expect(await axeViolations(page)).toEqual([]);
+  });
+
+  it('watches the braking run: the bar on the view, clear of the HUD and the touch buttons', async () => {
+    const watch = page.locator('button.lab-watch[data-test="braking"][data-setup="0"]');
+    await watch.scrollIntoViewIfNeeded();
+    await watch.click();
+    await until(page, '!lab.dialog.open && lab.watcher.watching && lab.watcher.timeS > 0.5');
+    const bar = page.getByRole('group', { name: 'Watching a lab run' });
+    await bar.scrollIntoViewIfNeeded();
+    const box = (await bar.boundingBox())!;
+    const layout = await page.evaluate(() => window.__sandbox!.layout());
+    const v = layout.view;
+    // Inside the view (page coordinates: the view's top left is v.x, v.y).
+    expect(box.x).toBeGreaterThanOrEqual(v.x);
+    expect(box.x + box.width).toBeLessThanOrEqual(v.x + v.width + 0.5);
+    expect(box.y).toBeGreaterThanOrEqual(v.y);
+    await page.screenshot({ path: resultPath('lab-phone-watch.png') });
+    const others = { ...layout.touch, ...layout.chips, ...layout.hud };
+    for (const [name, r] of Object.entries(others)) {
+      expect(overlaps(box, r), `${name} ${JSON.stringify(r)} ${JSON.stringify(box)}`).toBe(false);
+    }
+    await bar.getByRole('button', { name: 'Stop watching' }).click();
+    await until(page, '!lab.watcher.watching');
   });
 
   it('logged no console errors, page errors or failed requests', () => {
