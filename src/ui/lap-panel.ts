@@ -208,7 +208,7 @@ export function mountLapPanel(host: HTMLElement, session: LapSession): LapPanel 
     delta.classList.toggle('laps-ahead', d < 0);
     delta.classList.toggle('laps-behind', d > 0);
     state.textContent = !running
-      ? 'Cross the start line (the chequered line) driving east to start a lap.'
+      ? 'A lap starts when you cross the chequered start/finish line driving east (from the start position, it is just behind you).'
       : t.invalidReason !== ''
         ? `This lap will not count: ${t.invalidReason}.`
         : t.nextLine === 0

@@ -97,7 +97,7 @@ const text = (host: HTMLElement, sel: string) => host.querySelector(sel)!.textCo
 describe('Laps panel', () => {
   it('times laps, keeps the best as the ghost and shows the delta to it', () => {
     const { host, hook, items, drive } = page();
-    expect(text(host, '.laps-state')).toMatch(/^Cross the start line/);
+    expect(text(host, '.laps-state')).toMatch(/^A lap starts when you cross the chequered start/);
     // Two laps at 25 m/s from 5 m behind the line, then 10 s at 30 m/s.
     drive(25, (2 * L + 5) / 25 + 0.3);
     expect(hook.count).toBe(2);
