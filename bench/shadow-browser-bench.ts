@@ -3,8 +3,9 @@
  * charts at 60 fps with a frame p95 under 8 ms"): the page opened with three `shadow=` entries
  * on a desktop viewport, every telemetry chart ticked on, the comparison charts live, driven
  * with the keys; then, where the page has the replay transport, the drive replayed from its
- * start at 1×. Each phase reports fps (from the rAF intervals) and the whole frame's p50 / p95
- * / max (the hook's frame log: the App's work and every frame listener).
+ * start at 1×; then, for comparison on the same machine at the same time, the shadows removed
+ * and the drive going on. Each phase reports fps (from the rAF intervals) and the whole
+ * frame's p50 / p95 / max (the hook's frame log: the App's work and every frame listener).
  */
 import type { Page } from 'playwright-core';
 import { DEFAULT_PRESET } from '../src/physics/presets';
@@ -12,7 +13,9 @@ import { startSession } from '../tests/e2e/harness';
 
 /** One measured phase. */
 export interface ShadowPhase {
-  phase: 'live' | 'replay';
+  /** 'live' (three shadows, driven), 'replay' (three shadows, replayed), 'live, none' (the
+   * shadows removed, driven on: the same page's cost without them, for comparison). */
+  phase: string;
   seconds: number;
   frames: number;
   fps: number;
@@ -57,7 +60,7 @@ async function slalom(page: Page, ms: number): Promise<void> {
 
 async function measure(
   page: Page,
-  phase: 'live' | 'replay',
+  phase: string,
   seconds: number,
   during: (ms: number) => Promise<void>,
 ): Promise<ShadowPhase> {
@@ -85,7 +88,7 @@ async function measure(
     lines: r.lines.map((l) => l ?? ''),
   };
   console.log(
-    `shadows ×3, ${phase}: ${out.fps.toFixed(1)} fps; whole frame p50 ${out.wholeFrameMs.p50.toFixed(2)} ms, ` +
+    `shadows, ${phase}: ${out.fps.toFixed(1)} fps; whole frame p50 ${out.wholeFrameMs.p50.toFixed(2)} ms, ` +
       `p95 ${out.wholeFrameMs.p95.toFixed(2)} ms, max ${out.wholeFrameMs.max.toFixed(1)} ms ` +
       `(target: 60 fps, p95 < 8 ms); ${out.lines.join(' | ')}`,
   );
@@ -132,6 +135,15 @@ export async function shadowBrowserBench(
       phases.push(await measure(page, 'replay', seconds, (ms) => wait(ms)));
     } else note = 'no replay transport on the page: the replay phase was left out';
     if (note) console.log(`shadows ×3: ${note}`);
+    // The same page without them: leave the replay, remove the three, drive on.
+    const live = page.getByRole('button', { name: 'Drive from here' });
+    if (await live.isVisible()) await live.click();
+    for (const label of shadows)
+      await page.getByRole('button', { name: `Remove ${label}` }).click();
+    await page.locator('#view-canvas').focus();
+    if (await page.evaluate(() => window.__sandbox!.paused)) await page.keyboard.press('p');
+    await slalom(page, 2000);
+    phases.push(await measure(page, 'live, none', seconds, (ms) => slalom(page, ms)));
     if (errors.length > 0) {
       console.error(`page errors in the shadow case: ${errors.join('; ')}`);
       process.exitCode = 1;
