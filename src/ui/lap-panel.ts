@@ -219,7 +219,8 @@ export function mountLapPanel(host: HTMLElement, session: LapSession): LapPanel 
     state.classList.toggle('laps-warn', running && t.invalidReason !== '');
     // The current lap's finished sectors (green when faster than the best lap's, red when
     // slower), and the one in progress running (in italics).
-    const best = t.best?.sectorsS ?? session.ghost?.sectorsS;
+    // The best lap: the ghost you race (the delta's reference), else this session's best.
+    const best = session.ghost?.sectorsS ?? t.best?.sectorsS;
     const splits = t.splitsS;
     for (let k = 0; k < 3; k++) {
       const from = k === 0 ? 0 : splits[k - 1]!;
