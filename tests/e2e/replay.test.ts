@@ -117,24 +117,23 @@ describe.skipIf(!available)('the replay', () => {
     await until(page, 'h.replay.stepIndex === 0');
     await btn(page, 'Play').click();
     await until(page, 'h.replay.playing && h.replay.stepIndex > 0');
-    const mark = () =>
-      page.evaluate(() => {
+    // The steps and the frames since `since` frames, with their counted time, read at once.
+    const mark = (since: number) =>
+      page.evaluate((from) => {
         const h = window.__sandbox!;
-        return { step: h.replay.stepIndex, frames: h.frameStats().frames };
-      });
-    const a = await mark();
+        const frames = h.frameStats().frames;
+        const counted = h
+          .frameLog(frames - from)
+          .intervalMs.reduce((sum, iv) => sum + Math.min(iv, 100), 0);
+        return { step: h.replay.stepIndex, frames, counted };
+      }, since);
+    const a = await mark(0);
     await wait(800);
-    const b = await mark();
-    const counted = await page.evaluate(
-      (n) =>
-        window.__sandbox!.frameLog(n).intervalMs.reduce((sum, iv) => sum + Math.min(iv, 100), 0),
-      b.frames - a.frames,
-    );
+    const b = await mark(a.frames);
+    const counted = b.counted;
     expect(counted).toBeGreaterThan(100);
-    // Never faster than 2× the counted time (a step of carry), and not 1×.
-    const ratio = (b.step - a.step) / counted;
-    expect(ratio).toBeLessThanOrEqual(2 + 2 / counted);
-    expect(ratio).toBeGreaterThan(1.5);
+    // Twice the counted time, to the accumulator's carry (a step either way).
+    expect(Math.abs(b.step - a.step - 2 * counted)).toBeLessThanOrEqual(2);
     expect(await btn(page, 'Pause').isVisible()).toBe(true);
     await btn(page, 'Pause').click();
     await until(page, '!h.replay.playing && h.paused');
@@ -267,8 +266,9 @@ describe.skipIf(!available)('the replay bar on a phone', () => {
       expect(live).not.toBeNull();
       expect(box.x).toBeGreaterThanOrEqual(0);
       expect(box.x + box.width).toBeLessThanOrEqual(390);
-      // The strip is above the canvas: the HUD is laid out below it.
-      expect(box.y + box.height).toBeLessThanOrEqual(layout.view.y + 0.5);
+      // Over the top of the view, clear of the bottom half where the HUD and the pedals are.
+      expect(box.y).toBeGreaterThanOrEqual(layout.view.y);
+      expect(box.y + box.height).toBeLessThan(layout.view.y + layout.view.height / 2);
       const controls = bar(page).locator('button:visible, select:visible, input:visible');
       expect(await controls.count()).toBe(10);
       for (const c of await controls.all()) {
