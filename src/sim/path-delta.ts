@@ -12,7 +12,7 @@
  * segment (the driver's heading), and the time is that distance at the other car's speed (how
  * long ago it was where the driver is, as a gap to a car ahead is timed; the driver's own
  * speed would make it endless when the driver stops or spins). Behind the oldest point kept,
- * the same along the first segment at the driver's speed there.
+ * the distance and time go on along the first segment's line at the driver's speed there.
  *
  * Where the path passes the same place twice (laps), the nearest point is ambiguous: among
  * the passes (local minima of the distance) within `AMBIGUITY_M` of the nearest, the one
@@ -29,6 +29,16 @@
 const MIN_SPACING_M = 1e-6;
 /** Nearest points this much farther than the nearest still compete on continuity, m. */
 const AMBIGUITY_M = 2;
+/** With a hint, the segments this far along the path either side of it are searched, m. */
+const WINDOW_M = 50;
+/**
+ * The driver's last segment extends this far ahead for the search (a car ahead of the driver
+ * is near that line); farther, the driver's own point is what is near, m. (Not unbounded: the
+ * line would pass near far-away parts of a curving path.)
+ */
+const EXTEND_AHEAD_M = 50;
+/** A windowed answer farther than this from the path is checked against the whole path, m. */
+const FAR_M = 10;
 /** Below this speed no time is extrapolated beyond the path's ends, m/s. */
 const MIN_EXTRAPOLATION_SPEED_MPS = 0.5;
 
@@ -77,6 +87,13 @@ export class PathTrail {
   private readonly us: Float64Array;
   private head = 0;
   private count = 0;
+  /** The query of `project` (read by `scan`; fields, not arguments, so they are not boxed). */
+  private qx = 0;
+  private qy = 0;
+  private qHint = 0;
+  private qS = 0;
+  /** The segment `scan` picked. */
+  private pickI = 0;
   /** Time now (the newest push, even if its point was not kept), s. */
   private timeNow = 0;
 
@@ -145,76 +162,44 @@ export class PathTrail {
   /**
    * Projects the car at `car`'s position onto the path and writes its deltas into `out` (whose
    * `alongM` from the last call for the same car is the continuity hint; NaN for none).
-   * With fewer than two points there is no path: every field NaN. One pass over the points
-   * and one over the distances it kept; no calls in the loops (a double returned from a call
-   * that is not inlined is boxed).
+   * With fewer than two points there is no path: every field NaN.
+   *
+   * With a hint, only the segments within WINDOW_M of it along the path are searched (a car
+   * moves a fraction of a metre between samples); the whole path is searched without one, and
+   * when the window's answer is not a clear one (at its edge, or more than FAR_M off the path).
+   * No calls that take or return doubles in the loops (those are boxed when not inlined).
    */
   project(car: Readonly<TrailCar>, out: PathDelta): void {
-    const xM = car.xM;
-    const yM = car.yM;
     const n = this.count;
     if (n < 2) {
       out.deltaM = out.deltaS = out.offsetM = out.alongM = Number.NaN;
       return;
     }
-    const cap = this.capacity;
-    const xs = this.xs;
-    const ys = this.ys;
+    this.qx = car.xM;
+    this.qy = car.yM;
+    const hint = out.alongM;
+    this.qHint = hint;
+    let i0 = 0;
+    let i1 = n - 1;
+    if (hint === hint) {
+      this.qS = hint - WINDOW_M;
+      i0 = Math.max(0, this.firstAtOrAbove() - 1);
+      this.qS = hint + WINDOW_M;
+      i1 = Math.min(n - 1, this.firstAtOrAbove() + 1);
+      if (i1 - i0 < 1) {
+        i0 = 0;
+        i1 = n - 1;
+      }
+    }
+    this.scan(i0, i1);
+    const edge = (this.pickI === i0 && i0 > 0) || (this.pickI === i1 - 1 && i1 < n - 1);
+    if ((i0 > 0 || i1 < n - 1) && (edge || this.d2s[this.pickI]! > FAR_M * FAR_M)) {
+      this.scan(0, n - 1);
+    }
+    const pick = this.pickI;
     const ss = this.ss;
     const d2s = this.d2s;
     const us = this.us;
-    const first = this.slot(0);
-    // Pass 1: each segment's distance² (the first and last extend beyond the path's ends:
-    // a car behind the oldest point or ahead of the driver) and the nearest.
-    let best = Infinity;
-    let pa = first;
-    for (let i = 0; i < n - 1; i++) {
-      const pb = pa + 1 === cap ? 0 : pa + 1;
-      const ax = xs[pa]!;
-      const ay = ys[pa]!;
-      const dx = xs[pb]! - ax;
-      const dy = ys[pb]! - ay;
-      const l2 = dx * dx + dy * dy;
-      const u = l2 > 0 ? ((xM - ax) * dx + (yM - ay) * dy) / l2 : 0;
-      let w = u;
-      if (w > 1 && i !== n - 2) w = 1;
-      if (w < 0 && i !== 0) w = 0;
-      const ex = xM - (ax + w * dx);
-      const ey = yM - (ay + w * dy);
-      const d2 = ex * ex + ey * ey;
-      d2s[i] = d2;
-      us[i] = u;
-      if (d2 < best) best = d2;
-      pa = pb;
-    }
-    // Pass 2: among the passes nearly as near (segments nearer than both neighbours), the
-    // one nearest along the path to the hint.
-    const hint = out.alongM;
-    const reach = Math.sqrt(best) + AMBIGUITY_M;
-    const limit = reach * reach;
-    let pick = 0;
-    let pickCost = Infinity;
-    pa = first;
-    for (let i = 0; i < n - 1; i++) {
-      const pb = pa + 1 === cap ? 0 : pa + 1;
-      const d2 = d2s[i]!;
-      const prev = i > 0 ? d2s[i - 1]! : Infinity;
-      const next = i < n - 2 ? d2s[i + 1]! : Infinity;
-      if (d2 <= limit && d2 <= prev && d2 <= next) {
-        let cost = d2;
-        if (hint === hint) {
-          const u = us[i]!;
-          const w = u < 0 ? 0 : u > 1 ? 1 : u;
-          const along = ss[pa]! + w * (ss[pb]! - ss[pa]!);
-          cost = along > hint ? along - hint : hint - along;
-        }
-        if (cost < pickCost) {
-          pickCost = cost;
-          pick = i;
-        }
-      }
-      pa = pb;
-    }
     const u = us[pick]!;
     const a = this.slot(pick);
     const b = this.slot(pick + 1);
@@ -244,6 +229,87 @@ export class PathTrail {
     out.deltaM = along - sNow;
     out.deltaS = timeAt - this.timeNow;
     out.offsetM = Math.sqrt(d2s[pick]!);
+  }
+
+  /**
+   * Searches segments [i0, i1) (ordered; segment i joins points i and i + 1) for the car at
+   * (qx, qy) with hint qHint; leaves the pick in `pickI` and the distances² in `d2s`.
+   * Pass 1: each segment's distance² (the last one extends EXTEND_AHEAD_M beyond the driver,
+   * along the heading, for a car ahead) and the nearest. Pass 2: among
+   * the passes nearly as near (segments nearer than both neighbours), the one nearest along
+   * the path to the hint.
+   */
+  private scan(i0: number, i1: number): void {
+    const n = this.count;
+    const cap = this.capacity;
+    const xs = this.xs;
+    const ys = this.ys;
+    const ss = this.ss;
+    const d2s = this.d2s;
+    const us = this.us;
+    const xM = this.qx;
+    const yM = this.qy;
+    const hint = this.qHint;
+    const first = this.slot(i0);
+    let best = Infinity;
+    let pa = first;
+    for (let i = i0; i < i1; i++) {
+      const pb = pa + 1 === cap ? 0 : pa + 1;
+      const ax = xs[pa]!;
+      const ay = ys[pa]!;
+      const dx = xs[pb]! - ax;
+      const dy = ys[pb]! - ay;
+      const l2 = dx * dx + dy * dy;
+      const u = l2 > 0 ? ((xM - ax) * dx + (yM - ay) * dy) / l2 : 0;
+      let w = u < 0 ? 0 : u;
+      if (w > 1 && (i !== n - 2 || (w - 1) * Math.sqrt(l2) > EXTEND_AHEAD_M)) w = 1;
+      const ex = xM - (ax + w * dx);
+      const ey = yM - (ay + w * dy);
+      const d2 = ex * ex + ey * ey;
+      d2s[i] = d2;
+      us[i] = u;
+      if (d2 < best) best = d2;
+      pa = pb;
+    }
+    const reach = Math.sqrt(best) + AMBIGUITY_M;
+    const limit = reach * reach;
+    let pick = i0;
+    let pickCost = Infinity;
+    pa = first;
+    for (let i = i0; i < i1; i++) {
+      const pb = pa + 1 === cap ? 0 : pa + 1;
+      const d2 = d2s[i]!;
+      const prev = i > i0 ? d2s[i - 1]! : Infinity;
+      const next = i < i1 - 1 ? d2s[i + 1]! : Infinity;
+      if (d2 <= limit && d2 <= prev && d2 <= next) {
+        let cost = d2;
+        if (hint === hint) {
+          const u = us[i]!;
+          const w = u < 0 ? 0 : u > 1 ? 1 : u;
+          const along = ss[pa]! + w * (ss[pb]! - ss[pa]!);
+          cost = along > hint ? along - hint : hint - along;
+        }
+        if (cost < pickCost) {
+          pickCost = cost;
+          pick = i;
+        }
+      }
+      pa = pb;
+    }
+    this.pickI = pick;
+  }
+
+  /** The first ordered point whose distance along the path is ≥ `qS` (count when none). */
+  private firstAtOrAbove(): number {
+    const s = this.qS;
+    let lo = 0;
+    let hi = this.count;
+    while (lo < hi) {
+      const mid = (lo + hi) >>> 1;
+      if (this.ss[this.slot(mid)]! < s) lo = mid + 1;
+      else hi = mid;
+    }
+    return lo;
   }
 
   /** Physical slot of ordered point i (0 = oldest). */

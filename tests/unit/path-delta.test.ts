@@ -28,7 +28,7 @@ describe('PathTrail on a straight path', () => {
     fc.assert(
       fc.property(
         fc.double({ min: 2, max: 60, noNaN: true }),
-        fc.double({ min: -25, max: 25, noNaN: true }),
+        fc.double({ min: -15, max: 25, noNaN: true }), // on the path (≥ 16 m long) or ahead
         fc.double({ min: -3, max: 3, noNaN: true }),
         fc.double({ min: -Math.PI, max: Math.PI, noNaN: true }),
         fc.double({ min: 1, max: 60, noNaN: true }),
@@ -66,6 +66,25 @@ describe('PathTrail on a straight path', () => {
     expect(out.deltaM).toBeCloseTo(-0.5, 12);
     // The driver left (0, 0) at t = 0.99 (the last time it was there), reached (1, 0) at 1.
     expect(out.deltaS).toBeCloseTo(-0.005, 12);
+  });
+});
+
+describe('PathTrail beyond its ends', () => {
+  it('behind the oldest point: the distance and time go on at the driver’s speed there', () => {
+    const trail = straight(10, 3); // 30 m east from (10, −5)
+    const out = pathDelta();
+    trail.project(pt(0, 5, -5, 10), out); // 5 m behind the oldest point
+    expect(out.deltaM).toBeCloseTo(-35, 9);
+    expect(out.deltaS).toBeCloseTo(-3.5, 9);
+    expect(out.offsetM).toBeCloseTo(5, 9);
+  });
+
+  it('far ahead (beyond the extension): the driver’s own point is the nearest, still ahead', () => {
+    const trail = straight(10, 3); // the driver at (40, −5)
+    const out = pathDelta();
+    trail.project(pt(0, 120, -5, 20), out);
+    expect(out.deltaM).toBeCloseTo(80, 9);
+    expect(out.deltaS).toBeCloseTo(4, 9);
   });
 });
 
@@ -108,5 +127,45 @@ describe('PathTrail on a circle', () => {
       expect(out.deltaM).toBeGreaterThan(-10.1);
       expect(out.deltaM).toBeLessThan(-9.9);
     }
+  });
+
+  it('the search near the last answer agrees with a search of the whole path', () => {
+    fc.assert(
+      fc.property(
+        fc.double({ min: 5, max: 50, noNaN: true }),
+        fc.double({ min: 0, max: 80, noNaN: true }),
+        fc.double({ min: -4, max: 4, noNaN: true }),
+        (v, lagM, side) => {
+          // An outward spiral (no crossings): radius 15 m growing 20 m a turn, at v m/s.
+          const trail = new PathTrail(3001);
+          const near = pathDelta();
+          let a = 0;
+          let x = 15;
+          let y = 0;
+          for (let k = 0; k <= 3000; k++) {
+            const t = k / 100;
+            const r = 15 + (10 * a) / Math.PI;
+            if (k > 0) {
+              a += v / 100 / r;
+              x = r * Math.cos(a);
+              y = r * Math.sin(a);
+            }
+            trail.push(pt(t, x, y, v));
+            // Once the path is longer than the lag (the car is on it), every 10th point.
+            if (v * t < 1.3 * lagM + 10 || k % 10 !== 0) continue;
+            // The car: `lag` m of path behind, varying slowly, `side` m off it.
+            const b = a - (lagM * (1 + 0.3 * Math.sin(t))) / r;
+            const rb = 15 + (10 * b) / Math.PI + side;
+            const car = pt(t, rb * Math.cos(b), rb * Math.sin(b), v);
+            const whole = pathDelta();
+            trail.project(car, near);
+            trail.project(car, whole);
+            expect(near.deltaM).toBeCloseTo(whole.deltaM, 9);
+            expect(near.offsetM).toBeCloseTo(whole.offsetM, 9);
+          }
+        },
+      ),
+      { numRuns: 20 },
+    );
   });
 });
