@@ -29,7 +29,9 @@ const stepRow = fc.record({
 });
 
 /** Writes the rows into a stream as the recording does; returns the expected controls per step. */
-function write(stream: ControlStream, rows: fc.RecordValue<typeof stepRow>[], from: Row[]): Row[] {
+type StepRow = typeof stepRow extends fc.Arbitrary<infer T> ? T : never;
+
+function write(stream: ControlStream, rows: StepRow[], from: Row[]): Row[] {
   const out = from.slice();
   let cur: [number, number, number, number] = from.length
     ? [from.at(-1)![0], from.at(-1)![1], from.at(-1)![2], from.at(-1)![3]]
