@@ -20,8 +20,10 @@
  *
  * Then the lab case (`labBench`): on the desktop viewport at 1×, the drive going on, the page's
  * test-track lab (`window.__lab`) runs every test on two setups (the current one and the
- * hatchback) in its worker, twice (a fresh worker, then warm), after 5 s of the drive alone
- * for comparison; the frame intervals of each stretch give the fps, the worst 1-second
+ * hatchback) in its worker: on a fresh worker; then on a reloaded page whose dialog was opened
+ * first (which warms the worker) and closed, twice; after 5 s of the drive alone
+ * and 5 s with a bare worker spinning (what any busy worker costs on the machine) for
+ * comparison; the frame intervals of each stretch give the fps, the worst 1-second
  * window's fps and the longest frame (the target: no 1 s window below 55 fps). `--no-lab`
  * leaves it out, `--viewports ''` runs it alone.
  *
@@ -336,8 +338,15 @@ interface LabBench {
   runs: number;
   /** The drive alone for 5 s just before the lab (the machine's state at the time). */
   alone: FrameFigures;
+  /** The drive with a bare worker spinning for 5 s (what any busy worker costs here). */
+  spin: FrameFigures;
   /** The first job (a fresh worker: its code is compiled as it goes). */
   cold: FrameFigures;
+  /**
+   * The job on a fresh page whose lab dialog was opened first (which warms its worker, as a
+   * user's choosing tests does) and closed again.
+   */
+  warmedByDialog: FrameFigures;
   /** The same job again on the same worker. */
   warm: FrameFigures;
 }
@@ -393,10 +402,19 @@ async function labBench(): Promise<LabBench> {
       }
     };
     /** Drives while `busy()` (or for `ms`), collecting the frame intervals. */
-    const stretch = async (opts: { ms?: number; lab?: boolean }): Promise<FrameFigures> => {
+    const stretch = async (opts: {
+      ms?: number;
+      lab?: boolean;
+      spin?: boolean;
+    }): Promise<FrameFigures> => {
       const setups = ['current', 'preset:hatchback'];
       const s0 = await page.evaluate(
-        ({ lab, ids }) => {
+        ({ lab, spin, ms, ids }) => {
+          if (spin) {
+            const src = `const e = Date.now() + ${ms}; let x = 0; while (Date.now() < e) x += Math.sqrt(x + 1); postMessage(x);`;
+            const w = new Worker(URL.createObjectURL(new Blob([src], { type: 'text/javascript' })));
+            w.onmessage = () => w.terminate();
+          }
           if (lab) {
             const l = window.__lab!;
             l.chooseTests([
@@ -414,7 +432,7 @@ async function labBench(): Promise<LabBench> {
           }
           return { frames: window.__sandbox!.frameStats().frames, atMs: performance.now() };
         },
-        { lab: opts.lab ?? false, ids: setups },
+        { lab: opts.lab ?? false, spin: opts.spin ?? false, ms: opts.ms ?? 0, ids: setups },
       );
       const intervals: number[] = [];
       let last = s0.frames;
@@ -443,7 +461,19 @@ async function labBench(): Promise<LabBench> {
     };
     await drive(5000);
     const alone = await stretch({ ms: 5000 });
+    const spin = await stretch({ ms: 5000, spin: true });
     const cold = await stretch({ lab: true });
+    // A fresh page: open the dialog (its worker warms while the user would choose), close it.
+    await page.reload({ waitUntil: 'load' });
+    await page.waitForFunction(
+      () => window.__sandbox?.telemetry.mounted === true && !!window.__lab,
+    );
+    if (await page.evaluate(() => window.__sandbox!.helpVisible)) await page.keyboard.press('h');
+    await page.evaluate(() => window.__lab!.open());
+    await wait(3000);
+    await page.evaluate(() => window.__lab!.close());
+    await drive(2000);
+    const warmedByDialog = await stretch({ lab: true });
     const warm = await stretch({ lab: true });
     await d.release();
     const info = await page.evaluate(() => ({
@@ -456,19 +486,23 @@ async function labBench(): Promise<LabBench> {
       tests: info.tests,
       runs: info.runs,
       alone,
+      spin,
       cold,
+      warmedByDialog,
       warm,
     };
     const line = (name: string, f: FrameFigures): string =>
       `  ${name}: ${f.seconds.toFixed(1)} s, ${f.fps.toFixed(1)} fps, worst 1 s window ${f.worst1sFps.toFixed(1)} fps, ` +
       `longest frame ${f.longestFrameMs.toFixed(1)} ms, ${f.over25MsPct.toFixed(2)} % over 25 ms` +
-      (name !== 'drive alone' && f.worst1sFps < 55 ? ' (below the 55 fps target)' : '');
+      (name.startsWith('lab') && f.worst1sFps < 55 ? ' (below the 55 fps target)' : '');
     console.log(
       [
         `lab, ${out.tests} tests × ${out.setups.length} setups (${out.runs} runs a job) while driving, ${vp.label}:`,
         line('drive alone', alone),
+        line('a bare worker spinning', spin),
         line('lab, fresh worker', cold),
-        line('lab, warm worker', warm),
+        line('lab, worker warmed by opening the dialog', warmedByDialog),
+        line('lab, the same job again', warm),
       ].join('\n'),
     );
     if (errors.length > 0) {

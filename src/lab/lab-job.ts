@@ -11,7 +11,13 @@
  * While a long run goes (topSpeed, laneChange, sineWithDwell) more `progress` messages say how
  * far it has got (`fraction` of the run, in steps of at least 2 %). A test the setup cannot fly comes back as a report with `skipped` (why),
  * as `--test all` lists it; a run that fails otherwise comes back skipped too, with the error,
- * so that one failure does not lose the other runs. Cancelling is the page's: it terminates
+ * so that one failure does not lose the other runs.
+ *
+ * Warming: `{ kind: 'warm', setup }` makes the worker fly a few short tests (WARM_TESTS) and
+ * throw their results away, so that the engine's code is compiled before a job needs it (a
+ * fresh worker runs its first job about twice as slowly, compiling as it goes, and its
+ * compiler threads take the CPU the page's frames need; the page sends it when the lab's
+ * dialog opens). Nothing is posted back. Cancelling is the page's: it terminates
  * the worker (the runs are short, a tenth of a second each; there is nothing to clean up).
  */
 import { compileConfig } from '../physics/config';
@@ -41,6 +47,15 @@ export interface LabJobRequest {
   readonly tests: readonly TestName[];
   readonly setups: readonly LabJobSetup[];
 }
+
+/** Asks the worker to compile its code before a job (see the module comment). */
+export interface LabWarmRequest {
+  readonly kind: 'warm';
+  readonly setup: LabSetup;
+}
+
+/** The tests a warm-up flies: the engine, the brakes and the cornering model, briefly. */
+export const WARM_TESTS: readonly TestName[] = ['acceleration', 'braking', 'stepSteer'];
 
 /** What the worker says. */
 export type LabJobMessage =
@@ -121,6 +136,10 @@ export function runOne(test: TestName, setup: LabSetup, progress?: LabProgress):
  * `done`. A request that does not parse gets one `error`.
  */
 export function runLabJob(data: unknown, post: (m: LabJobMessage) => void): void {
+  if (isRecord(data) && data.kind === 'warm') {
+    warmLab(data);
+    return;
+  }
   const req = parseLabJobRequest(data);
   if (typeof req === 'string') {
     const jobId = isRecord(data) && typeof data.jobId === 'number' ? data.jobId : -1;
@@ -140,4 +159,18 @@ export function runLabJob(data: unknown, post: (m: LabJobMessage) => void): void
     }
   });
   post({ kind: 'done', jobId, total });
+}
+
+/**
+ * A warm-up (LabWarmRequest): flies WARM_TESTS on its setup and discards the reports; returns
+ * how many were flown (0 for a request without a usable setup, which is ignored).
+ */
+export function warmLab(data: unknown): number {
+  if (!isRecord(data) || data.kind !== 'warm' || !isRecord(data.setup)) return 0;
+  const { presetId, params, dtS } = data.setup;
+  if (typeof presetId !== 'string' || !isRecord(params) || typeof dtS !== 'number') return 0;
+  if (!(dtS > 0) || dtS > 0.05) return 0;
+  const setup = data.setup as unknown as LabSetup;
+  for (const t of WARM_TESTS) runOne(t, setup);
+  return WARM_TESTS.length;
 }

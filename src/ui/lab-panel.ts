@@ -251,6 +251,9 @@ export class LabPanel {
   open(): void {
     this.fillPickers(this.pickers.map((p) => p.value));
     if (!this.dialog.open) this.dialog.showModal();
+    // The worker compiles its code while the user chooses (a cold one costs the page frames).
+    const current = resolveLabSetup('current', this.options.source, this.dtS);
+    if (current && typeof current !== 'string') this.runner.warm(current.setup);
     // Reports that came while the dialog was closed (their tables wait for it to open).
     if (this.tablesPending) this.scheduleTables(true);
   }

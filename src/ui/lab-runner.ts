@@ -3,13 +3,14 @@
  * cancels it by terminating the worker (a new one is made for the next job). The worker is
  * made by a factory, so that tests can hand in a fake one.
  */
-import type { LabJobMessage, LabJobRequest } from '../lab/lab-job';
+import type { LabJobMessage, LabJobRequest, LabWarmRequest } from '../lab/lab-job';
+import type { LabSetup } from '../lab/lab';
 
 /** The part of a Worker the runner uses. */
 export interface LabWorkerLike {
   onmessage: ((e: MessageEvent<LabJobMessage>) => void) | null;
   onerror: ((e: ErrorEvent) => void) | null;
-  postMessage(m: LabJobRequest): void;
+  postMessage(m: LabJobRequest | LabWarmRequest): void;
   terminate(): void;
 }
 
@@ -40,6 +41,21 @@ export class LabRunner {
   /** Whether a job is under way. */
   get running(): boolean {
     return this.runningValue;
+  }
+
+  /**
+   * Makes the worker now, if there is none, and has it compile its code on `setup`
+   * (../lab/lab-job.ts, warming), so that the next job starts warm. Quiet: a worker that
+   * cannot be made is reported by the job that needs it.
+   */
+  warm(setup: LabSetup): void {
+    if (this.worker) return;
+    try {
+      this.worker = this.makeWorker();
+    } catch {
+      return;
+    }
+    this.worker.postMessage({ kind: 'warm', setup });
   }
 
   /** Starts a job (cancelling one under way); returns its id. */

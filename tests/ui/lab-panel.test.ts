@@ -5,8 +5,10 @@ import { type LabReport, runTest } from '../../src/lab/lab';
 import {
   type LabJobMessage,
   type LabJobRequest,
+  WARM_TESTS,
   parseLabJobRequest,
   runLabJob,
+  warmLab,
 } from '../../src/lab/lab-job';
 import { presetParams } from '../../src/physics/presets';
 import { labExportCsv, labExportJson } from '../../src/ui/lab-export';
@@ -230,6 +232,33 @@ describe('the runner (the page’s side of the worker)', () => {
       onFailure: () => undefined,
     });
     expect(workers).toHaveLength(2);
+  });
+
+  it('warms a worker before its first job (made once, reused by the job), quietly', () => {
+    const workers: FakeWorker[] = [];
+    const runner = new LabRunner(() => {
+      const w = new FakeWorker(false);
+      workers.push(w);
+      return w;
+    });
+    runner.warm(corvette);
+    runner.warm(corvette);
+    expect(workers).toHaveLength(1);
+    expect(workers[0]!.posted).toEqual([{ kind: 'warm', setup: corvette }]);
+    expect(runner.running).toBe(false);
+    runner.run(['braking'], [{ label: 'C', setup: corvette }], {
+      onMessage: () => undefined,
+      onFailure: () => undefined,
+    });
+    expect(workers).toHaveLength(1);
+    expect(workers[0]!.posted.map((m) => m.kind)).toEqual(['warm', 'run']);
+    // The worker's side: a warm-up flies its tests and says nothing; a bad one is ignored.
+    const said: LabJobMessage[] = [];
+    runLabJob({ kind: 'warm', setup: corvette }, (m) => said.push(m));
+    expect(said).toEqual([]);
+    expect(warmLab({ kind: 'warm', setup: corvette })).toBe(WARM_TESTS.length);
+    expect(warmLab({ kind: 'warm', setup: { presetId: 'x', params: {}, dtS: 1 } })).toBe(0);
+    expect(warmLab({ kind: 'warm' })).toBe(0);
   });
 
   it('says when the worker fails', () => {
@@ -592,6 +621,9 @@ describe('the lab panel (DOM)', () => {
       watcher,
     });
     expect(lab.watcher).toBe(watcher);
+    // Opening the dialog warms the worker (a FakeWorker answers a warm-up with nothing).
+    lab.open();
+    lab.close();
     lab.chooseTests(['braking', 'skidpad']);
     lab.chooseSetups(['current', 'chapter:basic']);
     lab.open();
