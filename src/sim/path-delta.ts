@@ -29,6 +29,8 @@
 const MIN_SPACING_M = 1e-6;
 /** Nearest points this much farther than the nearest still compete on continuity, m. */
 const AMBIGUITY_M = 2;
+/** Segments per block of the search's pruning (see `scan`). */
+const BLOCK = 32;
 /** With a hint, the segments this far along the path either side of it are searched, m. */
 const WINDOW_M = 50;
 /**
@@ -37,8 +39,6 @@ const WINDOW_M = 50;
  * line would pass near far-away parts of a curving path.)
  */
 const EXTEND_AHEAD_M = 50;
-/** A windowed answer farther than this from the path is checked against the whole path, m. */
-const FAR_M = 10;
 /** Below this speed no time is extrapolated beyond the path's ends, m/s. */
 const MIN_EXTRAPOLATION_SPEED_MPS = 0.5;
 
@@ -166,7 +166,7 @@ export class PathTrail {
    *
    * With a hint, only the segments within WINDOW_M of it along the path are searched (a car
    * moves a fraction of a metre between samples); the whole path is searched without one, and
-   * when the window's answer is not a clear one (at its edge, or more than FAR_M off the path).
+   * when the window's nearest segment is at its edge (the path may come nearer outside it).
    * No calls that take or return doubles in the loops (those are boxed when not inlined).
    */
   project(car: Readonly<TrailCar>, out: PathDelta): void {
@@ -192,8 +192,8 @@ export class PathTrail {
       }
     }
     this.scan(i0, i1);
-    const edge = (this.pickI === i0 && i0 > 0) || (this.pickI === i1 - 1 && i1 < n - 1);
-    if ((i0 > 0 || i1 < n - 1) && (edge || this.d2s[this.pickI]! > FAR_M * FAR_M)) {
+    // The nearest at the window's edge: the path may come nearer outside it.
+    if ((this.pickI === i0 && i0 > 0) || (this.pickI === i1 - 1 && i1 < n - 1)) {
       this.scan(0, n - 1);
     }
     const pick = this.pickI;
@@ -251,31 +251,55 @@ export class PathTrail {
     const yM = this.qy;
     const hint = this.qHint;
     const first = this.slot(i0);
-    let best = Infinity;
-    let pa = first;
-    for (let i = i0; i < i1; i++) {
-      const pb = pa + 1 === cap ? 0 : pa + 1;
-      const ax = xs[pa]!;
-      const ay = ys[pa]!;
-      const dx = xs[pb]! - ax;
-      const dy = ys[pb]! - ay;
-      const l2 = dx * dx + dy * dy;
-      const u = l2 > 0 ? ((xM - ax) * dx + (yM - ay) * dy) / l2 : 0;
-      let w = u < 0 ? 0 : u;
-      if (w > 1 && (i !== n - 2 || (w - 1) * Math.sqrt(l2) > EXTEND_AHEAD_M)) w = 1;
-      const ex = xM - (ax + w * dx);
-      const ey = yM - (ay + w * dy);
+    // Blocks of BLOCK segments: every point of a block lies within the block's length along
+    // the path of its first point, so a block whose first point is farther than that length
+    // (+ the extension ahead, + AMBIGUITY_M) beyond the nearest block start cannot hold the
+    // nearest segment nor one that competes with it: its distances count as infinite.
+    let upper = Infinity;
+    for (let i = i0; i <= i1; i += BLOCK) {
+      const p = this.slot(i);
+      const ex = xM - xs[p]!;
+      const ey = yM - ys[p]!;
       const d2 = ex * ex + ey * ey;
-      d2s[i] = d2;
-      us[i] = u;
-      if (d2 < best) best = d2;
-      pa = pb;
+      if (d2 < upper) upper = d2;
+    }
+    const bound = Math.sqrt(upper) + AMBIGUITY_M;
+    let best = Infinity;
+    for (let b0 = i0; b0 < i1; b0 += BLOCK) {
+      const b1 = b0 + BLOCK < i1 ? b0 + BLOCK : i1;
+      let pa = this.slot(b0);
+      const ex0 = xM - xs[pa]!;
+      const ey0 = yM - ys[pa]!;
+      let reachM = ss[this.slot(b1)]! - ss[pa]!;
+      if (b1 === n - 1) reachM += EXTEND_AHEAD_M;
+      if (Math.sqrt(ex0 * ex0 + ey0 * ey0) - reachM > bound) {
+        for (let i = b0; i < b1; i++) d2s[i] = Infinity;
+        continue;
+      }
+      for (let i = b0; i < b1; i++) {
+        const pb = pa + 1 === cap ? 0 : pa + 1;
+        const ax = xs[pa]!;
+        const ay = ys[pa]!;
+        const dx = xs[pb]! - ax;
+        const dy = ys[pb]! - ay;
+        const l2 = dx * dx + dy * dy;
+        const u = l2 > 0 ? ((xM - ax) * dx + (yM - ay) * dy) / l2 : 0;
+        let w = u < 0 ? 0 : u;
+        if (w > 1 && (i !== n - 2 || (w - 1) * Math.sqrt(l2) > EXTEND_AHEAD_M)) w = 1;
+        const ex = xM - (ax + w * dx);
+        const ey = yM - (ay + w * dy);
+        const d2 = ex * ex + ey * ey;
+        d2s[i] = d2;
+        us[i] = u;
+        if (d2 < best) best = d2;
+        pa = pb;
+      }
     }
     const reach = Math.sqrt(best) + AMBIGUITY_M;
     const limit = reach * reach;
     let pick = i0;
     let pickCost = Infinity;
-    pa = first;
+    let pa = first;
     for (let i = i0; i < i1; i++) {
       const pb = pa + 1 === cap ? 0 : pa + 1;
       const d2 = d2s[i]!;

@@ -168,4 +168,56 @@ describe('PathTrail on a circle', () => {
       { numRuns: 20 },
     );
   });
+
+  it('without a hint it is the nearest point of the path (a brute-force search agrees)', () => {
+    fc.assert(
+      fc.property(
+        fc.array(fc.double({ min: -0.6, max: 0.6, noNaN: true }), { minLength: 4, maxLength: 12 }),
+        fc.double({ min: -80, max: 80, noNaN: true }),
+        fc.double({ min: -80, max: 80, noNaN: true }),
+        (turns, cx, cy) => {
+          // A drive at 20 m/s whose yaw rate changes every 2.5 s (rad/s from `turns`).
+          const trail = new PathTrail(3001);
+          const xs: number[] = [];
+          const ys: number[] = [];
+          let x = 0;
+          let y = 0;
+          let h = 0;
+          for (let k = 0; k <= 3000; k++) {
+            if (k > 0) {
+              h += turns[Math.floor(k / 250) % turns.length]! / 100;
+              x += 0.2 * Math.cos(h);
+              y += 0.2 * Math.sin(h);
+            }
+            trail.push(pt(k / 100, x, y, 20));
+            xs.push(x);
+            ys.push(y);
+          }
+          // Brute force over every segment, the segments clamped to their ends.
+          let best = Infinity;
+          let alongBest = 0;
+          for (let i = 0; i + 1 < xs.length; i++) {
+            const dx = xs[i + 1]! - xs[i]!;
+            const dy = ys[i + 1]! - ys[i]!;
+            const l2 = dx * dx + dy * dy;
+            const raw = ((cx - xs[i]!) * dx + (cy - ys[i]!) * dy) / l2;
+            const u = Math.min(1, Math.max(0, raw));
+            const d = Math.hypot(cx - xs[i]! - u * dx, cy - ys[i]! - u * dy);
+            if (d < best - 1e-9) {
+              best = d;
+              // Behind the oldest point the distance goes on along the first segment.
+              alongBest = (i + (i === 0 && raw < 0 ? raw : u)) * 0.2;
+            }
+          }
+          const out = pathDelta();
+          trail.project(pt(0, cx, cy, 20), out);
+          // Ahead of the driver the search may take the heading's line instead: skip those.
+          fc.pre(out.deltaM <= 0);
+          expect(out.offsetM).toBeCloseTo(best, 6);
+          expect(out.deltaM).toBeCloseTo(alongBest - 600, 4);
+        },
+      ),
+      { numRuns: 60 },
+    );
+  });
 });
