@@ -7,7 +7,9 @@
  *
  * Step index k counts the steps of the recording: the state "at k" is the state after k steps
  * (k = 0 is the start state). Saving allocates one state per snapshot, and only the first time
- * a snapshot index is reached; later saves at the same index overwrite it in place.
+ * a snapshot index is reached; later saves at the same index overwrite it in place and keep the
+ * later snapshots (a replay re-simulates the same steps, so they stay true); a drive taken over
+ * at a step forgets those after it with `truncate`.
  */
 import { type CarState, copyState } from '../physics/state';
 
@@ -33,7 +35,8 @@ export class Keyframes {
 
   /**
    * Offers the state after `stepIndex` steps: kept when the index is a snapshot index and
-   * follows on from the last one kept (or replaces a later one, which drops those after it).
+   * follows on from the last one kept, or overwrites an earlier one in place (the later ones
+   * stay; `truncate` drops them).
    */
   offer(stepIndex: number, state: CarState): void {
     if (stepIndex % this.everySteps !== 0) return;
@@ -44,7 +47,7 @@ export class Keyframes {
       f = structuredClone(state);
       this.frames[i] = f;
     } else copyState(f, state);
-    this.count = i + 1;
+    if (i === this.count) this.count = i + 1;
   }
 
   /**

@@ -87,12 +87,15 @@ describe('the replay', () => {
     expect(app.replay.mode).toBe('replay');
     expect(app.paused).toBe(true);
     // Jumps in any order; each lands on the state of the drive at that step.
-    for (const k of [1234, 6001, 17, n, 0, 4999, 5000, 5001, n - 1, 2500]) {
+    app.replay.windowSteps = 2000;
+    for (const k of [1234, 6001, 17, n, 0, 4999, 5000, 5001, n - 1, 2500, n]) {
       const j = app.replay.seek(k);
       expect(app.recording.stepCount).toBe(k);
       expect(stateNumbers(app.state)).toEqual(seen.get(k));
-      expect(j).toBeLessThanOrEqual(Math.max(0, k - app.replay.windowSteps));
-      expect(j % 1000).toBe(0);
+      // Every keyframe of the drive is kept, whatever the jumps before: the re-simulation
+      // starts at the last one before the window.
+      expect(j).toBe(Math.floor(Math.max(0, k - app.replay.windowSteps) / 1000) * 1000);
+      expect(app.replay.keyframes.lastStep).toBe(Math.floor(n / 1000) * 1000);
       expect(seeks.at(-1)).toBe(j);
     }
     // A frame back, a frame forward: the same state.
