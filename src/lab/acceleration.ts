@@ -64,6 +64,8 @@ export function runAcceleration(
     }
     rec.add(i * dt, v * 3.6, s.xM, s.gear);
     hooks.trace?.add(i * dt, s);
+    // Progress: the share of the quarter mile covered.
+    hooks.progress?.(s.xM / QUARTER_MILE_M);
   }
   return {
     results: {

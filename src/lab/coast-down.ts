@@ -54,6 +54,8 @@ export function runCoastDown(
     step(s, c, cfg, dt);
     hooks.trace?.add(i * dt, s);
     if (i % every === 0) {
+      // Progress: the share of the speed range coasted through.
+      hooks.progress?.((COAST_FROM_MPS - s.vLongMps) / (COAST_FROM_MPS - COAST_TO_MPS));
       ts.push(i * dt);
       vs.push(s.vLongMps);
       if (s.vLongMps < COAST_TO_MPS) break;

@@ -171,6 +171,8 @@ export function runSkidpad(
     driver.drive(s, c, dt);
     stepHeld(s, c, cfg, dt, v);
     hooks.trace?.add(t, s);
+    // Progress: the target's way up to μ·g, where the run usually ends (the sink clamps at 1).
+    if (hooks.progress && i % every === 0) hooks.progress(aTarget / (mu * g));
     const ay = s.accelLatMps2;
     const delta = s.steerAngleRad;
     ayF += kf * (ay - ayF);

@@ -104,13 +104,15 @@ describe('the worker’s job protocol (pure)', () => {
         { label: 'Basic', setup: basic },
       ],
     });
-    expect(msgs.map((m) => m.kind)).toEqual([
+    // Each run's start (fraction 0; the skidpad also says how far it has got within).
+    const starts = msgs.filter((m) => m.kind !== 'progress' || m.fraction === 0);
+    expect(starts.map((m) => m.kind)).toEqual([
       ...['progress', 'report', 'progress', 'report'],
       ...['progress', 'report', 'progress', 'report'],
       'done',
     ]);
     expect(msgs.every((m) => m.jobId === 3)).toBe(true);
-    const progress = msgs.filter((m) => m.kind === 'progress');
+    const progress = starts.filter((m) => m.kind === 'progress');
     expect(progress.map((m) => [m.done, m.total, m.test, m.setupIndex])).toEqual([
       [0, 4, 'braking', 0],
       [1, 4, 'skidpad', 0],
@@ -127,7 +129,14 @@ describe('the worker’s job protocol (pure)', () => {
   });
 
   it('long runs report progress within the run, and every report carries its path', () => {
-    const tests = ['topSpeed', 'laneChange', 'sineWithDwell'] as const;
+    const tests = [
+      'topSpeed',
+      'laneChange',
+      'sineWithDwell',
+      'acceleration',
+      'coastDown',
+      'skidpad',
+    ] as const;
     const msgs = collect({
       kind: 'run',
       jobId: 5,
