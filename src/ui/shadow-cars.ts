@@ -59,6 +59,7 @@ export class ShadowCars {
   readonly layer = new GhostCarsLayer();
   readonly compare: CompareRecorder;
   private readonly cars: GhostCar[] = [];
+  private readonly colours = new Map<Shadow, string>();
   private readonly listeners: (() => void)[] = [];
   private readonly offs: (() => void)[] = [];
 
@@ -106,9 +107,10 @@ export class ShadowCars {
     return this.fleet.full;
   }
 
-  /** The colour of shadow `index`. */
+  /** The colour of shadow `index` (each keeps its own while others come and go). */
   colour(index: number): string {
-    return SHADOW_COLOURS[index] ?? SHADOW_COLOURS[0];
+    const s = this.fleet.shadows[index];
+    return (s && this.colours.get(s)) ?? SHADOW_COLOURS[0];
   }
 
   /** The link's tokens of the shadows, in order. */
@@ -145,6 +147,10 @@ export class ShadowCars {
     } catch (e) {
       return `Shadow car "${label}" not added: ${e instanceof Error ? e.message : String(e)}.`;
     }
+    // Its own colour for its life: the first one no other shadow has.
+    const taken = new Set(this.colours.values());
+    const shadow = this.fleet.shadows[this.fleet.size - 1]!;
+    this.colours.set(shadow, SHADOW_COLOURS.find((c) => !taken.has(c)) ?? SHADOW_COLOURS[0]);
     this.compare.added(this.fleet.size);
     this.sync();
     return null;
@@ -152,7 +158,9 @@ export class ShadowCars {
 
   /** Removes shadow `index` (0-based); returns whether there was one. */
   remove(index: number): boolean {
-    if (!this.fleet.remove(index)) return false;
+    const shadow = this.fleet.shadows[index];
+    if (!shadow || !this.fleet.remove(index)) return false;
+    this.colours.delete(shadow);
     this.compare.removed(index);
     this.sync();
     return true;

@@ -159,11 +159,17 @@ describe('shadow cars on the App', () => {
     ]);
     expect(shadows.add('preset:corvette')).toMatch(/At most 3/);
     expect(shadows.shadows).toHaveLength(3);
+    const before = [0, 1, 2].map((k) => shadows.colour(k));
+    expect(new Set(before).size).toBe(3);
     expect(shadows.remove(1)).toBe(true);
+    // Each keeps its colour; the next one takes the one set free.
+    expect([shadows.colour(0), shadows.colour(1)]).toEqual([before[0], before[2]]);
     expect(shadows.shadows.map((s) => s.label)).toEqual(['hatchback', 'hatchback 3']);
     expect(shadows.remove(5)).toBe(false);
     expect(shadows.add('preset:nope')).toMatch(/nope/);
     expect(shadows.tokens()).toEqual(['hatchback', 'hatchback']);
+    expect(shadows.add('preset:corvette')).toBeNull();
+    expect(shadows.colour(2)).toBe(before[1]);
   });
 });
 
