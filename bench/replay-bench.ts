@@ -13,7 +13,10 @@
  *    (src/sim/replay.ts) with the telemetry recorder and three shadow cars following each
  *    re-simulated step (as on the page, minus drawing), p50 / p95 / max ms; and the first
  *    jump to the end of a loaded 10-minute recording (no keyframes yet: it simulates all of
- *    it once, making them).
+ *    it once, making them); and the heap growth while playing: each step's length, the
+ *    runner's (k + 1)·dt − k·dt, is a computed double, which V8 boxes (16 B) when it is passed
+ *    to the physics step (the live App's steps pass it too; a cache of boxed values did not
+ *    help).
  */
 import v8 from 'node:v8';
 import vm from 'node:vm';
@@ -213,6 +216,14 @@ export function replayBench(quick: boolean): {
     times.push(performance.now() - t);
   }
   const usPerStep = (1000 * firstToEndMs) / tenMin;
+  // Playing allocates nothing: replayed steps over keyframes that exist, heap before and after.
+  replay.seek(0);
+  replay.stepOnce();
+  gc();
+  const heap0 = process.memoryUsage().heapUsed;
+  const played = Math.min(tenMin - 1, 100_000);
+  for (let i = 0; i < played; i++) replay.stepOnce();
+  const playBytesPerStep = Math.max(0, process.memoryUsage().heapUsed - heap0) / played;
   const p50 = pct(times, 0.5);
   const p95 = pct(times, 0.95);
   const max = pct(times, 1);
@@ -239,6 +250,11 @@ export function replayBench(quick: boolean): {
       '< 100 ms',
     ],
     [
+      'replay: heap growth while playing',
+      `${playBytesPerStep.toFixed(1)} B per step (${played} steps, + telemetry, 3 shadows)`,
+      '0 (the step length, a computed double, is boxed into step(); the live App too)',
+    ],
+    [
       '  re-simulated per seek',
       `${(resimulated / seeks).toFixed(0)} steps on average, ${usPerStep.toFixed(2)} µs per step (driver, 3 shadows, telemetry)`,
       '',
@@ -255,6 +271,7 @@ export function replayBench(quick: boolean): {
       replaySeekP50Ms: +p50.toFixed(2),
       replaySeekP95Ms: +p95.toFixed(2),
       replaySeekMaxMs: +max.toFixed(2),
+      replayPlayHeapBytesPerStep: +playBytesPerStep.toFixed(4),
       replayResimulatedStepsPerSeek: Math.round(resimulated / seeks),
       replayUsPerResimulatedStep: +usPerStep.toFixed(3),
     },
