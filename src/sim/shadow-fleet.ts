@@ -14,7 +14,7 @@
  * per 1000 steps per car; ./keyframes).
  */
 import { type CarConfig, compileConfig } from '../physics/config';
-import type { CarParams } from '../physics/schema';
+import { type CarParams, cloneParams } from '../physics/schema';
 import {
   type CarState,
   type Controls,
@@ -104,7 +104,7 @@ export class ShadowFleet {
     if (this.full) {
       throw new RangeError(`shadow cars: already ${MAX_SHADOWS}, the most there can be`);
     }
-    const params = structuredClone(spec.params) as CarParams;
+    const params = cloneParams(spec.params as CarParams);
     const cfg = compileConfig(params);
     const from = drive.initialState;
     const shadow: Shadow = {
