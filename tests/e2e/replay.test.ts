@@ -4,7 +4,7 @@
  * exactly where it was then; a frame forward and back; play at 2×; drive on from a step (the
  * recording of the whole drive runs through the CLI's runner to the page's position); load a
  * good file through the file input (the runner's final position at its end) and bad ones (the
- * alert names the field; car, setup and recording unchanged). Screenshots on a desktop and a
+ * alert names the field; car, setup and recording unchanged), and one dropped on the view. Screenshots on a desktop and a
  * phone.
  */
 import type { Page } from 'playwright-core';
@@ -49,7 +49,7 @@ describe.skipIf(!available)('the replay', () => {
 
   it('replays a keyboard drive: scrub, step, play at 2×, drive from here', async () => {
     await page.keyboard.press('r');
-    await until(page, 'h.speedMps === 0 && h.replay.stepIndex < 100');
+    await until(page, "h.speedMps === 0 && h.replay.mode === 'live'");
     // Sample the pose with its step index every 40 ms while driving (in the page: atomic).
     await page.evaluate(() => {
       const w = window as unknown as { samples: Sample[]; sampler: number };
@@ -245,6 +245,27 @@ describe.skipIf(!available)('the replay', () => {
       });
       expect(now).toEqual(before);
     }
+    // A file dropped on the driving view loads the same way.
+    await page.evaluate(
+      (text) => {
+        const dt = new DataTransfer();
+        dt.items.add(new File([text], 'dropped.json', { type: 'application/json' }));
+        const view = document.getElementById('view')!;
+        view.dispatchEvent(
+          new DragEvent('dragover', { dataTransfer: dt, bubbles: true, cancelable: true }),
+        );
+        view.dispatchEvent(
+          new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }),
+        );
+      },
+      JSON.stringify({ ...good, duration: 2 }),
+    );
+    await expect
+      .poll(() => status.textContent())
+      .toBe('Loaded dropped.json: 2.0 s, preset hatchback, 1 parameter changed');
+    // The alert line is cleared (and, empty, hidden).
+    expect(await page.locator('#replay [role=alert]').textContent()).toBe('');
+    await until(page, "h.replay.mode === 'replay' && h.replay.durationS === 2");
     expect(errors).toEqual([]);
   }, 60_000);
 });
