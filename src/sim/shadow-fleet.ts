@@ -117,7 +117,7 @@ export class ShadowFleet {
       keyframes: new Keyframes(this.everySteps),
     };
     shadow.keyframes.offer(0, shadow.state);
-    catchUp(shadow, drive, steps, this.stepControls);
+    catchUp(shadow, drive, 0, steps, this.stepControls);
     this.list.push(shadow);
     return shadow;
   }
@@ -149,14 +149,17 @@ export class ShadowFleet {
   }
 
   /**
-   * Puts every shadow at its snapshot at step `stepIndex` (the driver's replay restored the
-   * driver there, a keyframe index) and drops its later snapshots when the drive is taken over.
-   * A shadow without that snapshot goes to its last one at or before it.
+   * Puts every shadow where it is after `stepIndex` steps of the recording (the driver's
+   * replay restored the driver there, a keyframe index): its snapshot there, or, for a shadow
+   * that has none there (added in a replay, after that step), its last one before it driven on
+   * to `stepIndex` through `drive` (without `drive`: left at that last one).
    */
-  seek(stepIndex: number): void {
+  seek(stepIndex: number, drive?: FollowedDrive): void {
     for (const sh of this.list) {
       const j = sh.keyframes.before(stepIndex);
-      if (j >= 0) sh.keyframes.restore(j, sh.state);
+      if (j < 0) continue;
+      sh.keyframes.restore(j, sh.state);
+      if (j < stepIndex && drive) catchUp(sh, drive, j, stepIndex, this.stepControls);
     }
   }
 
@@ -174,13 +177,18 @@ export class ShadowFleet {
 }
 
 /**
- * Drives `shadow` through the first `steps` steps of `drive` as the page took them (each
- * step's controls and length from the recording), offering keyframes on the way. `c` is
- * scratch.
+ * Drives `shadow` from step `from` to step `to` of `drive` as the page took them (each step's
+ * controls and length from the recording), offering keyframes on the way. `c` is scratch.
  */
-function catchUp(shadow: Shadow, drive: FollowedDrive, steps: number, c: Controls): void {
+function catchUp(
+  shadow: Shadow,
+  drive: FollowedDrive,
+  from: number,
+  to: number,
+  c: Controls,
+): void {
   const cursor = drive.cursor();
-  for (let k = 0; k < steps; k++) {
+  for (let k = from; k < to; k++) {
     cursor.controlsAt(k, c);
     step(shadow.state, c, shadow.cfg, drive.stepS(k));
     shadow.keyframes.offer(k + 1, shadow.state);

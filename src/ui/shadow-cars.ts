@@ -4,7 +4,7 @@
  * view (a GhostCarsLayer of its own), and the comparison's samples (the compare recorder).
  *
  *     App.onStep           ─► fleet.step(controls, dt, step index) ─► compare.record
- *     App.onSeek(j)        ─► fleet.seek(j)
+ *     App.onSeek(j)        ─► fleet.seek(j, recording)
  *     App.onRecordingStart ─► fleet.restart(from)   (reset, loaded recording, setup change)
  *
  * A shadow is added from a setup choice of the lab's pickers (src/ui/lab-setups.ts:
@@ -85,7 +85,7 @@ export class ShadowCars {
         this.place();
       }),
       app.onSeek((j) => {
-        this.fleet.seek(j);
+        this.fleet.seek(j, app.recording);
         this.compare.clear();
         this.place();
       }),

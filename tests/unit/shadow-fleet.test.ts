@@ -116,6 +116,32 @@ describe('shadow cars on the App', () => {
     expect(pose(shadows.shadows[1]!.state)).toEqual(rallyEnd);
   });
 
+  it('a shadow added in a replay catches up on a seek past its keyframes', () => {
+    const { app, shadows, frames } = makeApp();
+    press('keydown', 'ArrowUp');
+    press('keydown', 'ArrowRight');
+    frames(300);
+    press('keyup', 'ArrowRight');
+    press('keyup', 'ArrowUp');
+    app.enterReplay();
+    // Seeks restore the keyframe just before their step (no telemetry window to refill).
+    app.replay.windowSteps = 0;
+    app.replay.seek(1500);
+    // Added at step 1500: its keyframes stop there (0, 1000).
+    expect(shadows.add('current')).toBeNull();
+    expect(shadows.add('preset:hatchback')).toBeNull();
+    expect(pose(shadows.shadows[0]!.state)).toEqual(pose(app.state));
+    const hatchAt = (): number[] => pose(shadows.shadows[1]!.state);
+    app.replay.seek(4800);
+    expect(app.recording.stepCount).toBe(4800);
+    expect(pose(shadows.shadows[0]!.state)).toEqual(pose(app.state));
+    const hatch4800 = hatchAt();
+    // And the hatchback is where it would be had it driven from the start.
+    app.replay.seek(0);
+    app.replay.seek(4800);
+    expect(hatchAt()).toEqual(hatch4800);
+  });
+
   it('restarts beside the driver on a reset and on a setup change', () => {
     const { app, setup, shadows, frames } = makeApp();
     shadows.add('preset:hatchback');
@@ -192,7 +218,7 @@ describe('ShadowFleet', () => {
     for (let k = 1; k <= 250; k++) fleet.step(c, 0.001, k);
     const at250 = structuredClone(sh.state);
     for (let k = 251; k <= 400; k++) fleet.step(c, 0.001, k);
-    fleet.seek(200);
+    fleet.seek(200, drive);
     for (let k = 201; k <= 250; k++) fleet.step(c, 0.001, k);
     expect(sh.state).toEqual(at250);
     // And it is the plain physics step: the same 250 steps on a fresh car.
