@@ -6,19 +6,48 @@
  * each shadow) keeps its own, on the same step indices.
  *
  * Step index k counts the steps of the recording: the state "at k" is the state after k steps
- * (k = 0 is the start state). Saving allocates one state per snapshot, and only the first time
- * a snapshot index is reached; later saves at the same index overwrite it in place and keep the
+ * (k = 0 is the start state). A snapshot is the state's numbers packed into one Float64Array
+ * (its number fields and the elements of its Float64Array fields, in the order of the first
+ * state offered): 72 numbers, about 0.7 KB, where a cloned state took 2.2 KB, so an hour of
+ * keyframes is about 2.5 MB per car. Saving allocates one array per snapshot, and only the
+ * first time a snapshot index is reached; later saves at the same index overwrite it in place and keep the
  * later snapshots (a replay re-simulates the same steps, so they stay true); a drive taken over
  * at a step forgets those after it with `truncate`.
  */
-import { type CarState, copyState } from '../physics/state';
+import type { CarState } from '../physics/state';
+
+/** Where a state's numbers go in a snapshot: each field, with its length (0: a number). */
+interface Layout {
+  readonly keys: readonly string[];
+  readonly lengths: readonly number[];
+  readonly size: number;
+}
+
+function layoutOf(state: CarState): Layout {
+  const keys: string[] = [];
+  const lengths: number[] = [];
+  let size = 0;
+  for (const [key, v] of Object.entries(state)) {
+    if (typeof v === 'number') {
+      keys.push(key);
+      lengths.push(0);
+      size += 1;
+    } else if (v instanceof Float64Array) {
+      keys.push(key);
+      lengths.push(v.length);
+      size += v.length;
+    } else throw new TypeError(`Keyframes: state field ${key} is not a number or a Float64Array`);
+  }
+  return { keys, lengths, size };
+}
 
 /** Default spacing of the snapshots, steps (1 s at the page's 1 ms step). */
 export const KEYFRAME_STEPS = 1000;
 
 /** The snapshots of one car. */
 export class Keyframes {
-  private readonly frames: CarState[] = [];
+  private readonly frames: Float64Array[] = [];
+  private layout: Layout | null = null;
   /** Snapshots valid: indices 0 … count − 1 (× everySteps). */
   private count = 0;
 
@@ -42,11 +71,21 @@ export class Keyframes {
     if (stepIndex % this.everySteps !== 0) return;
     const i = stepIndex / this.everySteps;
     if (i > this.count) return;
+    const layout = (this.layout ??= layoutOf(state));
     let f = this.frames[i];
     if (f === undefined) {
-      f = structuredClone(state);
+      f = new Float64Array(layout.size);
       this.frames[i] = f;
-    } else copyState(f, state);
+    }
+    const s = state as unknown as Record<string, number | Float64Array>;
+    const { keys, lengths } = layout;
+    let j = 0;
+    for (let k = 0; k < keys.length; k++) {
+      const v = s[keys[k]!]!;
+      const n = lengths[k]!;
+      if (n === 0) f[j++] = v as number;
+      else for (let e = 0; e < n; e++) f[j++] = (v as Float64Array)[e]!;
+    }
     if (i === this.count) this.count = i + 1;
   }
 
@@ -64,8 +103,19 @@ export class Keyframes {
   restore(stepIndex: number, out: CarState): void {
     const i = stepIndex / this.everySteps;
     const f = Number.isInteger(i) && i < this.count ? this.frames[i] : undefined;
-    if (f === undefined) throw new RangeError(`Keyframes: no snapshot at step ${stepIndex}`);
-    copyState(out, f);
+    if (f === undefined || this.layout === null)
+      throw new RangeError(`Keyframes: no snapshot at step ${stepIndex}`);
+    const o = out as unknown as Record<string, number | Float64Array>;
+    const { keys, lengths } = this.layout;
+    let j = 0;
+    for (let k = 0; k < keys.length; k++) {
+      const n = lengths[k]!;
+      if (n === 0) o[keys[k]!] = f[j++]!;
+      else {
+        const a = o[keys[k]!] as Float64Array;
+        for (let e = 0; e < n; e++) a[e] = f[j++]!;
+      }
+    }
   }
 
   /** Forgets every snapshot after `stepIndex` (a drive taken over from there goes another way). */
