@@ -117,15 +117,21 @@ function driveRecorded(
   return s;
 }
 
-/** Heap the value made by `make` holds, bytes (after collections). */
+/** The JS heap and the array buffers' memory (typed arrays' contents live outside the heap). */
+function used(): number {
+  const m = process.memoryUsage();
+  return m.heapUsed + m.arrayBuffers;
+}
+
+/** Memory the value made by `make` holds, bytes (after collections). */
 function heapOf(make: () => unknown): { bytes: number; keep: unknown } {
   gc();
   gc();
-  const before = process.memoryUsage().heapUsed;
+  const before = used();
   const keep = make();
   gc();
   gc();
-  return { bytes: process.memoryUsage().heapUsed - before, keep };
+  return { bytes: used() - before, keep };
 }
 
 const pct = (xs: number[], q: number): number => {
@@ -238,7 +244,7 @@ export function replayBench(quick: boolean): {
       `${objectsMB.toFixed(1)} MB of heap`,
       '(earlier format)',
     ],
-    ['  keyframes, one state a second', `${keyframesMB.toFixed(1)} MB of heap`, ''],
+    ['  keyframes, one state a second', `${keyframesMB.toFixed(1)} MB (heap and buffers)`, ''],
     [
       'replay: first jump to the end, 10 min loaded',
       `${firstToEndMs.toFixed(0)} ms (simulates it once, + 3 shadows)`,

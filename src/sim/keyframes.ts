@@ -8,8 +8,8 @@
  * Step index k counts the steps of the recording: the state "at k" is the state after k steps
  * (k = 0 is the start state). A snapshot is the state's numbers packed into one Float64Array
  * (its number fields and the elements of its Float64Array fields, in the order of the first
- * state offered): 72 numbers, about 0.7 KB, where a cloned state took 2.2 KB, so an hour of
- * keyframes is about 2.5 MB per car. Saving allocates one array per snapshot, and only the
+ * state offered): 72 numbers, about 0.8 KB with the array's own, where a cloned state took
+ * 2.2 KB, so an hour of keyframes is 2.8 MB per car (npm run bench). Saving allocates one array per snapshot, and only the
  * first time a snapshot index is reached; later saves at the same index overwrite it in place and keep the
  * later snapshots (a replay re-simulates the same steps, so they stay true); a drive taken over
  * at a step forgets those after it with `truncate`.
