@@ -50,6 +50,7 @@ import { DEFAULT_DT_S, step } from './physics/step';
 import { DEFAULT_PX_PER_M } from './render/camera';
 import { fitCanvas } from './render/canvas-fit';
 import { FrameView } from './render/frame-view';
+import { AdaptiveRenderScale } from './render/render-scale';
 import type { SpeedUnit } from './render/hud';
 import { Renderer } from './render/renderer';
 import { FixedStepLoop, FrameStats } from './sim/loop';
@@ -105,6 +106,8 @@ export class App {
   readonly renderer: Renderer;
   readonly sound: EngineSound;
   readonly help: HelpOverlay;
+  /** Dynamic resolution of the view: fewer pixels when the frames cannot keep up. */
+  readonly renderScale = new AdaptiveRenderScale();
   /** Speed unit of the HUD. */
   units: SpeedUnit = 'kmh';
   /** Debug overlay on. */
@@ -445,6 +448,8 @@ export class App {
     this.draw();
     const work = this.now() - t0;
     this.stats.record(nowMs, work);
+    if (this.renderScale.frame(this.stats.intervalAgo(0)))
+      this.renderer.setRenderScale(this.renderScale.scale);
     if (Number.isNaN(this.firstFrameMs)) this.firstFrameMs = this.now();
     const fi = this.frameInfo;
     fi.nowMs = nowMs;

@@ -7,8 +7,9 @@
  * Benchmarks). Drawing at 0.7 of the resolution halves it.
  *
  * The controller watches the intervals between frames. Over a window of `WINDOW` frames, a
- * mean interval longer than that of `LOW_FPS` steps one level down; `RAISE_FRAMES` frames in a
- * row all at the display's rate step one level up again. A step up that is followed by a step
+ * mean interval longer than that of `LOW_FPS` steps one level down; a stretch of
+ * `RAISE_FRAMES` frames at the display's rate (a mean interval within `FAST_FRAME_MS` and at
+ * most `RAISE_LONG_FRAMES` frames over 25 ms: a browser's frames jitter) steps one level up. A step up that is followed by a step
  * down within `RELAPSE_FRAMES` frames doubles the wait before the next try (up to 16×), so a
  * page at the edge settles instead of flickering between two levels. After every change it
  * waits `WINDOW` frames (the new size takes a frame or two to show in the intervals). It
@@ -22,10 +23,12 @@ export const RENDER_SCALES: readonly number[] = [1, 0.85, 0.7, 0.6, 0.5];
 export const WINDOW = 30;
 /** Below this frame rate over a window, draw at fewer pixels. */
 export const LOW_FPS = 52;
-/** Frames in a row, each no longer than `FAST_FRAME_MS`, before trying one level up. */
+/** Frames of a stretch at the display's rate before trying one level up. */
 export const RAISE_FRAMES = 180;
-/** A frame at the display's rate (60 Hz with some jitter), ms. */
-export const FAST_FRAME_MS = 18.5;
+/** The mean frame interval of such a stretch at most (60 Hz with some jitter), ms. */
+export const FAST_FRAME_MS = 17.5;
+/** Frames over 25 ms that such a stretch may hold. */
+export const RAISE_LONG_FRAMES = 1;
 /** A drop this soon after a raise (frames) counts as a relapse. */
 export const RELAPSE_FRAMES = 240;
 
@@ -37,7 +40,9 @@ export class AdaptiveRenderScale {
   enabled = true;
   private sumMs = 0;
   private n = 0;
-  private fastRun = 0;
+  private fastSumMs = 0;
+  private fastN = 0;
+  private fastLong = 0;
   private holdFrames = 0;
   private sinceRaise = Number.POSITIVE_INFINITY;
   private raiseWait = RAISE_FRAMES;
@@ -57,6 +62,7 @@ export class AdaptiveRenderScale {
     if (!this.enabled) return false;
     if (!(intervalMs > 0) || !Number.isFinite(intervalMs) || intervalMs > 1000) {
       this.restartWindow();
+      this.restartStretch();
       return false;
     }
     this.sinceRaise++;
@@ -66,7 +72,9 @@ export class AdaptiveRenderScale {
     }
     this.sumMs += intervalMs;
     this.n++;
-    this.fastRun = intervalMs <= FAST_FRAME_MS ? this.fastRun + 1 : 0;
+    this.fastSumMs += intervalMs;
+    this.fastN++;
+    if (intervalMs > 25) this.fastLong++;
     if (this.n >= WINDOW) {
       const slow = this.sumMs / this.n > 1000 / LOW_FPS;
       this.sumMs = 0;
@@ -78,10 +86,15 @@ export class AdaptiveRenderScale {
         return this.changed();
       }
     }
-    if (this.fastRun >= this.raiseWait && this.level > 0) {
-      this.level--;
-      this.sinceRaise = 0;
-      return this.changed();
+    if (this.fastN >= this.raiseWait) {
+      const fast =
+        this.fastSumMs / this.fastN <= FAST_FRAME_MS && this.fastLong <= RAISE_LONG_FRAMES;
+      this.restartStretch();
+      if (fast && this.level > 0) {
+        this.level--;
+        this.sinceRaise = 0;
+        return this.changed();
+      }
     }
     return false;
   }
@@ -94,9 +107,15 @@ export class AdaptiveRenderScale {
     this.restartWindow();
   }
 
+  private restartStretch(): void {
+    this.fastSumMs = 0;
+    this.fastN = 0;
+    this.fastLong = 0;
+  }
+
   private changed(): boolean {
     this.changes++;
-    this.fastRun = 0;
+    this.restartStretch();
     this.restartWindow();
     this.holdFrames = WINDOW;
     return true;

@@ -52,6 +52,19 @@ describe('AdaptiveRenderScale (dynamic resolution of the view)', () => {
     expect(seen[RAISE_FRAMES - 1]).toBe(1);
   });
 
+  it("steps up through a browser's jitter: 60 Hz on average, the odd long frame", () => {
+    const r = new AdaptiveRenderScale();
+    feed(r, 2 * WINDOW, 40);
+    expect(r.scale).toBe(RENDER_SCALES[1]);
+    for (let i = 0; i < RAISE_FRAMES; i++) r.frame(i === 90 ? 30 : i % 2 ? 19.4 : 13.9);
+    expect(r.scale).toBe(1);
+    // Not when the stretch holds two long frames.
+    const q = new AdaptiveRenderScale();
+    feed(q, 2 * WINDOW, 40);
+    for (let i = 0; i < RAISE_FRAMES; i++) q.frame(i % 60 === 0 ? 30 : 16);
+    expect(q.scale).toBe(RENDER_SCALES[1]);
+  });
+
   it('a drop soon after a raise doubles the wait before the next raise (no flicker)', () => {
     const r = new AdaptiveRenderScale();
     feed(r, 2 * WINDOW, 40); // down to level 1
