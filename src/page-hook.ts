@@ -76,6 +76,8 @@ export interface ScreenLayout {
   readonly drivetrainChips: readonly { name: string; text: string; lit: boolean }[];
   /** The touch buttons by accessible name ('Throttle', 'Brake', …, 'Help'), when shown. */
   readonly touch: Readonly<Record<string, Rect>>;
+  /** DOM bars laid over the view, by name: 'replay' (the replay's bar, the part shown). */
+  readonly overlays: Readonly<Record<string, Rect>>;
 }
 
 /** The read-only test hook: getters on the App's state, no way to change anything. */
@@ -245,7 +247,13 @@ export function createTestHook(app: App, canvas: HTMLCanvasElement): SandboxHook
     if (app.touch?.shown) {
       for (const [name, el] of app.touch.buttons) touch[name] = toRect(el.getBoundingClientRect());
     }
-    return { view: toRect(box), hud, chips, touch, drivetrainChips: hl.aidChipStates() };
+    const overlays: Record<string, Rect> = {};
+    const bar = canvas.ownerDocument.querySelectorAll<HTMLElement>('#replay > .replay-group');
+    for (const g of bar) {
+      const r = g.getBoundingClientRect();
+      if (!g.hidden && r.width > 0) overlays.replay = toRect(r);
+    }
+    return { view: toRect(box), hud, chips, touch, overlays, drivetrainChips: hl.aidChipStates() };
   };
   return Object.freeze(hook) as SandboxHook;
 }

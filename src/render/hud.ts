@@ -183,9 +183,17 @@ export class Hud {
     return this.aidChips.states();
   }
 
+  /**
+   * Room kept free at the top of the view for a bar laid over it (the replay's transport),
+   * CSS px: the chips and the PAUSED banner start below it.
+   */
+  topInsetCss = 0;
+  /** Top of the chips as last built, CSS px. */
+  private chipsY = CHIPS_Y;
+
   /** Bottom of the switch chips as last drawn, CSS px from the top (0 before the first draw). */
   get chipsBottomCss(): number {
-    return this.chips ? 10 + this.chipsH : 0;
+    return this.chips ? this.chipsY + this.chipsH : 0;
   }
 
   /** Draws onto `ctx`, whose transform must be the CSS-pixel one (scale dpr). */
@@ -376,6 +384,7 @@ export class Hud {
 
   private buildChips(info: HudInfo, dpr: number, maxWidthCss: number, compact: boolean): void {
     const list = chipList(info, compact);
+    const top = CHIPS_Y + this.topInsetCss;
     const font = compact ? F10 : F12;
     const pad = compact ? 4 : 6;
     const h = compact ? 16 : 20;
@@ -428,12 +437,13 @@ export class Hud {
         g.lineTo(x + tw - pad, cy + h / 2);
         g.stroke();
       }
-      this.chipRects.set(name, { x: CHIPS_X + x, y: CHIPS_Y + cy, width: tw, height: h });
+      this.chipRects.set(name, { x: CHIPS_X + x, y: top + cy, width: tw, height: h });
     }
     this.chips = c;
     this.chipsW = w;
     this.chipsH = H;
-    setRect(this.parts.chips, CHIPS_X, CHIPS_Y, w, H);
+    this.chipsY = top;
+    setRect(this.parts.chips, CHIPS_X, top, w, H);
   }
 
   private drawChips(
@@ -454,7 +464,8 @@ export class Hud {
       this.chipsFlags !== flags ||
       this.chipsGamepad !== info.gamepad ||
       this.chipsDpr !== dpr ||
-      this.chipsMaxW !== maxWidthCss
+      this.chipsMaxW !== maxWidthCss ||
+      this.chipsY !== CHIPS_Y + this.topInsetCss
     ) {
       this.buildChips(info, dpr, maxWidthCss, compact);
       this.chipsModel = info.model;
@@ -463,7 +474,7 @@ export class Hud {
       this.chipsDpr = dpr;
       this.chipsMaxW = maxWidthCss;
     }
-    ctx.drawImage(this.chips!, CHIPS_X, CHIPS_Y, this.chipsW, this.chipsH);
+    ctx.drawImage(this.chips!, CHIPS_X, this.chipsY, this.chipsW, this.chipsH);
   }
 
   private drawScale(ctx: CanvasRenderingContext2D, info: HudInfo): void {
@@ -496,7 +507,7 @@ export class Hud {
   private drawPaused(ctx: CanvasRenderingContext2D, wCss: number, touch: boolean): void {
     const w = Math.min(260, wCss - 24);
     const x = (wCss - w) / 2;
-    const y = Math.max(70, this.chipsBottomCss + 8);
+    const y = Math.max(70 + this.topInsetCss, this.chipsBottomCss + 8);
     setRect(this.parts.paused, x, y, w, 54);
     ctx.fillStyle = 'rgba(12,14,18,0.8)';
     ctx.fillRect(x, y, w, 54);

@@ -102,6 +102,11 @@ export class Renderer {
     };
   }
 
+  /** Keeps `px` CSS pixels at the top of the view free of the HUD (a bar laid over it). */
+  setHudTopInset(px: number): void {
+    this.hud.topInsetCss = Number.isFinite(px) && px > 0 ? Math.ceil(px) : 0;
+  }
+
   /** The HUD's parts and chips as last drawn (CSS px from the canvas's top left). */
   get hudLayout(): Pick<Hud, 'parts' | 'chipRects' | 'aidChipStates'> {
     return this.hud;

@@ -144,6 +144,21 @@ export class ReplayBar {
       app.onFrame((f) => this.frame(f.nowMs)),
       app.onLoop(() => this.refresh()),
     );
+    // The HUD keeps clear of the bar: its chips and the PAUSED banner start below the group
+    // shown (followed as the bar changes size: live or replaying, wrapping on a phone).
+    const canvas = view.querySelector('canvas');
+    const RO = doc.defaultView?.ResizeObserver;
+    if (canvas && RO) {
+      const fit = (): void => {
+        const group = this.replayGroup.hidden ? this.liveGroup : this.replayGroup;
+        const inset = group.getBoundingClientRect().bottom - canvas.getBoundingClientRect().top;
+        app.renderer.setHudTopInset(inset > 0 ? inset + 4 : 0);
+      };
+      const ro = new RO(fit);
+      ro.observe(this.liveGroup);
+      ro.observe(this.replayGroup);
+      this.offs.push(() => ro.disconnect());
+    }
     this.refresh();
   }
 

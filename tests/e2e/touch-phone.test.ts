@@ -41,6 +41,7 @@ function drawnRects(l: ScreenLayout): [string, Rect][] {
       .map(([name, r]): [string, Rect] => [`hud ${name}`, r]),
     ...Object.entries(l.chips).map(([name, r]): [string, Rect] => [`chip ${name}`, r]),
     ...Object.entries(l.touch).map(([name, r]): [string, Rect] => [`button ${name}`, r]),
+    ...Object.entries(l.overlays).map(([name, r]): [string, Rect] => [`bar ${name}`, r]),
   ];
 }
 
@@ -251,6 +252,28 @@ describe.skipIf(!available)('the page on a phone, driven by touch', () => {
     await fingers.lift(hb);
     await until(page, 'h.intent.handbrake === 0');
     await fingers.liftAll();
+  });
+
+  it('replaying, the transport bar keeps clear of the HUD, its chips, PAUSED and the buttons', async () => {
+    await page.getByRole('button', { name: 'Replay', exact: true }).click();
+    await until(page, "h.replay.mode === 'replay' && h.paused");
+    // The HUD follows the bar's size on the next frames (a ResizeObserver sets its inset).
+    await wait(300);
+    const l = await layout(page);
+    expect(l.overlays.replay, 'the replay bar is shown').toBeDefined();
+    expect(l.hud.paused, 'PAUSED is drawn').toBeDefined();
+    const rects = drawnRects(l);
+    for (let i = 0; i < rects.length; i++) {
+      for (let j = i + 1; j < rects.length; j++) {
+        const [a, ra] = rects[i]!;
+        const [b, rb] = rects[j]!;
+        expect(overlaps(ra, rb), `${a} overlaps ${b}`).toBe(false);
+      }
+    }
+    await page.screenshot({ path: resultPath('touch-phone-replay.png') });
+    await page.getByRole('button', { name: 'Drive from here' }).click();
+    await until(page, "h.replay.mode === 'live'");
+    if (await page.evaluate(() => window.__sandbox!.paused)) await page.keyboard.press('p');
   });
 
   it('logged no console errors, page errors or failed requests', () => {
