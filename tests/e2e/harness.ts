@@ -47,6 +47,16 @@ export interface Session {
   close(): Promise<void>;
 }
 
+/**
+ * The build's environment: this process's, less what Vitest sets (NODE_ENV=test would make
+ * Vite build the page in a test mode, not the production build a user gets).
+ */
+function buildEnv(): NodeJS.ProcessEnv {
+  const env: NodeJS.ProcessEnv = { ...process.env, NODE_ENV: 'production' };
+  for (const k of Object.keys(env)) if (k.startsWith('VITEST') || k === 'TEST') delete env[k];
+  return env;
+}
+
 /** Builds the app into a temporary directory and serves it on 127.0.0.1. */
 export async function buildAndServe(): Promise<{
   url: string;
@@ -72,7 +82,7 @@ export async function buildAndServe(): Promise<{
       '--logLevel',
       'warn',
     ],
-    { cwd: ROOT, stdio: ['ignore', 'ignore', 'inherit'] },
+    { cwd: ROOT, stdio: ['ignore', 'ignore', 'inherit'], env: buildEnv() },
   );
   const server = await preview({
     root: ROOT,
