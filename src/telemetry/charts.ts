@@ -19,8 +19,8 @@
  * one point per pixel while live, every sample while paused), then draws the charts one by
  * one, each in its own uPlot `batch` so that it draws at once and can be timed, until the
  * frame's budget (`frameBudgetMs`) is spent; the rest follow in the next frames. y ranges are
- * fixed where the parameters bound them. Our side allocates nothing per frame in steady
- * state; uPlot itself builds its Path2D objects and scale copies on each draw.
+ * fixed where the parameters bound them. Charts scrolled out of sight wait (./on-screen). We
+ * allocate nothing per frame in steady state; uPlot builds its Path2D objects on each draw.
  *
  * Pause: `setPaused(true)` freezes the charts (a view: the recorder follows the loop, not
  * the charts); the cursor still moves (the tyre charts then show the operating points at the
@@ -52,6 +52,7 @@ import {
 } from './chart-series';
 import { type Toolbar, buildToolbar } from './chart-toolbar';
 import { downloadText } from './download';
+import { OnScreen } from './on-screen';
 import type { TelemetryRecorder } from './recorder';
 import { type ChartReference, chartReference } from './reference';
 import { TyreCurves } from './tyre-curves';
@@ -113,6 +114,7 @@ export class TelemetryCharts {
   private readonly csvFilename: string;
   private readonly toolbar: Toolbar;
   private readonly resizeObserver: ResizeObserver | null;
+  private readonly onScreen = new OnScreen(globalThis.window ?? null, () => (this.dirty = true));
   private readonly optionsContext: OptionsContext;
 
   private ref: ChartReference;
@@ -212,6 +214,7 @@ export class TelemetryCharts {
       figure.append(cap, host);
       charts.appendChild(figure);
       const entry = this.createEntry(id, figure, host);
+      this.onScreen.watch(figure);
       this.entries.set(id, entry);
       this.order.push(entry);
       entry.visible = visible.has(id);
@@ -267,7 +270,7 @@ export class TelemetryCharts {
     let drew = false;
     while (this.cyclePos < order.length) {
       const e = order[this.cyclePos++]!;
-      if (!e.visible) continue;
+      if (!e.visible || !this.onScreen.has(e.figure)) continue;
       this.drawEntry(e);
       drew = true;
       if (this.now() - t0 >= budget) break;
@@ -461,6 +464,7 @@ export class TelemetryCharts {
     if (this.destroyed) return;
     this.destroyed = true;
     this.resizeObserver?.disconnect();
+    this.onScreen.disconnect();
     for (const e of this.entries.values()) e.u.destroy();
     this.element.remove();
   }
