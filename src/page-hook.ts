@@ -20,6 +20,7 @@ import type { LiveTelemetry } from './telemetry/live';
 import { setupToObject } from './ui/setup-codec';
 import { type SetupPersistence, fragmentOf } from './ui/setup-persistence';
 import type { SetupStore } from './ui/setup-store';
+import type { ShadowInfo } from './ui/shadow-cars';
 import type { LapsHook } from './ui/lap-session';
 
 /** Frame figures for tests and tools. */
@@ -308,22 +309,8 @@ export interface RunHook {
   readonly durationS: number;
 }
 
-/** One shadow car as the hook shows it (src/ui/shadow-cars.ts). */
-export interface ShadowHookEntry {
-  readonly label: string;
-  /** Its setup choice (`preset:hatchback`, `current`, …) and its preset. */
-  readonly source: string;
-  readonly preset: string;
-  readonly colour: string;
-  /** Pose, m and rad (as the driver's xM, yM, headingRad). */
-  readonly xM: number;
-  readonly yM: number;
-  readonly headingRad: number;
-  readonly speedMps: number;
-  /** Ahead (+) or behind (−) along the driver's path, m and s, at the last sample; NaN before. */
-  readonly deltaM: number;
-  readonly deltaS: number;
-}
+/** One shadow car as the hook shows it: its label, setup, colour, pose and deltas. */
+export type ShadowHookEntry = ShadowInfo;
 
 /** The replay (src/sim/replay.ts) as the hook shows it. */
 export interface ReplayHook {
