@@ -24,6 +24,7 @@ import { loadSensitiveMu } from '../physics/magic-formula';
 import type { CarParams } from '../physics/schema';
 import { TIME_CHANNEL, type TelemetryRecorder } from './recorder';
 import { chartReference } from './reference';
+import { OnScreen } from './on-screen';
 
 const LONG = channelIndex('accelLong');
 const LAT = channelIndex('accelLat');
@@ -82,6 +83,7 @@ export class GgDiagram {
   private dirty = true;
   private trailCount = 0;
   private redrawCountValue = 0;
+  private readonly onScreen = new OnScreen(globalThis.window ?? null, () => (this.dirty = true));
   /** The latest sample drawn: lateral and longitudinal acceleration, g (NaN before one). */
   readonly latest = { latG: NaN, longG: NaN };
 
@@ -115,6 +117,7 @@ export class GgDiagram {
     const RO = d.defaultView?.ResizeObserver;
     this.resizeObserver = RO ? new RO(() => this.resize()) : null;
     this.resizeObserver?.observe(figure);
+    this.onScreen.watch(figure);
     this.resize();
   }
 
@@ -157,6 +160,8 @@ export class GgDiagram {
    */
   frame(nowMs: number): boolean {
     if (nowMs - this.lastDrawMs < this.minIntervalMs) return false;
+    // Scrolled out of sight: drawn again when it comes back (./on-screen.ts).
+    if (!this.onScreen.has(this.element)) return false;
     if (!this.dirty && this.recorder.version === this.drawnVersion) return false;
     this.lastDrawMs = nowMs;
     this.redraw();
@@ -230,6 +235,7 @@ export class GgDiagram {
   /** Removes the diagram. */
   destroy(): void {
     this.resizeObserver?.disconnect();
+    this.onScreen.disconnect();
     this.element.remove();
   }
 
