@@ -13,6 +13,7 @@
  * log (read every 250 ms; it keeps 1024 frames).
  */
 import type { Page } from 'playwright-core';
+import { TEST_NAMES } from '../src/lab/types';
 import { startSession, wait } from '../tests/e2e/harness';
 
 /** Frame figures of one stretch of the lab case. */
@@ -107,7 +108,7 @@ export async function labBrowserBench(width = 1400, height = 900): Promise<LabBe
     }): Promise<FrameFigures> => {
       const setups = ['current', 'preset:hatchback'];
       const s0 = await page.evaluate(
-        ({ lab, spin, ms, ids }) => {
+        ({ lab, spin, ms, ids, tests }) => {
           if (spin) {
             const src = `const e = Date.now() + ${ms}; let x = 0; while (Date.now() < e) x += Math.sqrt(x + 1); postMessage(x);`;
             const w = new Worker(URL.createObjectURL(new Blob([src], { type: 'text/javascript' })));
@@ -115,22 +116,19 @@ export async function labBrowserBench(width = 1400, height = 900): Promise<LabBe
           }
           if (lab) {
             const l = window.__lab!;
-            l.chooseTests([
-              'acceleration',
-              'braking',
-              'topSpeed',
-              'coastDown',
-              'skidpad',
-              'stepSteer',
-              'laneChange',
-              'sineWithDwell',
-            ]);
+            l.chooseTests(tests);
             l.chooseSetups(ids);
             l.run();
           }
           return { frames: window.__sandbox!.frameStats().frames, atMs: performance.now() };
         },
-        { lab: opts.lab ?? false, spin: opts.spin ?? false, ms: opts.ms ?? 0, ids: setups },
+        {
+          lab: opts.lab ?? false,
+          spin: opts.spin ?? false,
+          ms: opts.ms ?? 0,
+          ids: setups,
+          tests: [...TEST_NAMES],
+        },
       );
       const intervals: number[] = [];
       let last = s0.frames;

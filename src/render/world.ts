@@ -157,7 +157,7 @@ export class World {
     if (k >= 8) this.gridLines(ctx, view, 1, COLORS.gridMinor);
     if (k * 10 >= 8) this.gridLines(ctx, view, 10, COLORS.gridMajor);
     this.gridLines(ctx, view, 100, COLORS.gridHundred);
-    this.drawCones(ctx, view, k);
+    drawCones(ctx, CONES, view, k);
   }
 
   private gridLines(
@@ -180,23 +180,33 @@ export class World {
     ctx.strokeStyle = color;
     ctx.stroke();
   }
+}
 
-  private drawCones(ctx: CanvasRenderingContext2D, v: Readonly<ViewBounds>, k: number): void {
-    const n = CONES.length / 2;
-    // Below ~1.5 px a cone is a dot: draw the base only.
-    const detailed = k * 0.3 >= 1.5;
-    for (let pass = 0; pass < (detailed ? 2 : 1); pass++) {
-      const r = pass === 0 ? 0.22 : 0.16;
-      ctx.fillStyle = pass === 0 ? COLORS.coneBase : COLORS.cone;
-      ctx.beginPath();
-      for (let i = 0; i < n; i++) {
-        const x = CONES[2 * i]!;
-        const y = CONES[2 * i + 1]!;
-        if (x < v.xMin - 1 || x > v.xMax + 1 || y < v.yMin - 1 || y > v.yMax + 1) continue;
-        ctx.moveTo(x + r, y);
-        ctx.arc(x, y, r, 0, 2 * Math.PI);
-      }
-      ctx.fill();
+/**
+ * Draws cones at `cones` (m, x and y interleaved) that lie in `v`: a dark base and an orange
+ * top, the base alone below ~1.5 px (`pxPerM` device pixels per metre), one path per pass.
+ * Allocates nothing. The world's own cones and the lab's (./cone-layer.ts) are drawn by it.
+ */
+export function drawCones(
+  ctx: CanvasRenderingContext2D,
+  cones: Float64Array,
+  v: Readonly<ViewBounds>,
+  pxPerM: number,
+): void {
+  const n = cones.length / 2;
+  if (n === 0) return;
+  const detailed = pxPerM * 0.3 >= 1.5;
+  for (let pass = 0; pass < (detailed ? 2 : 1); pass++) {
+    const r = pass === 0 ? 0.22 : 0.16;
+    ctx.fillStyle = pass === 0 ? COLORS.coneBase : COLORS.cone;
+    ctx.beginPath();
+    for (let i = 0; i < n; i++) {
+      const x = cones[2 * i]!;
+      const y = cones[2 * i + 1]!;
+      if (x < v.xMin - 1 || x > v.xMax + 1 || y < v.yMin - 1 || y > v.yMax + 1) continue;
+      ctx.moveTo(x + r, y);
+      ctx.arc(x, y, r, 0, 2 * Math.PI);
     }
+    ctx.fill();
   }
 }
