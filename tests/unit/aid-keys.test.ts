@@ -7,34 +7,20 @@
  */
 import 'vitest-canvas-mock';
 import { afterEach, describe, expect, it } from 'vitest';
-import { App } from '../../src/app';
 import { KEY_BINDINGS } from '../../src/input/bindings';
 import { defaultParams } from '../../src/physics/schema';
 import { createTestHook } from '../../src/page-hook';
 import { SETUP_KEYS, nextValue, setupKeyPatch } from '../../src/ui/setup-keys';
 import { type SetupChange, SetupStore } from '../../src/ui/setup-store';
+import { disposeApps, makeApp } from './app-fixture';
 
-const apps: App[] = [];
-afterEach(() => {
-  while (apps.length) apps.pop()!.dispose();
-  document.body.replaceChildren();
-});
+afterEach(disposeApps);
 
-function makeApp() {
-  const canvas = document.createElement('canvas');
-  const help = document.createElement('div');
-  document.body.append(canvas, help);
+function makeAidApp() {
   const setup = new SetupStore({ presetId: 'corvette' });
   const changes: SetupChange[] = [];
   setup.subscribe((c) => void changes.push(c));
-  const app = new App({ canvas, help }, { window }, { setup });
-  apps.push(app);
-  let now = 1000;
-  const frames = (n: number) => {
-    for (let i = 0; i < n; i++) app.runFrame((now += 1000 / 60));
-  };
-  app.runFrame(now);
-  return { app, setup, changes, frames, canvas, help };
+  return { ...makeApp(setup), changes };
 }
 
 const press = (code: string, target: EventTarget = window) =>
@@ -44,7 +30,7 @@ const press = (code: string, target: EventTarget = window) =>
 
 describe('aid keys', () => {
   it('1, 2, 3 toggle ABS, TCS, ESC through the store (cause keys); the car follows', () => {
-    const { app, setup, changes } = makeApp();
+    const { app, setup, changes } = makeAidApp();
     for (const [code, key] of [
       ['Digit1', 'abs'],
       ['Digit2', 'tcs'],
@@ -65,7 +51,7 @@ describe('aid keys', () => {
   });
 
   it('4 steps the differential through its kinds and back to open', () => {
-    const { setup, changes } = makeApp();
+    const { setup, changes } = makeAidApp();
     const seen: string[] = [];
     for (let i = 0; i < 3; i++) {
       press('Digit4');
@@ -77,7 +63,7 @@ describe('aid keys', () => {
   });
 
   it('a digit typed into a text field is the field’s', () => {
-    const { setup, changes } = makeApp();
+    const { setup, changes } = makeAidApp();
     const input = document.createElement('input');
     input.type = 'text';
     document.body.append(input);
@@ -87,7 +73,7 @@ describe('aid keys', () => {
   });
 
   it('the help lists the keys from the binding table', () => {
-    const { app, help } = makeApp();
+    const { app, help } = makeAidApp();
     app.help.setVisible(true);
     const text = help.textContent ?? '';
     for (const k of SETUP_KEYS) {
@@ -107,7 +93,7 @@ describe('aid keys', () => {
   });
 
   it('the HUD shows a chip for an aid switched on (in the hook’s layout) and one for the diff', () => {
-    const { app, frames, canvas } = makeApp();
+    const { app, frames, canvas } = makeAidApp();
     const hook = createTestHook(app, canvas);
     frames(2);
     expect(hook.layout().drivetrainChips).toEqual([]);

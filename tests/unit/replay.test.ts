@@ -11,31 +11,14 @@
  */
 import 'vitest-canvas-mock';
 import { afterEach, describe, expect, it } from 'vitest';
-import { App } from '../../src/app';
 import type { CarState } from '../../src/physics/state';
+import type { App } from '../../src/app';
 import { runScenario } from '../../src/sim/runner';
 import { parseScenario } from '../../src/sim/scenario';
 import { stateNumbers } from '../physics/helpers';
+import { disposeApps, makeApp } from './app-fixture';
 
-const apps: App[] = [];
-afterEach(() => {
-  while (apps.length) apps.pop()!.dispose();
-  document.body.replaceChildren();
-});
-
-function makeApp() {
-  const canvas = document.createElement('canvas');
-  const help = document.createElement('div');
-  document.body.append(canvas, help);
-  const app = new App({ canvas, help }, { window });
-  apps.push(app);
-  let now = 1000;
-  const frames = (n: number, ms = 1000 / 60) => {
-    for (let i = 0; i < n; i++) app.runFrame((now += ms));
-  };
-  app.runFrame(now);
-  return { app, frames };
-}
+afterEach(disposeApps);
 
 const key = (type: 'keydown' | 'keyup', code: string) =>
   window.dispatchEvent(new KeyboardEvent(type, { code, key: code, cancelable: true }));

@@ -2,35 +2,20 @@
 import 'vitest-canvas-mock';
 import fc from 'fast-check';
 import { afterEach, assert, describe, expect, it } from 'vitest';
-import { App, START } from '../../src/app';
+import { START } from '../../src/app';
 import { compileConfig } from '../../src/physics/config';
-import { DEFAULT_PRESET, presetParams } from '../../src/physics/presets';
+import { presetParams } from '../../src/physics/presets';
 import { copyState, createState, neutralControls } from '../../src/physics/state';
 import { step } from '../../src/physics/step';
 import { MAX_SHADOWS, ShadowFleet } from '../../src/sim/shadow-fleet';
 import { ShadowCars } from '../../src/ui/shadow-cars';
-import { SetupStore } from '../../src/ui/setup-store';
+import { disposeApps, makeApp } from './app-fixture';
 
-const apps: App[] = [];
-afterEach(() => {
-  while (apps.length) apps.pop()!.dispose();
-  document.body.replaceChildren();
-});
+afterEach(disposeApps);
 
-function makeApp() {
-  const canvas = document.createElement('canvas');
-  const help = document.createElement('div');
-  document.body.append(canvas, help);
-  const setup = new SetupStore({ presetId: DEFAULT_PRESET });
-  const app = new App({ canvas, help }, { window }, { setup });
-  apps.push(app);
-  let now = 1000;
-  const frames = (n: number, ms = 1000 / 60) => {
-    for (let i = 0; i < n; i++) app.runFrame((now += ms));
-  };
-  app.runFrame(now);
-  const shadows = new ShadowCars(app, setup);
-  return { app, setup, shadows, frames };
+function makeShadowApp() {
+  const made = makeApp();
+  return { ...made, shadows: new ShadowCars(made.app, made.setup) };
 }
 
 const KEYS = ['ArrowUp', 'ArrowDown', 'ArrowLeft', 'ArrowRight', 'Space', 'KeyE', 'KeyQ'] as const;
@@ -70,7 +55,7 @@ describe('shadow cars on the App', () => {
   it('a shadow on the driver’s setup ends bit-identical after random drives; another preset separates', () => {
     fc.assert(
       fc.property(driveArb, (drive) => {
-        const { app, shadows, frames } = makeApp();
+        const { app, shadows, frames } = makeShadowApp();
         expect(shadows.add('current')).toBeNull();
         expect(shadows.add('preset:lecture-basic')).toBeNull();
         // Throttle first, so the cars have somewhere to go apart.
@@ -87,14 +72,14 @@ describe('shadow cars on the App', () => {
         expect(pose(late!.state)).toEqual(pose(app.state));
         const gapM = Math.hypot(other!.state.xM - app.state.xM, other!.state.yM - app.state.yM);
         expect(gapM).toBeGreaterThan(0.5);
-        apps.pop()!.dispose();
+        disposeApps();
       }),
       { numRuns: 8 },
     );
   });
 
   it('follows the replay’s seeks: back to the middle and forward again, the same setup === the driver', () => {
-    const { app, shadows, frames } = makeApp();
+    const { app, shadows, frames } = makeShadowApp();
     shadows.add('current');
     shadows.add('preset:rally-gravel');
     press('keydown', 'ArrowUp');
@@ -117,7 +102,7 @@ describe('shadow cars on the App', () => {
   });
 
   it('a shadow added in a replay catches up on a seek past its keyframes', () => {
-    const { app, shadows, frames } = makeApp();
+    const { app, shadows, frames } = makeShadowApp();
     press('keydown', 'ArrowUp');
     press('keydown', 'ArrowRight');
     frames(300);
@@ -143,7 +128,7 @@ describe('shadow cars on the App', () => {
   });
 
   it('restarts beside the driver on a reset and on a setup change', () => {
-    const { app, setup, shadows, frames } = makeApp();
+    const { app, setup, shadows, frames } = makeShadowApp();
     shadows.add('preset:hatchback');
     press('keydown', 'ArrowUp');
     frames(90);
@@ -167,7 +152,7 @@ describe('shadow cars on the App', () => {
   });
 
   it('a "current" shadow is a copy: it keeps the setup as it was when added', () => {
-    const { setup, shadows } = makeApp();
+    const { setup, shadows } = makeShadowApp();
     shadows.add('current');
     const mass = setup.params.chassis.massKg;
     setup.apply({ kind: 'params', patch: { chassis: { massKg: mass + 200 } } }, 'panel', 'mass');
@@ -176,7 +161,7 @@ describe('shadow cars on the App', () => {
   });
 
   it('takes at most three, says why, and removes by index', () => {
-    const { shadows } = makeApp();
+    const { shadows } = makeShadowApp();
     for (let k = 0; k < MAX_SHADOWS; k++) expect(shadows.add('preset:hatchback')).toBeNull();
     expect(shadows.shadows.map((s) => s.label)).toEqual([
       'hatchback',
