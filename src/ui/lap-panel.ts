@@ -16,6 +16,7 @@ import type { PoseTrace } from '../sim/pose-trace';
 import { downloadText } from '../telemetry/download';
 import { GHOST_COLOUR, type LapSession } from './lap-session';
 import './lap-panel.css';
+import { el } from './dom-el';
 
 /** Colour of the driver's dot on the map. */
 export const DRIVER_COLOUR = '#ffffff';
@@ -32,14 +33,6 @@ export interface LapPanel {
   refresh(): void;
   /** Removes the panel and its listeners. */
   dispose(): void;
-}
-
-function el<K extends keyof HTMLElementTagNameMap>(
-  doc: Document,
-  tag: K,
-  props: Partial<HTMLElementTagNameMap[K]> = {},
-): HTMLElementTagNameMap[K] {
-  return Object.assign(doc.createElement(tag), props);
 }
 
 /** A time for the tables: "36.512", "1:02.345" past a minute, "—" when there is none. */

@@ -16,24 +16,10 @@ import { REPLAY_SPEEDS } from '../sim/replay';
 import { downloadText } from '../telemetry/download';
 import { type CheckedRecording, loadedText, readRecording } from './replay-file';
 import './replay.css';
+import { el } from './dom-el';
 
 /** How often the bar's text and timeline follow the car, ms. */
 const REFRESH_MS = 100;
-
-function el<K extends keyof HTMLElementTagNameMap>(
-  doc: Document,
-  tag: K,
-  props: Partial<HTMLElementTagNameMap[K]> & { label?: string } = {},
-): HTMLElementTagNameMap[K] {
-  const e = doc.createElement(tag);
-  const { label, ...rest } = props;
-  Object.assign(e, rest);
-  if (label !== undefined) {
-    e.setAttribute('aria-label', label);
-    if (!e.title) e.title = label;
-  }
-  return e;
-}
 
 /** The transport bar. */
 export class ReplayBar {

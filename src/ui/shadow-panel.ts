@@ -15,6 +15,7 @@ import { type LabSetupSource, changeChoiceId, labNumberParams, shortName } from 
 import { chapterIndex } from './panel-chapters';
 import type { ShadowCars } from './shadow-cars';
 import './shadow-panel.css';
+import { el } from './dom-el';
 
 /** The <option> value of "the current setup with one change" (a parameter and a value follow). */
 const CHANGE = 'change';
@@ -35,14 +36,6 @@ export interface ShadowPanel {
   say(text: string): void;
   /** Removes the panel and its listeners. */
   dispose(): void;
-}
-
-function el<K extends keyof HTMLElementTagNameMap>(
-  doc: Document,
-  tag: K,
-  props: Partial<HTMLElementTagNameMap[K]> = {},
-): HTMLElementTagNameMap[K] {
-  return Object.assign(doc.createElement(tag), props);
 }
 
 /** Builds the panel into `host` (the page's `#compare` section). */
