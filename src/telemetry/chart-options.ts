@@ -68,6 +68,14 @@ export interface OptionsContext {
   onCursor(u: uPlot): void;
 }
 
+/**
+ * The width of the charts' lines: one device pixel, in CSS px (uPlot scales widths by the
+ * pixel ratio). Skia rasterises a stroke of at most one device pixel as a hairline, which on
+ * a software canvas (no GPU) is about nine times faster than a 1.25 px stroke: the charts'
+ * largest cost at 4× CPU throttling (README, "Performance").
+ */
+export const hairlineCss = (): number => 1 / (uPlot.pxRatio > 0 ? uPlot.pxRatio : 1);
+
 /** A value for a legend: fixed digits and a unit, or '—'. */
 export const fmt = (v: number | null | undefined, digits: number, unit = ''): string =>
   v == null || !Number.isFinite(v) ? '—' : `${v.toFixed(digits)}${unit}`;
@@ -200,7 +208,7 @@ export function timeOptions(
         label: s.label,
         scale: s.scale,
         stroke: s.color,
-        width: 1.25,
+        width: hairlineCss(),
         points: { show: false },
         value:
           s.channel === 'gear'
@@ -257,7 +265,7 @@ export function curveOptions(
         {
           label: 'F_x/W',
           stroke: ctx.foreground,
-          width: 1.5,
+          width: hairlineCss(),
           points: { show: false },
           value: (u, v) => (u.cursor.left! >= 0 ? fmt(v, 3) : ''),
         },
@@ -266,14 +274,14 @@ export function curveOptions(
         {
           label: 'front',
           stroke: ALPHA_FRONT_COLOR,
-          width: 1.5,
+          width: hairlineCss(),
           points: { show: false },
           value: (u, v) => (u.cursor.left! >= 0 ? fmt(v, 3) : ''),
         },
         {
           label: 'rear',
           stroke: ALPHA_REAR_COLOR,
-          width: 1.5,
+          width: hairlineCss(),
           points: { show: false },
           value: (u, v) => (u.cursor.left! >= 0 ? fmt(v, 3) : ''),
         },

@@ -273,7 +273,8 @@ export class GgDiagram {
     let first = n - 1;
     while (first > 0 && time[ring.slot(first - 1)]! >= tStart) first--;
     this.trailCount = n - first;
-    ctx.lineWidth = 1.5;
+    // One device pixel: a hairline, far cheaper to raster than a wider stroke (chart-options).
+    ctx.lineWidth = 1 / this.dpr;
     ctx.lineJoin = 'round';
     ctx.strokeStyle = '#2f7fd8';
     const bandS = this.trailS / TRAIL_BANDS;

@@ -16,3 +16,12 @@ export function el<K extends keyof HTMLElementTagNameMap>(
   }
   return e;
 }
+
+/**
+ * Sets `node`'s text to `text` only if it differs: writing the same text still replaces the
+ * text node, which costs the page a style, layout and paint pass (a live panel updates many
+ * times a second).
+ */
+export function setText(node: Node, text: string): void {
+  if (node.textContent !== text) node.textContent = text;
+}

@@ -16,7 +16,8 @@ import type { PoseTrace } from '../sim/pose-trace';
 import { downloadText } from '../telemetry/download';
 import { GHOST_COLOUR, type LapSession } from './lap-session';
 import './lap-panel.css';
-import { el } from './dom-el';
+import { OnScreen } from '../telemetry/on-screen';
+import { el, setText } from './dom-el';
 
 /** Colour of the driver's dot on the map. */
 export const DRIVER_COLOUR = '#ffffff';
@@ -190,25 +191,51 @@ export function mountLapPanel(host: HTMLElement, session: LapSession): LapPanel 
     return r;
   };
 
+  // The live part (lap time, delta, sectors, map) is redrawn only while the panel is open and
+  // on screen: it ticks several times a second, and each change costs the page a layout and
+  // a paint. Opening it or scrolling to it draws it at once.
+  const onScreen = new OnScreen(win, () => refresh());
+  onScreen.watch(root);
+  root.addEventListener('toggle', () => refresh());
+  let disabledShown: boolean | null = null;
   const refresh = (): void => {
+    renderRows();
+    const g = session.ghost;
+    setText(
+      ghostLine,
+      session.note !== ''
+        ? session.note
+        : g
+          ? `Best lap to race: ${formatLapS(g.lapTimeS)} s on ${g.presetId}.`
+          : 'No best lap yet: finish a valid lap, or import one.',
+    );
+    if (disabledShown !== (g === null)) {
+      disabledShown = g === null;
+      exportBtn.disabled = disabledShown;
+      clearBtn.disabled = disabledShown;
+    }
+    if (!root.open || !onScreen.has(root)) return;
     const t = session.timer;
     const running = t.running;
     const lapS = session.currentLapS;
-    lapTime.textContent = running ? formatLapS(lapS) : '—';
-    lapLabel.textContent = running ? `Lap ${t.laps.length + 1}` : 'Lap';
+    setText(lapTime, running ? formatLapS(lapS) : '—');
+    setText(lapLabel, running ? `Lap ${t.laps.length + 1}` : 'Lap');
     const d = session.deltaS;
-    delta.textContent = formatDeltaS(d);
+    setText(delta, formatDeltaS(d));
     delta.classList.toggle('laps-ahead', d < 0);
     delta.classList.toggle('laps-behind', d > 0);
-    state.textContent = !running
-      ? 'A lap starts when you cross the chequered start/finish line driving east (from the start position, it is just behind you).'
-      : t.invalidReason !== ''
-        ? `This lap will not count: ${t.invalidReason}.`
-        : t.nextLine === 0
-          ? 'Sector 1'
-          : t.nextLine === 1
-            ? 'Sector 2'
-            : 'Sector 3';
+    setText(
+      state,
+      !running
+        ? 'A lap starts when you cross the chequered start/finish line driving east (from the start position, it is just behind you).'
+        : t.invalidReason !== ''
+          ? `This lap will not count: ${t.invalidReason}.`
+          : t.nextLine === 0
+            ? 'Sector 1'
+            : t.nextLine === 1
+              ? 'Sector 2'
+              : 'Sector 3',
+    );
     state.classList.toggle('laps-warn', running && t.invalidReason !== '');
     // The current lap's finished sectors (green when faster than the best lap's, red when
     // slower), and the one in progress running (in italics).
@@ -222,22 +249,12 @@ export function mountLapPanel(host: HTMLElement, session: LapSession): LapPanel 
       const v = !running ? Number.NaN : inProgress ? lapS - from : to - from;
       const ref = best?.[k] ?? Number.NaN;
       const cell = curCells[k]!;
-      cell.textContent = formatLapS(v);
+      setText(cell, formatLapS(v));
       cell.classList.toggle('laps-running', inProgress);
       cell.classList.toggle('laps-faster', !inProgress && v < ref);
       cell.classList.toggle('laps-slower', !inProgress && v > ref);
     }
-    for (let k = 0; k < 3; k++) bestCells[k]!.textContent = formatLapS(best?.[k] ?? Number.NaN);
-    renderRows();
-    const g = session.ghost;
-    ghostLine.textContent =
-      session.note !== ''
-        ? session.note
-        : g
-          ? `Best lap to race: ${formatLapS(g.lapTimeS)} s on ${g.presetId}.`
-          : 'No best lap yet: finish a valid lap, or import one.';
-    exportBtn.disabled = g === null;
-    clearBtn.disabled = g === null;
+    for (let k = 0; k < 3; k++) setText(bestCells[k]!, formatLapS(best?.[k] ?? Number.NaN));
     map.draw();
   };
 
@@ -282,6 +299,7 @@ export function mountLapPanel(host: HTMLElement, session: LapSession): LapPanel 
     refresh,
     dispose() {
       stopTicks();
+      onScreen.disconnect();
       stopFit();
       removeDriver();
       removeGhost();

@@ -6,6 +6,8 @@ import type GUI from 'lil-gui';
 import type { CarParams, CurveSpec, ParamGroup } from '../physics/schema';
 import { sameValue, valueAt } from './param-values';
 import { type PanelHost, type Row, errorElement } from './panel-format';
+import { OnScreen } from '../telemetry/on-screen';
+import { setText } from './dom-el';
 import { readNumberText } from './setup-codec';
 
 export function buildCurveEditor(
@@ -60,6 +62,8 @@ export function buildCurveEditor(
   box.append(canvas, readout, table, tools, error);
   folder.$children.appendChild(box);
 
+  /** The table row the live rpm was last marked in (−2: to be marked again). */
+  let liveRow = -2;
   const row: Row = {
     group,
     key,
@@ -88,6 +92,7 @@ export function buildCurveEditor(
         `${spec.label}: ${pts.map(([x, y]) => `${x} ${spec.xUnit} ${y} ${spec.yUnit}`).join(', ')}`,
       );
       draw();
+      liveRow = -2;
       live();
     },
   };
@@ -103,6 +108,7 @@ export function buildCurveEditor(
   };
 
   const buildRows = (): void => {
+    liveRow = -2;
     body.replaceChildren();
     curve().forEach((_, i) => {
       const tr = body.appendChild(host.doc.createElement('tr'));
@@ -149,25 +155,42 @@ export function buildCurveEditor(
   });
   resetButton.addEventListener('click', () => host.resetRow(row));
 
-  // The chart is drawn only while it can be seen; opening a folder draws it.
-  const shown = (): boolean => !folder._closed && !parent._closed && !host.gui._closed;
+  // The chart and its live readout are drawn only while they can be seen (folders open and
+  // the editor scrolled into sight); opening a folder or scrolling to it draws them.
+  const onScreen = new OnScreen(host.doc.defaultView, () => {
+    draw();
+    live();
+  });
+  onScreen.watch(box);
+  const shown = (): boolean =>
+    !folder._closed && !parent._closed && !host.gui._closed && onScreen.has(box);
   const draw = (): void => {
     if (shown()) drawCurve(canvas, curve(), host.params, host.liveRpm, (r) => host.torqueAt(r));
   };
-  host.gui.onOpenClose(() => draw());
+  host.gui.onOpenClose(() => {
+    draw();
+    live();
+  });
   const live = (): void => {
+    // A closed folder's readout costs no layout; one scrolled out of sight would.
+    if (!onScreen.has(box)) return;
     const rpm = host.liveRpm;
     const pts = curve();
     let lo = -1;
-    if (rpm === null) readout.textContent = 'Drive to see the engine rpm on the curve.';
+    if (rpm === null) setText(readout, 'Drive to see the engine rpm on the curve.');
     else {
       const nm = host.torqueAt(rpm);
-      readout.textContent = `Now: ${Math.round(rpm)} ${spec.xUnit}, full-throttle torque ${nm.toFixed(0)} ${spec.yUnit}.`;
+      setText(
+        readout,
+        `Now: ${Math.round(rpm)} ${spec.xUnit}, full-throttle torque ${nm.toFixed(0)} ${spec.yUnit}.`,
+      );
       lo = pts.findIndex(
         (p, i) => rpm >= p[0] && (pts[i + 1] === undefined || rpm < pts[i + 1]![0]),
       );
       if (lo < 0 && pts[0] !== undefined && rpm < pts[0][0]) lo = 0;
     }
+    if (lo === liveRow) return;
+    liveRow = lo;
     for (const [i, tr] of bodyRows().entries()) {
       tr.classList.toggle('cp-live', lo >= 0 && (i === lo || i === lo + 1));
     }

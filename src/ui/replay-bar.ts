@@ -179,7 +179,8 @@ export class ReplayBar {
     }
     const rec = app.recording;
     if (mode !== 'replay') {
-      const text = `Recording ${rec.durationS.toFixed(1)} s`;
+      // Whole seconds: a tenth ticking ten times a second cost a layout and a paint each time.
+      const text = `Recording ${Math.floor(rec.durationS)} s`;
       if (this.liveClock.textContent !== text) this.liveClock.textContent = text;
       return;
     }
