@@ -41,8 +41,12 @@ export function speedBin(speedMps: number): number {
   return b >= n ? n - 1 : b < 0 || Number.isNaN(b) ? 0 : b;
 }
 
-/** Every how many trace samples (10 ms each) the path takes a point. */
-const PATH_STRIDE = 5;
+/**
+ * The path takes a trace sample (10 ms each) as a point once it is this far from the last
+ * point, CSS px: the map is a few hundred pixels wide, so a lap of a few thousand samples
+ * draws as a few hundred segments, however long it took.
+ */
+export const MIN_SEGMENT_PX = 2;
 /** Margin round the circuit, m. */
 const MARGIN_M = 6;
 
@@ -57,6 +61,8 @@ export class TrackMap implements Resizable {
   private k = 1;
   private ox = 0;
   private oy = 0;
+  /** The sample indices of the path being drawn (grown when a longer one comes). */
+  private points = new Int32Array(1024);
   /** Redraws so far. */
   draws = 0;
 
@@ -171,21 +177,52 @@ export class TrackMap implements Resizable {
     }
   }
 
-  /** The path of one lap, one stroke per speed bin. */
-  private drawPath(ctx: CanvasRenderingContext2D, t: PoseTrace): void {
+  /**
+   * Picks the samples of `t` the path goes through: the first, then each one at least
+   * MIN_SEGMENT_PX from the last picked, and the last. Returns their number (in `points`).
+   */
+  private pickPoints(t: PoseTrace): number {
     const n = t.length;
-    if (n < 2) return;
+    if (this.points.length < n) this.points = new Int32Array(Math.max(n, 2 * this.points.length));
+    const pts = this.points;
+    const min2 = (MIN_SEGMENT_PX / this.k) ** 2;
+    let m = 0;
+    pts[m++] = 0;
+    let lx = t.x(0);
+    let ly = t.y(0);
+    for (let k = 1; k < n; k++) {
+      const x = t.x(k);
+      const y = t.y(k);
+      if (k < n - 1 && (x - lx) * (x - lx) + (y - ly) * (y - ly) < min2) continue;
+      pts[m++] = k;
+      lx = x;
+      ly = y;
+    }
+    return m;
+  }
+
+  /** The path of one lap, one stroke per speed bin, joined where a bin runs on. */
+  private drawPath(ctx: CanvasRenderingContext2D, t: PoseTrace): void {
+    if (t.length < 2) return;
+    const m = this.pickPoints(t);
+    const pts = this.points;
     ctx.lineWidth = 3;
     ctx.lineCap = 'round';
+    ctx.lineJoin = 'round';
     for (let b = 0; b < SPEED_COLOURS.length; b++) {
       ctx.beginPath();
       let any = false;
-      for (let k = 0; k + 1 < n; k += PATH_STRIDE) {
-        const j = Math.min(n - 1, k + PATH_STRIDE);
-        if (speedBin(0.5 * (t.speed(k) + t.speed(j))) !== b) continue;
-        ctx.moveTo(this.mx(t.x(k)), this.my(t.y(k)));
+      let joined = false;
+      for (let i = 0; i + 1 < m; i++) {
+        const k = pts[i]!;
+        const j = pts[i + 1]!;
+        if (speedBin(0.5 * (t.speed(k) + t.speed(j))) !== b) {
+          joined = false;
+          continue;
+        }
+        if (!joined) ctx.moveTo(this.mx(t.x(k)), this.my(t.y(k)));
         ctx.lineTo(this.mx(t.x(j)), this.my(t.y(j)));
-        any = true;
+        any = joined = true;
       }
       if (!any) continue;
       ctx.strokeStyle = SPEED_COLOURS[b]!;

@@ -14,8 +14,9 @@
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 import { CHANNELS, channelIndex } from '../physics/channels';
-import { fmt } from './chart-options';
+import { fmt, hairlineCss } from './chart-options';
 import { type CompareRecorder, DELTA_M_COLUMN, DELTA_S_COLUMN } from './compare-recorder';
+import { OnScreen } from './on-screen';
 import { DEG_PER_RAD } from './reference';
 import { KMH_PER_MPS } from './chart-series';
 
@@ -166,7 +167,7 @@ export function mountCompareCharts(
       chanSeries.push({
         label: source.shadows[k]!.label,
         stroke: source.colour(k),
-        width: 1.25,
+        width: hairlineCss(),
         points: { show: false },
         value: (_u, v) => fmt(v, 2, ` ${d.unit}`),
       });
@@ -193,7 +194,7 @@ export function mountCompareCharts(
             label: `${label} m`,
             scale: 'm',
             stroke: source.colour(k),
-            width: 1.5,
+            width: hairlineCss(),
             points: { show: false },
             value: (_u, v) => fmt(v, 2, ' m'),
           },
@@ -201,7 +202,7 @@ export function mountCompareCharts(
             label: `${label} s`,
             scale: 's',
             stroke: source.colour(k),
-            width: 1,
+            width: hairlineCss(),
             dash: [5, 4],
             points: { show: false },
             value: (_u, v) => fmt(v, 3, ' s'),
@@ -272,9 +273,10 @@ export function mountCompareCharts(
       }
     }
     views(len);
-    chanPlot?.setData(chanData);
-    deltaDue = !both;
-    if (both) deltaPlot?.setData(deltaData);
+    // A chart out of sight is not drawn (./on-screen.ts); it is drawn when it comes back.
+    if (onScreen.has(channelHost)) chanPlot?.setData(chanData);
+    deltaDue = !both && onScreen.has(deltaHost);
+    if (both && onScreen.has(deltaHost)) deltaPlot?.setData(deltaData);
     for (let k = 0; k < n; k++) {
       const d = rec.deltas[k]!;
       const label = source.shadows[k]!.label;
@@ -297,6 +299,9 @@ export function mountCompareCharts(
     deltaPlot?.setSize({ width: w, height: heightPx });
   };
   const view = doc.defaultView;
+  const onScreen = new OnScreen(view, () => redraw());
+  onScreen.watch(channelHost);
+  onScreen.watch(deltaHost);
   const observer =
     view && 'ResizeObserver' in view ? new view.ResizeObserver(() => resize()) : null;
   observer?.observe(host);
@@ -332,6 +337,7 @@ export function mountCompareCharts(
     destroy() {
       off();
       observer?.disconnect();
+      onScreen.disconnect();
       chanPlot?.destroy();
       deltaPlot?.destroy();
       host.replaceChildren();

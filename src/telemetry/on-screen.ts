@@ -27,8 +27,9 @@ export class OnScreen {
             }
             if (shown) onShow();
           },
-          // A margin so that a chart scrolled into sight is already drawn.
-          { rootMargin: '100px' },
+          // No margin: a chart just below the fold would be drawn for nothing; one scrolled
+          // into sight is drawn as soon as it comes into sight (onShow).
+          { rootMargin: '0px' },
         )
       : null;
   }
