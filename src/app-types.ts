@@ -69,6 +69,12 @@ export interface FrameInfo {
   alpha: number;
   /** Main-thread time of this frame up to the frame listeners, ms. */
   workMs: number;
+  /**
+   * The share of their full redraw rate the telemetry charts may use now, (0, 1]: below 1
+   * when the page cannot keep up with the display even with the view at its lowest
+   * resolution (src/render/render-scale.ts).
+   */
+  chartRate: number;
 }
 
 /** Called after every drawn frame. */

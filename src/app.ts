@@ -131,6 +131,7 @@ export class App {
     simDtS: 0,
     alpha: 0,
     workMs: 0,
+    chartRate: 1,
   };
   /**
    * The drive since the last reset or setup change, as a scenario the CLI reproduces bit for
@@ -456,6 +457,7 @@ export class App {
     fi.steps = steps;
     fi.alpha = this.loop.alpha;
     fi.workMs = work;
+    fi.chartRate = this.renderScale.chartRate;
     try {
       for (let i = 0; i < this.frameListeners.length; i++) this.frameListeners[i]!(fi);
     } finally {

@@ -125,6 +125,8 @@ export type SandboxHook = {
     readonly scale: number;
     readonly changes: number;
     readonly fullPx: { readonly width: number; readonly height: number };
+    /** The share of the charts' redraw rate the page affords now, (0, 1]. */
+    readonly chartRate: number;
   };
   frameStats(): FrameStatsSnapshot;
   /**
@@ -193,6 +195,7 @@ export function createTestHook(app: App, canvas: HTMLCanvasElement): SandboxHook
       scale: app.renderer.renderScale,
       changes: app.renderScale.changes,
       fullPx: app.renderer.fullResolutionPx,
+      chartRate: app.renderScale.chartRate,
     }),
   };
   for (const [name, get] of Object.entries(getters)) {

@@ -1,13 +1,16 @@
 /**
- * Dynamic resolution for the driving view: when the page cannot keep up with the display, the
- * view's backing store is drawn at fewer pixels and the browser scales it up to the element's
- * size. The 2-D canvas is rasterised in software on the page's main thread when there is no
+ * Dynamic resolution for the driving view, then slower charts: when the page cannot keep up
+ * with the display, the view's backing store is drawn at fewer pixels and the browser scales
+ * it up to the element's size; at the lowest resolution, the next levels halve and quarter
+ * the telemetry charts' redraw rate (`chartRate`), which the driving view needs more than the
+ * charts do. The 2-D canvas is rasterised in software on the page's main thread when there is no
  * GPU (and in part even with one), at a cost that follows the pixel count: at 4× CPU
  * throttling on a 1400 × 900 desktop that raster is about 40 % of the main thread (README,
  * Benchmarks). Drawing at 0.7 of the resolution halves it.
  *
  * The controller watches the intervals between frames. Over a window of `WINDOW` frames, a
- * mean interval longer than that of `LOW_FPS` steps one level down; a stretch of
+ * mean interval longer than that of `LOW_FPS`, or `LONG_FRAMES_DOWN` frames over 25 ms (a
+ * page at 55 fps on average that drops every tenth frame), steps one level down; a stretch of
  * `RAISE_FRAMES` frames at the display's rate (a mean interval within `FAST_FRAME_MS` and at
  * most `RAISE_LONG_FRAMES` frames over 25 ms: a browser's frames jitter) steps one level up. A step up that is followed by a step
  * down within `RELAPSE_FRAMES` frames doubles the wait before the next try (up to 16×), so a
@@ -16,13 +19,31 @@
  * allocates nothing per frame.
  */
 
-/** The scales of the backing store (a fraction of CSS px × devicePixelRatio), best first. */
-export const RENDER_SCALES: readonly number[] = [1, 0.85, 0.7, 0.6, 0.5];
+/** One level of the page's quality. */
+export interface QualityLevel {
+  /** The view's backing store as a fraction of CSS px × devicePixelRatio, (0, 1]. */
+  readonly scale: number;
+  /** The share of the telemetry charts' redraw rate, (0, 1]. */
+  readonly chartRate: number;
+}
+
+/** The quality levels, best first. */
+export const QUALITY_LEVELS: readonly QualityLevel[] = [
+  { scale: 1, chartRate: 1 },
+  { scale: 0.85, chartRate: 1 },
+  { scale: 0.7, chartRate: 1 },
+  { scale: 0.6, chartRate: 1 },
+  { scale: 0.5, chartRate: 1 },
+  { scale: 0.5, chartRate: 0.5 },
+  { scale: 0.5, chartRate: 0.25 },
+];
 
 /** Frames per evaluation window. */
 export const WINDOW = 30;
 /** Below this frame rate over a window, draw at fewer pixels. */
 export const LOW_FPS = 52;
+/** Frames over 25 ms in one window that step down even at a good mean rate. */
+export const LONG_FRAMES_DOWN = 3;
 /** Frames of a stretch at the display's rate before trying one level up. */
 export const RAISE_FRAMES = 180;
 /** The mean frame interval of such a stretch at most (60 Hz with some jitter), ms. */
@@ -32,14 +53,15 @@ export const RAISE_LONG_FRAMES = 1;
 /** A drop this soon after a raise (frames) counts as a relapse. */
 export const RELAPSE_FRAMES = 240;
 
-/** Chooses the view's render scale from the frame intervals. */
+/** Chooses the view's render scale and the charts' rate from the frame intervals. */
 export class AdaptiveRenderScale {
-  /** Index into RENDER_SCALES. */
+  /** Index into QUALITY_LEVELS. */
   private level = 0;
   /** Adapts at all; off, the scale stays at 1. */
   enabled = true;
   private sumMs = 0;
   private n = 0;
+  private long = 0;
   private fastSumMs = 0;
   private fastN = 0;
   private fastLong = 0;
@@ -51,7 +73,12 @@ export class AdaptiveRenderScale {
 
   /** The current scale, (0, 1]. */
   get scale(): number {
-    return this.enabled ? RENDER_SCALES[this.level]! : 1;
+    return this.enabled ? QUALITY_LEVELS[this.level]!.scale : 1;
+  }
+
+  /** The share of the charts' redraw rate the page affords now, (0, 1]. */
+  get chartRate(): number {
+    return this.enabled ? QUALITY_LEVELS[this.level]!.chartRate : 1;
   }
 
   /**
@@ -74,12 +101,14 @@ export class AdaptiveRenderScale {
     this.n++;
     this.fastSumMs += intervalMs;
     this.fastN++;
-    if (intervalMs > 25) this.fastLong++;
+    if (intervalMs > 25) {
+      this.fastLong++;
+      this.long++;
+    }
     if (this.n >= WINDOW) {
-      const slow = this.sumMs / this.n > 1000 / LOW_FPS;
-      this.sumMs = 0;
-      this.n = 0;
-      if (slow && this.level < RENDER_SCALES.length - 1) {
+      const slow = this.sumMs / this.n > 1000 / LOW_FPS || this.long >= LONG_FRAMES_DOWN;
+      this.restartWindow();
+      if (slow && this.level < QUALITY_LEVELS.length - 1) {
         if (this.sinceRaise < RELAPSE_FRAMES)
           this.raiseWait = Math.min(16 * RAISE_FRAMES, 2 * this.raiseWait);
         this.level++;
@@ -124,5 +153,6 @@ export class AdaptiveRenderScale {
   private restartWindow(): void {
     this.sumMs = 0;
     this.n = 0;
+    this.long = 0;
   }
 }

@@ -13,14 +13,14 @@
  *   tyreLong F_x/W against slip ratio, tyreLat F_y/W against slip angle (front and rear C_a).
  *
  * Feeding (uPlot's own advice): the recorder samples on the physics step; the page calls
- * `frame()` once per animation frame. An update of the charts starts at most `redrawHz` times
- * a second (10–30 Hz) and only when there is something new: it reads the window once
- * (`WindowReader`: columnar Float64Array views reused from frame to frame; decimated to about
- * one point per pixel while live, every sample while paused), then draws the charts one by
- * one, each in its own uPlot `batch` so that it draws at once and can be timed, until the
- * frame's budget (`frameBudgetMs`) is spent; the rest follow in the next frames. y ranges are
- * fixed where the parameters bound them. Charts scrolled out of sight wait (./on-screen). We
- * allocate nothing per frame in steady state; uPlot builds its Path2D objects on each draw.
+ * `frame()` once per animation frame. An update starts at most `redrawHz` times a second
+ * (10–30 Hz; fewer when the page falls behind) and only when there is something new: it
+ * reads the window once (`WindowReader`: columnar Float64Array views reused from frame to
+ * frame; decimated to about one point per pixel while live, every sample while paused), then
+ * draws the charts one by one, each in its own uPlot `batch` so that it draws at once and
+ * can be timed, until the frame's budget (`frameBudgetMs`) is spent, the rest in the next
+ * frames. y ranges are fixed where the parameters bound them. Charts out of sight wait
+ * (./on-screen). Nothing is allocated per frame in steady state but uPlot's Path2D objects.
  *
  * Pause: `setPaused(true)` freezes the charts (a view: the recorder follows the loop, not
  * the charts); the cursor still moves (the tyre charts then show the operating points at the
@@ -80,11 +80,6 @@ interface ChartEntry {
 }
 
 let mountCount = 0;
-
-/**
- * The telemetry panel: builds the charts into `container` (DOM handed in) and draws the
- * recorder's samples. Create with `mountTelemetry`.
- */
 /**
  * How often the legends' numbers are rewritten, ms. Each rewrite is a DOM text change that
  * the browser lays out and paints: at every chart update (10 to 15 a second) it was a fifth of
@@ -92,6 +87,10 @@ let mountCount = 0;
  */
 const LEGEND_INTERVAL_MS = 250;
 
+/**
+ * The telemetry panel: builds the charts into `container` (DOM handed in) and draws the
+ * recorder's samples. Create with `mountTelemetry`.
+ */
 export class TelemetryCharts {
   /** The panel's root element (inside the container). */
   readonly element: HTMLElement;
@@ -246,19 +245,20 @@ export class TelemetryCharts {
   }
 
   /**
-   * Call once per animation frame. Starts an update of the charts if at least 1/redrawHz s
-   * (less a 10 % slack) has passed since the last one began, the last one is finished, and
-   * the recorder has new samples (or the view changed): the window is read once, then the
-   * charts are drawn until `frameBudgetMs` is spent; the rest follow on the next calls.
-   * Never draws while paused. Returns true if it drew something.
-   *
+   * Call once per animation frame. Starts an update if 1/(redrawHz × rate) s (less 10 %) has
+   * passed since the last began, that one is finished, and the recorder has new samples (or
+   * the view changed): the window is read once, then the charts are drawn until
+   * `frameBudgetMs` is spent, the rest on the next calls. Never draws while paused. Returns
+   * true if it drew something.
    * @param nowMs The frame time, ms (e.g. the requestAnimationFrame timestamp). Default: the clock.
+   * @param rate The share of the redraw rate the page affords now, (0, 1] (default 1).
    */
-  frame(nowMs: number = this.now()): boolean {
+  frame(nowMs: number = this.now(), rate = 1): boolean {
     if (this.pausedValue || this.destroyed) return false;
     const t0 = this.now();
     if (this.cyclePos < 0) {
-      if (nowMs - this.lastDrawMs < this.minIntervalMs) return false;
+      if (nowMs - this.lastDrawMs < this.minIntervalMs / (rate > 0 && rate <= 1 ? rate : 1))
+        return false;
       if (!this.dirty && this.recorder.version === this.drawnVersion) return false;
       this.lastDrawMs = nowMs;
       this.legendDue = nowMs - this.lastLegendMs >= LEGEND_INTERVAL_MS;

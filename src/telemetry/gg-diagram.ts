@@ -155,11 +155,13 @@ export class GgDiagram {
   }
 
   /**
-   * Call once per animation frame: redraws if at least 1/redrawHz s has passed and there are
-   * new samples (or the setup or the size changed). Returns true if it drew.
+   * Call once per animation frame: redraws if at least 1/(redrawHz × rate) s has passed and
+   * there are new samples (or the setup or the size changed). `rate` in (0, 1] is the share
+   * of the redraw rate the page affords now (default 1). Returns true if it drew.
    */
-  frame(nowMs: number): boolean {
-    if (nowMs - this.lastDrawMs < this.minIntervalMs) return false;
+  frame(nowMs: number, rate = 1): boolean {
+    if (nowMs - this.lastDrawMs < this.minIntervalMs / (rate > 0 && rate <= 1 ? rate : 1))
+      return false;
     // Scrolled out of sight: drawn again when it comes back (./on-screen.ts).
     if (!this.onScreen.has(this.element)) return false;
     if (!this.dirty && this.recorder.version === this.drawnVersion) return false;

@@ -4,8 +4,8 @@
  * loop's events and the setup's changes passed on.
  *
  *     App.onStep  ─► recorder.record(state)          every step (it samples every k-th)
- *     App.onFrame ─► charts.frame(nowMs)             every frame (draws at ~20 Hz)
- *                    gg.frame(nowMs)                 the G–G diagram (./gg-diagram, ~15 Hz)
+ *     App.onFrame ─► charts.frame(nowMs, rate)       every frame (draws at ~20 Hz × rate)
+ *                    gg.frame(nowMs, rate)           the G–G diagram (./gg-diagram, ~15 Hz × rate)
  *     App.onLoop  ─► charts.setPaused / redraw       pause, resume, a single step
  *     setup store ─► charts.setParams(p)             peaks, static loads, tyre curves
  *     App.onReset ─► recorder.clear()                a new run starts at t = 0
@@ -30,8 +30,11 @@ export interface TelemetrySource {
   readonly paused: boolean;
   /** Subscribes to every physics step; returns the unsubscribe function. */
   onStep(fn: (state: Readonly<CarState>) => void): () => void;
-  /** Subscribes to every drawn frame (its clock time, ms); returns the unsubscribe function. */
-  onFrame(fn: (info: { readonly nowMs: number }) => void): () => void;
+  /**
+   * Subscribes to every drawn frame (its clock time, ms, and the share of the charts' redraw
+   * rate the page affords, (0, 1]); returns the unsubscribe function.
+   */
+  onFrame(fn: (info: { readonly nowMs: number; readonly chartRate?: number }) => void): () => void;
   /** Subscribes to the loop's pause, resume and single steps; returns the unsubscribe function. */
   onLoop(fn: (e: 'pause' | 'resume' | 'step') => void): () => void;
   /** Subscribes to resets of the car; returns the unsubscribe function. */
@@ -125,10 +128,14 @@ export class LiveTelemetry {
     this.recorder.record(state as CarState);
   };
 
-  private readonly onFrame = (info: { readonly nowMs: number }): void => {
-    this.chartsValue?.frame(info.nowMs);
+  private readonly onFrame = (info: {
+    readonly nowMs: number;
+    readonly chartRate?: number;
+  }): void => {
+    const rate = info.chartRate ?? 1;
+    this.chartsValue?.frame(info.nowMs, rate);
     // Paused, the recorder stands still and the diagram has nothing new to draw.
-    this.ggValue?.frame(info.nowMs);
+    this.ggValue?.frame(info.nowMs, rate);
   };
 
   private readonly onLoop = (e: 'pause' | 'resume' | 'step'): void => {

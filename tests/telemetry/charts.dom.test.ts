@@ -248,6 +248,19 @@ describe('telemetry charts (happy-dom + canvas mock)', () => {
     expect(charts.frame((clock = 1201))).toBe(true);
   });
 
+  it('a rate below 1 (the page falls behind) stretches the interval between updates', () => {
+    drive(0.2);
+    expect(charts.frame((clock = 1000), 0.5)).toBe(true);
+    drive(0.2);
+    // Half of 20 Hz: 90 ms (with the 10 % slack) instead of 45 ms.
+    expect(charts.frame((clock = 1050), 0.5)).toBe(false);
+    expect(charts.frame((clock = 1083), 0.5)).toBe(false);
+    expect(charts.frame((clock = 1100), 0.5)).toBe(true);
+    // Nonsense rates count as 1.
+    drive(0.2);
+    expect(charts.frame((clock = 1150), Number.NaN)).toBe(true);
+  });
+
   it('spreads one update over frames within the frame budget, all on one read', () => {
     charts.destroy();
     // A clock that advances 0.4 ms each time it is read: with a 1 ms budget a frame draws

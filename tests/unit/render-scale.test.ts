@@ -1,11 +1,15 @@
 import { describe, expect, it } from 'vitest';
+
 import {
   AdaptiveRenderScale,
+  LONG_FRAMES_DOWN,
   LOW_FPS,
+  QUALITY_LEVELS,
   RAISE_FRAMES,
-  RENDER_SCALES,
   WINDOW,
 } from '../../src/render/render-scale';
+
+const RENDER_SCALES = QUALITY_LEVELS.map((l) => l.scale);
 
 /** Feeds `n` frames of `ms` each; returns the scales seen after each. */
 function feed(r: AdaptiveRenderScale, n: number, ms: number): number[] {
@@ -32,9 +36,39 @@ describe('AdaptiveRenderScale (dynamic resolution of the view)', () => {
     expect(seen[WINDOW - 2]).toBe(1);
     expect(seen[WINDOW - 1]).toBe(RENDER_SCALES[1]);
     expect(r.scale).toBe(RENDER_SCALES[RENDER_SCALES.length - 1]);
-    expect(r.changes).toBe(RENDER_SCALES.length - 1);
+    expect(r.changes).toBe(QUALITY_LEVELS.length - 1);
     // Monotone: never up while slow.
     for (let i = 1; i < seen.length; i++) expect(seen[i]).toBeLessThanOrEqual(seen[i - 1]!);
+  });
+
+  it('slows the charts only once the view is at its lowest resolution', () => {
+    const r = new AdaptiveRenderScale();
+    const lowest = Math.min(...RENDER_SCALES);
+    const pairs: [number, number][] = [];
+    for (let i = 0; i < 2 * WINDOW * (QUALITY_LEVELS.length + 2); i++) {
+      r.frame(40);
+      pairs.push([r.scale, r.chartRate]);
+    }
+    for (const [scale, rate] of pairs) if (rate < 1) expect(scale).toBe(lowest);
+    expect(r.chartRate).toBe(0.25);
+    // And speeds them up first on the way back.
+    const q = new AdaptiveRenderScale();
+    feed(q, 2 * WINDOW * (QUALITY_LEVELS.length + 2), 40);
+    for (let i = 0; i < 20 * RAISE_FRAMES && q.chartRate < 1; i++) q.frame(1000 / 60);
+    expect(q.chartRate).toBe(1);
+    expect(q.scale).toBe(lowest);
+  });
+
+  it('steps down for long frames even at a good mean rate (every tenth frame dropped)', () => {
+    const r = new AdaptiveRenderScale();
+    // 27 frames of 16 ms and LONG_FRAMES_DOWN of 30 ms: a mean of 57 fps.
+    for (let i = 0; i < WINDOW; i++) r.frame(i % 10 === 5 ? 30 : 16);
+    expect(LONG_FRAMES_DOWN).toBeLessThanOrEqual(WINDOW / 10);
+    expect(r.scale).toBe(RENDER_SCALES[1]);
+    // One fewer long frame per window is jitter, not a drop.
+    const q = new AdaptiveRenderScale();
+    for (let i = 0; i < 10 * WINDOW; i++) q.frame(i % WINDOW < LONG_FRAMES_DOWN - 1 ? 30 : 16);
+    expect(q.scale).toBe(1);
   });
 
   it('does not step down for a window just above the threshold rate', () => {
