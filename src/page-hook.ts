@@ -128,6 +128,11 @@ export type SandboxHook = {
     /** The share of the charts' redraw rate the page affords now, (0, 1]. */
     readonly chartRate: number;
   };
+  /**
+   * The ground's cache (src/render/ground-cache.ts): whether it is used, and how often the
+   * ground was drawn anew. `enabled` switches it (for tests that compare the two pictures).
+   */
+  groundCache(enabled?: boolean): { enabled: boolean; redraws: number };
   frameStats(): FrameStatsSnapshot;
   /**
    * The last `n` frames (oldest first): the App's work, the whole frame (with the frame
@@ -201,6 +206,10 @@ export function createTestHook(app: App, canvas: HTMLCanvasElement): SandboxHook
   for (const [name, get] of Object.entries(getters)) {
     Object.defineProperty(hook, name, { get, enumerable: true });
   }
+  hook.groundCache = (enabled?: boolean) => {
+    if (typeof enabled === 'boolean') app.renderer.groundCache = enabled;
+    return { enabled: app.renderer.groundCache, redraws: app.renderer.groundRedraws };
+  };
   hook.channel = (name: string): number => {
     const i = channelIndex(name);
     return i < 0 ? Number.NaN : read(i);

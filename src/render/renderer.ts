@@ -1,6 +1,7 @@
 /**
- * Draws one frame of the sandbox on a 2-D canvas: ground, skid marks, car, smoke, debug
- * overlay (world space, metres), then the HUD (screen space, CSS pixels).
+ * Draws one frame of the sandbox on a 2-D canvas: ground and skid marks (from a cache in
+ * north-up mode, ./ground-cache.ts), car, smoke, debug overlay (world space, metres), then
+ * the HUD (screen space, CSS pixels).
  *
  * The canvas's backing store is sized in device pixels (CSS size × devicePixelRatio), so the
  * view is crisp on high-DPI screens; `resize` is called by the owner when the element's size
@@ -12,6 +13,7 @@ import type { CarState } from '../physics/state';
 import { Camera } from './camera';
 import { type CarPose, CarView, carDims } from './car-view';
 import { type DebugFrameInfo, DebugOverlay } from './debug-overlay';
+import { GroundCache, snapCamera } from './ground-cache';
 import { type CanvasFactory, Hud, type HudInfo } from './hud';
 import { SkidMarks } from './skid-marks';
 import { Smoke } from './smoke';
@@ -38,6 +40,16 @@ export class Renderer {
   readonly smoke = new Smoke();
   readonly car = new CarView();
   private readonly world = new World();
+  private readonly ground: GroundCache;
+  /**
+   * Whether the ground is drawn from its cache (./ground-cache.ts) in north-up mode; off, it
+   * is drawn anew every frame, as in rotating mode. The same picture either way.
+   */
+  groundCache = true;
+  /** Times the cached ground was drawn anew. */
+  get groundRedraws(): number {
+    return this.ground.redraws;
+  }
   private readonly hud: Hud;
   private readonly debug = new DebugOverlay();
   private readonly ctx: CanvasRenderingContext2D;
@@ -68,15 +80,16 @@ export class Renderer {
     if (!ctx) throw new Error('This browser has no 2-D canvas.');
     this.ctx = ctx;
     const doc = canvas.ownerDocument;
-    this.hud = new Hud(
+    const create: CanvasFactory =
       createCanvas ??
-        ((w, h) => {
-          const c = doc.createElement('canvas');
-          c.width = w;
-          c.height = h;
-          return c;
-        }),
-    );
+      ((w, h) => {
+        const c = doc.createElement('canvas');
+        c.width = w;
+        c.height = h;
+        return c;
+      });
+    this.hud = new Hud(create);
+    this.ground = new GroundCache(create(1, 1), this.world);
   }
 
   /** CSS size of the view, px. */
@@ -187,12 +200,21 @@ export class Renderer {
     this.smoke.update(s, f.cfg, this.effectsTimeS, f.simDtS);
 
     cam.update(f.pose.xM, f.pose.yM, f.pose.headingRad, W, H, this.dpr);
+    // North-up, the view moves by whole pixels, so that the ground's cache copies exactly.
+    snapCamera(cam);
     const m = cam.world;
-    ctx.setTransform(m.a, m.b, m.c, m.d, m.e, m.f);
     const k = cam.scale;
     this.viewBounds(W, H);
-    this.world.draw(ctx, cam, this.view);
-    this.skids.draw(ctx, this.effectsTimeS, carDims(f.cfg).tyreWidthM);
+    const tyreM = carDims(f.cfg).tyreWidthM;
+    const cached =
+      this.groundCache &&
+      cam.rotationRad === 0 &&
+      this.ground.draw(ctx, cam, W, H, this.skids, this.effectsTimeS, tyreM);
+    ctx.setTransform(m.a, m.b, m.c, m.d, m.e, m.f);
+    if (!cached) {
+      this.world.draw(ctx, cam, this.view);
+      this.skids.draw(ctx, this.effectsTimeS, tyreM);
+    }
     const layers = this.layers;
     for (let i = 0; i < layers.length; i++) layers[i]!.drawWorld?.(ctx, this.view, k);
     if (layers.length > 0) ctx.setTransform(m.a, m.b, m.c, m.d, m.e, m.f);

@@ -78,6 +78,8 @@ export class SkidMarks {
   /** Index of the oldest segment. */
   private tail = 0;
   private countValue = 0;
+  private addedValue = 0;
+  private generationValue = 0;
   private readonly lastX = new Float64Array(WHEEL_COUNT);
   private readonly lastY = new Float64Array(WHEEL_COUNT);
   private readonly lastOn = new Uint8Array(WHEEL_COUNT);
@@ -92,11 +94,33 @@ export class SkidMarks {
     return this.countValue;
   }
 
+  /** Segments added since the marks were made (a running count; `clear` keeps it). */
+  get added(): number {
+    return this.addedValue;
+  }
+
+  /** How long the marks keep one fade level, s of simulated time. */
+  get fadeStepS(): number {
+    return this.options.lifeS / LEVELS;
+  }
+
+  /** Counts the `clear`s: a drawing of the marks made before one is out of date. */
+  get generation(): number {
+    return this.generationValue;
+  }
+
+  /** The fade level of a segment born at `birthS`, at `timeS` (1 faintest … LEVELS). */
+  private level(timeS: number, birthS: number): number {
+    const lv = Math.ceil((1 - (timeS - birthS) / this.options.lifeS) * LEVELS);
+    return lv < 1 ? 1 : lv > LEVELS ? LEVELS : lv;
+  }
+
   /** Removes every mark. */
   clear(): void {
     this.tail = 0;
     this.countValue = 0;
     this.lastOn.fill(0);
+    this.generationValue++;
   }
 
   /** Forgets where the tyres were (after a reset: no mark joins the old and new place). */
@@ -123,6 +147,7 @@ export class SkidMarks {
     d[o + 3] = y1;
     d[o + 4] = timeS;
     d[o + 5] = wheel;
+    this.addedValue++;
   }
 
   /** Lays marks for the car's current state at time `timeS` (call once per frame). */
@@ -171,7 +196,6 @@ export class SkidMarks {
     const n = this.countValue;
     if (n === 0) return;
     const cap = this.options.capacity;
-    const life = this.options.lifeS;
     const d = this.data;
     ctx.lineWidth = widthM;
     ctx.lineCap = 'butt';
@@ -183,9 +207,7 @@ export class SkidMarks {
       for (let j = 0; j < n; j++) {
         const o = ((this.tail + j) % cap) * STRIDE;
         if (d[o + 5] !== k) continue;
-        const fresh = 1 - (timeS - d[o + 4]!) / life;
-        let lv = Math.ceil(fresh * LEVELS);
-        lv = lv < 1 ? 1 : lv > LEVELS ? LEVELS : lv;
+        const lv = this.level(timeS, d[o + 4]!);
         const x0 = d[o]!;
         const y0 = d[o + 1]!;
         if (lv !== level) {
@@ -203,5 +225,39 @@ export class SkidMarks {
       }
       if (level >= 0) ctx.stroke();
     }
+  }
+
+  /**
+   * Draws only the segments added after the first `fromAdded` (the `added` count of an
+   * earlier draw), each on its own, over a drawing of the older ones (./ground-cache.ts).
+   * The segments' ends meet at angles of a few degrees, so the butt ends leave no gap a
+   * pixel could show. The context carries the world transform.
+   */
+  drawNewest(
+    ctx: CanvasRenderingContext2D,
+    fromAdded: number,
+    timeS: number,
+    widthM: number,
+  ): void {
+    const fresh = Math.min(this.countValue, this.addedValue - fromAdded);
+    if (fresh <= 0) return;
+    const cap = this.options.capacity;
+    const d = this.data;
+    ctx.lineWidth = widthM;
+    ctx.lineCap = 'butt';
+    let level = -1;
+    for (let j = this.countValue - fresh; j < this.countValue; j++) {
+      const o = ((this.tail + j) % cap) * STRIDE;
+      const lv = this.level(timeS, d[o + 4]!);
+      if (lv !== level) {
+        if (level >= 0) ctx.stroke();
+        ctx.strokeStyle = LEVEL_STYLE[lv]!;
+        ctx.beginPath();
+        level = lv;
+      }
+      ctx.moveTo(d[o]!, d[o + 1]!);
+      ctx.lineTo(d[o + 2]!, d[o + 3]!);
+    }
+    ctx.stroke();
   }
 }

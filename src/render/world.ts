@@ -118,7 +118,11 @@ export class World {
    * Draws the ground. The context must carry the camera's world transform; `view` bounds
    * what the canvas shows.
    */
-  draw(ctx: CanvasRenderingContext2D, cam: Camera, view: Readonly<ViewBounds>): void {
+  draw(
+    ctx: CanvasRenderingContext2D,
+    cam: Pick<Camera, 'scale' | 'world'>,
+    view: Readonly<ViewBounds>,
+  ): void {
     const k = cam.scale;
     const m = cam.world;
     // Grass: the whole canvas in device pixels (no anti-aliased edges to raster).

@@ -419,6 +419,57 @@ describe.skipIf(!available)('the sandbox in headless Chromium', () => {
     expect([t.debug, t.camera, t.units]).toEqual([false, 'northUp', 'kmh']);
   });
 
+  it('the cached ground (north-up) is the picture drawn anew, skid marks included', async () => {
+    await page.keyboard.press('r');
+    const r0 = await page.evaluate(() => window.__sandbox!.groundCache().redraws);
+    const f0 = (await snapshot(page)).stats.frames;
+    // A power slide lays skid marks; the cache adds them to its drawing as they come.
+    await page.keyboard.down('ArrowUp');
+    await wait(1000);
+    await page.keyboard.down('ArrowLeft');
+    await until(page, 'h.skidSegments > 60');
+    await page.keyboard.press('p');
+    await until(page, 'h.paused');
+    const used = await page.evaluate(() => window.__sandbox!.groundCache());
+    const frames = (await snapshot(page)).stats.frames - f0;
+    expect(used.enabled).toBe(true);
+    // Drawn anew now and then (the car leaves the drawn area, a fade step), not every frame.
+    expect(used.redraws).toBeGreaterThan(0);
+    expect(used.redraws - r0).toBeLessThan(frames / 2);
+    await page.keyboard.up('ArrowLeft');
+    await page.keyboard.up('ArrowUp');
+    const diff = await page.evaluate(async () => {
+      const h = window.__sandbox!;
+      const canvas = document.getElementById('view-canvas') as HTMLCanvasElement;
+      const ctx = canvas.getContext('2d')!;
+      const frame = () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+      await frame();
+      const a = ctx.getImageData(0, 0, canvas.width, canvas.height).data.slice();
+      h.groundCache(false);
+      await frame();
+      const b = ctx.getImageData(0, 0, canvas.width, canvas.height).data;
+      h.groundCache(true);
+      let sum = 0;
+      let big = 0;
+      for (let i = 0; i < a.length; i += 4) {
+        const d = Math.max(
+          Math.abs(a[i]! - b[i]!),
+          Math.abs(a[i + 1]! - b[i + 1]!),
+          Math.abs(a[i + 2]! - b[i + 2]!),
+        );
+        sum += d;
+        if (d > 40) big++;
+      }
+      return { mean: sum / (a.length / 4), bigShare: big / (a.length / 4) };
+    });
+    // The same picture but for the skid marks' joints and a fade step (one of eight levels);
+    // a copy off by one pixel would differ along every grid line and kerb. (The marks added
+    // one by one are checked in tests/unit/ground-cache.test.ts: here the car covers them.)
+    expect(diff.mean).toBeLessThan(1);
+    expect(diff.bigShare).toBeLessThan(0.002);
+    await page.keyboard.press('p');
+  });
+
   it('engine sound: off until M, then follows the rpm (V8 firing frequency rpm/15 Hz)', async () => {
     const off = await page.evaluate(() => window.__sandbox!.sound);
     expect(off.enabled).toBe(false);
