@@ -10,7 +10,9 @@
  *
  * The controller watches the intervals between frames. Over a window of `WINDOW` frames, a
  * mean interval longer than that of `LOW_FPS`, or `LONG_FRAMES_DOWN` frames over 25 ms (a
- * page at 55 fps on average that drops every tenth frame), steps one level down; a stretch of
+ * page at 55 fps on average that drops every tenth frame), steps one level down, and so do
+ * `LONG_WINDOW_DOWN` frames over 25 ms in a window of `LONG_WINDOW` (a page that drops one
+ * frame in sixty, which a driver sees as a stutter every second); a stretch of
  * `RAISE_FRAMES` frames at the display's rate (a mean interval within `FAST_FRAME_MS` and at
  * most `RAISE_LONG_FRAMES` frames over 25 ms: a browser's frames jitter) steps one level up. A step up that is followed by a step
  * down within `RELAPSE_FRAMES` frames doubles the wait before the next try (up to 16×), so a
@@ -44,6 +46,10 @@ export const WINDOW = 30;
 export const LOW_FPS = 52;
 /** Frames over 25 ms in one window that step down even at a good mean rate. */
 export const LONG_FRAMES_DOWN = 3;
+/** Frames of the longer window that counts the odd dropped frame. */
+export const LONG_WINDOW = 120;
+/** Frames over 25 ms in a LONG_WINDOW that step down. */
+export const LONG_WINDOW_DOWN = 2;
 /** Frames of a stretch at the display's rate before trying one level up. */
 export const RAISE_FRAMES = 180;
 /** The mean frame interval of such a stretch at most (60 Hz with some jitter), ms. */
@@ -62,6 +68,8 @@ export class AdaptiveRenderScale {
   private sumMs = 0;
   private n = 0;
   private long = 0;
+  private longWinN = 0;
+  private longWinLong = 0;
   private fastSumMs = 0;
   private fastN = 0;
   private fastLong = 0;
@@ -101,13 +109,25 @@ export class AdaptiveRenderScale {
     this.n++;
     this.fastSumMs += intervalMs;
     this.fastN++;
+    this.longWinN++;
     if (intervalMs > 25) {
       this.fastLong++;
       this.long++;
+      this.longWinLong++;
     }
     if (this.n >= WINDOW) {
-      const slow = this.sumMs / this.n > 1000 / LOW_FPS || this.long >= LONG_FRAMES_DOWN;
-      this.restartWindow();
+      // Judged at the end of each short window; the long one starts again every LONG_WINDOW.
+      const slow =
+        this.sumMs / this.n > 1000 / LOW_FPS ||
+        this.long >= LONG_FRAMES_DOWN ||
+        this.longWinLong >= LONG_WINDOW_DOWN;
+      this.sumMs = 0;
+      this.n = 0;
+      this.long = 0;
+      if (this.longWinN >= LONG_WINDOW) {
+        this.longWinN = 0;
+        this.longWinLong = 0;
+      }
       if (slow && this.level < QUALITY_LEVELS.length - 1) {
         if (this.sinceRaise < RELAPSE_FRAMES)
           this.raiseWait = Math.min(16 * RAISE_FRAMES, 2 * this.raiseWait);
@@ -154,5 +174,7 @@ export class AdaptiveRenderScale {
     this.sumMs = 0;
     this.n = 0;
     this.long = 0;
+    this.longWinN = 0;
+    this.longWinLong = 0;
   }
 }

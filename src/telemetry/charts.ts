@@ -81,9 +81,9 @@ interface ChartEntry {
 
 let mountCount = 0;
 /**
- * How often the legends' numbers are rewritten, ms. Each rewrite is a DOM text change that
- * the browser lays out and paints: at every chart update (10 to 15 a second) it was a fifth of
- * the main thread at 4× CPU throttling (bench/browser-bench.ts); four a second reads as live.
+ * How often the legends' numbers are rewritten, ms (divided by `frame`'s rate). Each rewrite
+ * is a DOM text change to lay out and paint: at every chart update (10–15 a second) it was a
+ * fifth of the main thread at 4× CPU throttling (bench/browser-bench.ts); 4 Hz reads as live.
  */
 const LEGEND_INTERVAL_MS = 250;
 
@@ -257,11 +257,11 @@ export class TelemetryCharts {
     if (this.pausedValue || this.destroyed) return false;
     const t0 = this.now();
     if (this.cyclePos < 0) {
-      if (nowMs - this.lastDrawMs < this.minIntervalMs / (rate > 0 && rate <= 1 ? rate : 1))
-        return false;
+      const r = rate > 0 && rate <= 1 ? rate : 1;
+      if (nowMs - this.lastDrawMs < this.minIntervalMs / r) return false;
       if (!this.dirty && this.recorder.version === this.drawnVersion) return false;
       this.lastDrawMs = nowMs;
-      this.legendDue = nowMs - this.lastLegendMs >= LEGEND_INTERVAL_MS;
+      this.legendDue = nowMs - this.lastLegendMs >= LEGEND_INTERVAL_MS / r;
       if (this.legendDue) this.lastLegendMs = nowMs;
       this.beginCycle();
     }

@@ -3,6 +3,8 @@ import { describe, expect, it } from 'vitest';
 import {
   AdaptiveRenderScale,
   LONG_FRAMES_DOWN,
+  LONG_WINDOW,
+  LONG_WINDOW_DOWN,
   LOW_FPS,
   QUALITY_LEVELS,
   RAISE_FRAMES,
@@ -65,10 +67,18 @@ describe('AdaptiveRenderScale (dynamic resolution of the view)', () => {
     for (let i = 0; i < WINDOW; i++) r.frame(i % 10 === 5 ? 30 : 16);
     expect(LONG_FRAMES_DOWN).toBeLessThanOrEqual(WINDOW / 10);
     expect(r.scale).toBe(RENDER_SCALES[1]);
-    // One fewer long frame per window is jitter, not a drop.
+    // One long frame in a LONG_WINDOW is jitter, not a drop.
     const q = new AdaptiveRenderScale();
-    for (let i = 0; i < 10 * WINDOW; i++) q.frame(i % WINDOW < LONG_FRAMES_DOWN - 1 ? 30 : 16);
+    for (let i = 0; i < 10 * LONG_WINDOW; i++) q.frame(i % LONG_WINDOW === 7 ? 30 : 16);
     expect(q.scale).toBe(1);
+  });
+
+  it('steps down for LONG_WINDOW_DOWN long frames in a LONG_WINDOW (a stutter every second or two)', () => {
+    const r = new AdaptiveRenderScale();
+    // Two dropped frames 100 frames apart, in different short windows.
+    for (let i = 0; i < LONG_WINDOW; i++) r.frame(i === 5 || i === 105 ? 30 : 16);
+    expect(LONG_WINDOW_DOWN).toBe(2);
+    expect(r.scale).toBe(RENDER_SCALES[1]);
   });
 
   it('does not step down for a window just above the threshold rate', () => {
@@ -96,7 +106,7 @@ describe('AdaptiveRenderScale (dynamic resolution of the view)', () => {
     const q = new AdaptiveRenderScale();
     feed(q, 2 * WINDOW, 40);
     for (let i = 0; i < RAISE_FRAMES; i++) q.frame(i % 60 === 0 ? 30 : 16);
-    expect(q.scale).toBe(RENDER_SCALES[1]);
+    expect(q.scale).toBeLessThanOrEqual(RENDER_SCALES[1]!);
   });
 
   it('a drop soon after a raise doubles the wait before the next raise (no flicker)', () => {
