@@ -21,8 +21,9 @@ export class OnScreen {
           (entries) => {
             let shown = false;
             for (const e of entries) {
+              // Not `shown ||= …`: that would skip the delete of every entry after the first.
               if (e.isIntersecting) {
-                shown ||= this.off.delete(e.target);
+                if (this.off.delete(e.target)) shown = true;
               } else this.off.add(e.target);
             }
             if (shown) onShow();
