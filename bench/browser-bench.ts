@@ -173,8 +173,8 @@ interface Profile {
     layouts: number;
     styleRecalcs: number;
   };
-  /** The view's render scale at the end of the window (dynamic resolution), and its changes. */
-  renderScale: { scale: number; changes: number };
+  /** The quality ladder at the end of the window: the view's scale, the charts' rate, its changes. */
+  renderScale: { scale: number; changes: number; chartRate: number };
   /** With --trace: the main thread's busiest trace events, self ms per s (./trace-breakdown.ts). */
   breakdown?: BreakdownRow[];
 }
@@ -223,7 +223,11 @@ async function profileViewport(name: string, rates: number[], seconds: number): 
         const h = window.__sandbox!;
         const n = h.frameStats().frames - f0;
         return {
-          renderScale: { scale: h.renderScale.scale, changes: h.renderScale.changes },
+          renderScale: {
+            scale: h.renderScale.scale,
+            changes: h.renderScale.changes,
+            chartRate: h.renderScale.chartRate,
+          },
           log: h.frameLog(n),
           redraws: h.telemetry.redrawDurations(),
           count: h.telemetry.redrawCount,
@@ -272,7 +276,7 @@ async function profileViewport(name: string, rates: number[], seconds: number): 
           `redraw p95 ${p.telemetryRedrawMs.p95.toFixed(2)} ms, ${p.chartUpdatesPerS.toFixed(1)} chart updates/s; ` +
           `main thread per s: busy ${ps.busyMs.toFixed(0)} ms (script ${ps.scriptMs.toFixed(0)}, layout ${ps.layoutMs.toFixed(1)}, style ${ps.styleMs.toFixed(1)}), ` +
           `${ps.layouts.toFixed(1)} layouts/s, ${ps.styleRecalcs.toFixed(1)} style recalcs/s; ` +
-          `view drawn at ${p.renderScale.scale} of full resolution (${p.renderScale.changes} changes)`,
+          `view drawn at ${p.renderScale.scale} of full resolution, charts at ${p.renderScale.chartRate} of their rate (${p.renderScale.changes} changes)`,
       );
       for (const row of p.breakdown ?? [])
         console.log(`    ${row.msPerS.toFixed(1).padStart(7)} ms/s  ${row.name}`);
