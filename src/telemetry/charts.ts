@@ -213,7 +213,7 @@ export class TelemetryCharts {
       figure.append(cap, host);
       charts.appendChild(figure);
       const entry = this.createEntry(id, figure, host);
-      this.onScreen.watch(figure);
+      this.onScreen.watch(entry.u.root); // the plot and legend: a caption alone draws nothing
       this.entries.set(id, entry);
       this.order.push(entry);
       entry.visible = visible.has(id);
@@ -270,7 +270,7 @@ export class TelemetryCharts {
     let drew = false;
     while (this.cyclePos < order.length) {
       const e = order[this.cyclePos++]!;
-      if (!e.visible || !this.onScreen.has(e.figure)) continue;
+      if (!e.visible || !this.onScreen.has(e.u.root)) continue;
       this.drawEntry(e);
       drew = true;
       if (this.now() - t0 >= budget) break;
