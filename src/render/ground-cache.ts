@@ -14,15 +14,9 @@
  * between, only the skid-mark segments laid since the last frame are added to it.
  */
 import type { Affine, Camera } from './camera';
+import type { CanvasFactory } from './hud';
 import type { SkidMarks } from './skid-marks';
 import { type ViewBounds, World } from './world';
-
-/** A canvas the cache can draw into (an HTMLCanvasElement or an OffscreenCanvas). */
-export type GroundCanvas = {
-  width: number;
-  height: number;
-  getContext(id: '2d', o?: { alpha?: boolean }): unknown;
-};
 
 /** The margin round the view, as a share of its larger side (at least MIN_MARGIN_PX). */
 const MARGIN_SHARE = 0.35;
@@ -46,7 +40,7 @@ export class GroundCache {
     world: this.transform,
   };
   private readonly bounds: ViewBounds = { xMin: 0, xMax: 0, yMin: 0, yMax: 0 };
-  private valid = false;
+  /** The zoom of the drawing, device px per m (0: nothing drawn yet). */
   private k = 0;
   private viewW = 0;
   private viewH = 0;
@@ -59,14 +53,9 @@ export class GroundCache {
 
   /** @param canvas the offscreen canvas to draw into (sized by the cache). */
   constructor(
-    private readonly canvas: GroundCanvas,
+    private readonly canvas: ReturnType<CanvasFactory>,
     private readonly world: World,
   ) {}
-
-  /** Forgets the drawing (the next `draw` draws the ground anew). */
-  invalidate(): void {
-    this.valid = false;
-  }
 
   /**
    * Draws the ground into `view` (a canvas of `W` × `H` device px) for the camera's current
@@ -89,7 +78,6 @@ export class GroundCache {
     let sx = c.e - m.e;
     let sy = c.f - m.f;
     if (
-      !this.valid ||
       k !== this.k ||
       W !== this.viewW ||
       H !== this.viewH ||
@@ -150,7 +138,6 @@ export class GroundCache {
     this.world.draw(ctx, this.cam, b);
     ctx.setTransform(c.a, c.b, c.c, c.d, c.e, c.f);
     skids.draw(ctx, timeS, widthM);
-    this.valid = true;
     this.k = k;
     this.viewW = W;
     this.viewH = H;

@@ -108,7 +108,6 @@ export function buildCurveEditor(
   };
 
   const buildRows = (): void => {
-    liveRow = -2;
     body.replaceChildren();
     curve().forEach((_, i) => {
       const tr = body.appendChild(host.doc.createElement('tr'));
