@@ -8,83 +8,40 @@ import 'vitest-canvas-mock';
  */
 import { describe, expect, it } from 'vitest';
 import { Camera } from '../../src/render/camera';
-import { GroundCache, type GroundCanvas, snapCamera } from '../../src/render/ground-cache';
+import { GroundCache, snapCamera } from '../../src/render/ground-cache';
 import { SkidMarks } from '../../src/render/skid-marks';
 import { World } from '../../src/render/world';
+import { recordingCanvas, strokedSegments } from './render-helpers';
 
-const SKID = /^rgba\(18,18,18/;
+/** The skid marks' strokes (their fade levels are shades of one dark grey). */
+const isSkid = (style: string): boolean => style.startsWith('rgba(18,18,18');
 
-/** A canvas whose context records the skid strokes (segments as "x0,y0,x1,y1") and transforms. */
-function recordingCanvas() {
-  const rec = {
-    transforms: [] as number[][],
-    segments: [] as string[],
-    blits: [] as number[][],
+const W = 400;
+const H = 300;
+
+/** A cache drawing into a recording canvas, a recording view, a camera and skid marks. */
+function setup(capacity?: number) {
+  const cache = recordingCanvas();
+  const view = recordingCanvas();
+  const g = new GroundCache(cache.canvas, new World());
+  const cam = new Camera();
+  const skids = new SkidMarks(capacity === undefined ? {} : { capacity });
+  /** One frame with the camera at (x, y), m. Returns what `GroundCache.draw` returned. */
+  const frame = (x: number, y: number, timeS = 0, w = W, h = H, tyreM = 0.2): boolean => {
+    cam.update(x, y, 0, w, h, 1);
+    snapCamera(cam);
+    return g.draw(view.ctx, cam, w, h, skids, timeS, tyreM);
   };
-  let path: number[][] = [];
-  const ctx = {
-    strokeStyle: '',
-    fillStyle: '',
-    lineWidth: 1,
-    lineCap: 'butt',
-    lineJoin: 'miter',
-    globalAlpha: 1,
-    canvas: null as unknown,
-    setTransform: (...m: number[]) => rec.transforms.push(m),
-    fillRect() {},
-    setLineDash() {},
-    beginPath: () => {
-      path = [];
-    },
-    moveTo: (x: number, y: number) => path.push([x, y, 0]),
-    lineTo: (x: number, y: number) => path.push([x, y, 1]),
-    arc() {},
-    fill() {},
-    stroke() {
-      if (!SKID.test(String(ctx.strokeStyle))) return;
-      for (let i = 1; i < path.length; i++)
-        if (path[i]![2] === 1)
-          rec.segments.push(
-            path
-              .slice(i - 1, i + 1)
-              .map((p) => `${p[0]},${p[1]}`)
-              .join(','),
-          );
-    },
-    drawImage: (_src: unknown, ...a: number[]) => rec.blits.push(a),
-  };
-  const canvas = { width: 0, height: 0, getContext: () => ctx };
-  ctx.canvas = canvas;
-  return { canvas: canvas as GroundCanvas, ctx, rec };
-}
-
-/** The segments the marks store now, as "x0,y0,x1,y1". */
-function stored(skids: SkidMarks): Set<string> {
-  const out = new Set<string>();
-  const { ctx, rec } = recordingCanvas();
-  skids.draw(ctx as unknown as CanvasRenderingContext2D, 0, 0.2);
-  for (const s of rec.segments) out.add(s);
-  return out;
+  return { cache, view, g, cam, skids, frame };
 }
 
 describe('ground cache', () => {
-  const W = 400;
-  const H = 300;
-
   it('copies the ground at the camera transform, to the pixel, as the camera moves', () => {
-    const cache = recordingCanvas();
-    const view = recordingCanvas();
-    const g = new GroundCache(cache.canvas, new World());
-    const cam = new Camera();
-    const skids = new SkidMarks();
+    const { cache, view, g, cam, frame } = setup();
     for (let i = 0; i < 120; i++) {
       // 0.37 m a frame east and 0.11 m north: across pixel boundaries at 16 px/m.
-      cam.update(0.37 * i, 0.11 * i, 0, W, H, 1);
-      snapCamera(cam);
+      expect(frame(0.37 * i, 0.11 * i)).toBe(true);
       expect(Number.isInteger(cam.world.e) && Number.isInteger(cam.world.f)).toBe(true);
-      expect(
-        g.draw(view.ctx as unknown as CanvasRenderingContext2D, cam, W, H, skids, 0, 0.2),
-      ).toBe(true);
       // The cache's transform is that of its last full drawing; the copy's source corner
       // (sx, sy) maps the world origin to the same view pixel as the camera does.
       const t = cache.rec.transforms[cache.rec.transforms.length - 1]!;
@@ -102,41 +59,41 @@ describe('ground cache', () => {
   });
 
   it('holds every stored skid mark, laid before its last full drawing or added after it', () => {
-    const cache = recordingCanvas();
-    const view = recordingCanvas();
-    const g = new GroundCache(cache.canvas, new World());
-    const cam = new Camera();
-    cam.update(0, 0, 0, W, H, 1);
-    snapCamera(cam);
     // A small ring (it wraps) and marks laid round a circle for 10 s at 60 frames a second.
-    const skids = new SkidMarks({ capacity: 300 });
+    const capacity = 300;
+    const { cache, g, skids, frame } = setup(capacity);
+    /** Every segment laid, as "x0,y0,x1,y1"; the ring keeps the newest `capacity` of them. */
+    const laid: string[] = [];
+    const stored = (): Set<string> => new Set(laid.slice(-capacity));
     let drawn = new Set<string>();
     let redraws = g.redraws;
     let lastFull = -1;
+    let seen = 0;
     for (let f = 0; f < 600; f++) {
       const t = f / 60;
       for (let w = 0; w < f % 3; w++) {
         const a = 0.05 * f + w;
-        skids.add(
+        const s = [
           5 * Math.cos(a),
           5 * Math.sin(a),
           5 * Math.cos(a + 0.03),
           5 * Math.sin(a + 0.03),
-          t,
-          w,
-        );
+        ];
+        skids.add(s[0]!, s[1]!, s[2]!, s[3]!, t, w);
+        laid.push(s.join(','));
       }
-      const before = cache.rec.segments.length;
-      g.draw(view.ctx as unknown as CanvasRenderingContext2D, cam, W, H, skids, t, 0.2);
-      const now = cache.rec.segments.slice(before);
+      frame(0, 0, t);
+      const all = strokedSegments(cache.rec, isSkid);
+      const now = all.slice(seen);
+      seen = all.length;
       if (g.redraws !== redraws) {
         redraws = g.redraws;
         lastFull = t;
         drawn = new Set(now);
         // A full drawing holds exactly the stored marks.
-        expect(drawn).toEqual(stored(skids));
+        expect(drawn).toEqual(stored());
       } else for (const s of now) drawn.add(s);
-      for (const s of stored(skids)) expect(drawn.has(s)).toBe(true);
+      for (const s of stored()) expect(drawn.has(s)).toBe(true);
     }
     // Drawn anew at each fade step (25 s / 8 levels) and not in between: 10 s hold 3 or 4.
     expect(g.redraws).toBeGreaterThanOrEqual(3);
@@ -145,30 +102,21 @@ describe('ground cache', () => {
   });
 
   it('draws anew after a zoom, a resize, a new tyre width or cleared marks, else not', () => {
-    const cache = recordingCanvas();
-    const view = recordingCanvas();
-    const g = new GroundCache(cache.canvas, new World());
-    const cam = new Camera();
-    const skids = new SkidMarks();
-    const frame = (w = W, h = H, tyre = 0.2) => {
-      cam.update(1, 2, 0, w, h, 1);
-      snapCamera(cam);
-      g.draw(view.ctx as unknown as CanvasRenderingContext2D, cam, w, h, skids, 0, tyre);
-    };
-    frame();
-    frame();
+    const { g, cam, skids, frame } = setup();
+    frame(1, 2);
+    frame(1, 2);
     expect(g.redraws).toBe(1);
     cam.zoomBy(1.5);
-    frame();
+    frame(1, 2);
     expect(g.redraws).toBe(2);
-    frame(W + 10);
+    frame(1, 2, 0, W + 10);
     expect(g.redraws).toBe(3);
-    frame(W + 10, H, 0.25);
+    frame(1, 2, 0, W + 10, H, 0.25);
     expect(g.redraws).toBe(4);
     skids.clear();
-    frame(W + 10, H, 0.25);
+    frame(1, 2, 0, W + 10, H, 0.25);
     expect(g.redraws).toBe(5);
-    frame(W + 10, H, 0.25);
+    frame(1, 2, 0, W + 10, H, 0.25);
     expect(g.redraws).toBe(5);
   });
 });

@@ -1,6 +1,8 @@
 /**
- * Shared pieces of the HUD tests (render.test.ts, hud-aids.test.ts): a HUD snapshot with
- * every field set, a rectangle overlap test and the touch buttons as style.css places them.
+ * Shared pieces of the render tests: a HUD snapshot with every field set, a rectangle overlap
+ * test and the touch buttons as style.css places them (render.test.ts, hud-aids.test.ts);
+ * a canvas whose 2-D context records what is stroked (ground-cache.test.ts,
+ * track-map.test.ts).
  */
 import { defaultParams } from '../../src/physics/schema';
 import type { HudInfo } from '../../src/render/hud';
@@ -44,3 +46,68 @@ export const touchButtons = (w: number, h: number): Record<string, R> => ({
   Handbrake: { x: w - 164, y: h - 136, width: 152, height: 44 },
   Help: { x: w - 48, y: 8, width: 40, height: 40 },
 });
+
+/** One operation of a recorded path. */
+export type PathOp = { op: 'moveTo' | 'lineTo'; x: number; y: number };
+
+/** What a recording context saw: each stroke's style and path, the transforms, the copies. */
+export interface Recording {
+  strokes: { style: string; path: PathOp[] }[];
+  transforms: number[][];
+  /** drawImage's arguments after the source. */
+  blits: number[][];
+}
+
+/**
+ * A canvas whose 2-D context records each stroke of the current path (a stroke of a Path2D
+ * records an empty path), every setTransform and drawImage; every other call does nothing.
+ */
+export function recordingCanvas() {
+  const rec: Recording = { strokes: [], transforms: [], blits: [] };
+  let path: PathOp[] = [];
+  const ctx = {
+    strokeStyle: '',
+    fillStyle: '',
+    lineWidth: 1,
+    lineCap: 'butt',
+    lineJoin: 'miter',
+    globalAlpha: 1,
+    canvas: null as unknown,
+    setTransform: (...m: number[]) => rec.transforms.push(m),
+    fillRect() {},
+    clearRect() {},
+    setLineDash() {},
+    beginPath: () => {
+      path = [];
+    },
+    moveTo: (x: number, y: number) => path.push({ op: 'moveTo', x, y }),
+    lineTo: (x: number, y: number) => path.push({ op: 'lineTo', x, y }),
+    arc() {},
+    closePath() {},
+    fill() {},
+    stroke: (p?: unknown) =>
+      rec.strokes.push({ style: String(ctx.strokeStyle), path: p === undefined ? [...path] : [] }),
+    drawImage: (_src: unknown, ...a: number[]) => rec.blits.push(a),
+  };
+  const canvas = { width: 0, height: 0, getContext: () => ctx };
+  ctx.canvas = canvas;
+  return {
+    canvas: canvas as unknown as HTMLCanvasElement,
+    ctx: ctx as unknown as CanvasRenderingContext2D,
+    rec,
+  };
+}
+
+/** The segments stroked in styles that `style` accepts, as "x0,y0,x1,y1", in order. */
+export function strokedSegments(rec: Recording, style: (s: string) => boolean): string[] {
+  const out: string[] = [];
+  for (const s of rec.strokes) {
+    if (!style(s.style)) continue;
+    for (let i = 1; i < s.path.length; i++) {
+      const a = s.path[i - 1]!;
+      const b = s.path[i]!;
+      if (b.op === 'lineTo') out.push(`${a.x},${a.y},${b.x},${b.y}`);
+    }
+  }
+  return out;
+}

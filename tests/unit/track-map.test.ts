@@ -6,41 +6,16 @@
 import { describe, expect, it } from 'vitest';
 import { PoseTrace } from '../../src/sim/pose-trace';
 import { MIN_SEGMENT_PX, SPEED_COLOURS, TrackMap, speedBin } from '../../src/render/track-map';
+import { recordingCanvas, strokedSegments } from './render-helpers';
 
-type Op = { op: 'moveTo' | 'lineTo'; x: number; y: number; style: string };
-
-/** A canvas whose 2-D context records the path operations of each stroke. */
-function recordingCanvas(): { canvas: HTMLCanvasElement; ops: Op[] } {
-  const ops: Op[] = [];
-  let pending: Op[] = [];
-  const ctx = {
-    strokeStyle: '',
-    fillStyle: '',
-    lineWidth: 1,
-    lineCap: 'butt',
-    lineJoin: 'miter',
-    globalAlpha: 1,
-    setTransform() {},
-    clearRect() {},
-    beginPath() {
-      pending = [];
-    },
-    moveTo(x: number, y: number) {
-      pending.push({ op: 'moveTo', x, y, style: '' });
-    },
-    lineTo(x: number, y: number) {
-      pending.push({ op: 'lineTo', x, y, style: '' });
-    },
-    arc() {},
-    closePath() {},
-    fill() {},
-    stroke() {
-      for (const p of pending) ops.push({ ...p, style: String(ctx.strokeStyle) });
-      pending = [];
-    },
-  };
-  const canvas = { width: 0, height: 0, getContext: () => ctx } as unknown as HTMLCanvasElement;
-  return { canvas, ops };
+/** The map drawn into a recording canvas: its lap-path strokes and their operations. */
+function drawMap(trace: PoseTrace) {
+  const { canvas, rec } = recordingCanvas();
+  const map = new TrackMap(canvas, () => [trace]);
+  map.resize(260, TrackMap.heightFor(260), 1);
+  const strokes = rec.strokes.filter((st) => SPEED_COLOURS.includes(st.style));
+  const path = strokes.flatMap((st) => st.path.map((o) => ({ ...o, style: st.style })));
+  return { rec, strokes, path };
 }
 
 /** A trace of `n` samples round a circle of radius `r` m, speed from `speed(k)`. */
@@ -56,11 +31,7 @@ function circleTrace(n: number, r: number, speed: (k: number) => number): PoseTr
 
 describe('track map path', () => {
   it('a long lap is drawn as segments at least MIN_SEGMENT_PX long, first sample to last', () => {
-    const { canvas, ops } = recordingCanvas();
-    const trace = circleTrace(20000, 30, () => 20);
-    const map = new TrackMap(canvas, () => [trace]);
-    map.resize(260, TrackMap.heightFor(260), 1);
-    const path = ops.filter((o) => SPEED_COLOURS.includes(o.style));
+    const { path } = drawMap(circleTrace(20000, 30, () => 20));
     // One speed: one polyline.
     expect(path.filter((o) => o.op === 'moveTo')).toHaveLength(1);
     const lines = path.filter((o) => o.op === 'lineTo');
@@ -82,13 +53,9 @@ describe('track map path', () => {
   });
 
   it('each part of the lap takes the colour of its speed, and every sample pair is drawn once', () => {
-    const { canvas, ops } = recordingCanvas();
     // Speed ramps 0 → 48 m/s: every colour bin appears.
     const n = 4000;
-    const trace = circleTrace(n, 30, (k) => (48 * k) / n);
-    const map = new TrackMap(canvas, () => [trace]);
-    map.resize(260, TrackMap.heightFor(260), 1);
-    const path = ops.filter((o) => SPEED_COLOURS.includes(o.style));
+    const { rec, strokes, path } = drawMap(circleTrace(n, 30, (k) => (48 * k) / n));
     const colours = new Set(path.map((o) => o.style));
     expect(colours.size).toBe(SPEED_COLOURS.length);
     // A ramp crosses each bin once: one polyline per colour.
@@ -96,5 +63,13 @@ describe('track map path', () => {
     // The slowest colour starts the lap, the fastest ends it.
     expect(path.find((o) => o.op === 'moveTo')!.style).toBe(SPEED_COLOURS[speedBin(0)]);
     expect(path[path.length - 1]!.style).toBe(SPEED_COLOURS[speedBin(48)]);
+    // No piece of the path twice, and no gap: each colour starts where the one before ended.
+    const segments = strokedSegments(rec, (style) => SPEED_COLOURS.includes(style));
+    expect(new Set(segments).size).toBe(segments.length);
+    for (let b = 1; b < strokes.length; b++) {
+      const end = strokes[b - 1]!.path[strokes[b - 1]!.path.length - 1]!;
+      const start = strokes[b]!.path[0]!;
+      expect([start.op, start.x, start.y]).toEqual(['moveTo', end.x, end.y]);
+    }
   });
 });
