@@ -7,6 +7,7 @@ import { WHEEL_NAMES } from '../physics/config';
 import type { CarParams } from '../physics/schema';
 import { gearLabel } from '../render/labels';
 import { type ChartState, drawMarkers, drawOperatingPoints } from './chart-markers';
+import { linePath } from './line-path';
 import {
   ALPHA_FRONT_COLOR,
   ALPHA_REAR_COLOR,
@@ -215,7 +216,7 @@ export function timeOptions(
             ? (_u, v) => (v == null ? '—' : gearLabel(v))
             : (_u, v) => fmt(v, s.digits, s.unit),
       };
-      if (s.stepped) out.paths = uPlot.paths.stepped!({ align: 1 });
+      out.paths = s.stepped ? uPlot.paths.stepped!({ align: 1 }) : linePath;
       if (s.dash) out.dash = [...s.dash];
       return out;
     }),
@@ -266,6 +267,7 @@ export function curveOptions(
           label: 'F_x/W',
           stroke: ctx.foreground,
           width: hairlineCss(),
+          paths: linePath,
           points: { show: false },
           value: (u, v) => (u.cursor.left! >= 0 ? fmt(v, 3) : ''),
         },
@@ -275,6 +277,7 @@ export function curveOptions(
           label: 'front',
           stroke: ALPHA_FRONT_COLOR,
           width: hairlineCss(),
+          paths: linePath,
           points: { show: false },
           value: (u, v) => (u.cursor.left! >= 0 ? fmt(v, 3) : ''),
         },
@@ -282,6 +285,7 @@ export function curveOptions(
           label: 'rear',
           stroke: ALPHA_REAR_COLOR,
           width: hairlineCss(),
+          paths: linePath,
           points: { show: false },
           value: (u, v) => (u.cursor.left! >= 0 ? fmt(v, 3) : ''),
         },
