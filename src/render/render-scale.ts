@@ -8,17 +8,25 @@
  * throttling on a 1400 × 900 desktop that raster is about 40 % of the main thread (README,
  * Benchmarks). Drawing at 0.7 of the resolution halves it.
  *
- * The controller watches the intervals between frames. Over a window of `WINDOW` frames, a
- * mean interval longer than that of `LOW_FPS`, or `LONG_FRAMES_DOWN` frames over 25 ms (a
- * page at 55 fps on average that drops every tenth frame), steps one level down, and so do
- * `LONG_WINDOW_DOWN` frames over 25 ms in a window of `LONG_WINDOW` (a page that drops one
- * frame in sixty, which a driver sees as a stutter every second); a stretch of
- * `RAISE_FRAMES` frames at the display's rate (a mean interval within `FAST_FRAME_MS` and at
- * most `RAISE_LONG_FRAMES` frames over 25 ms: a browser's frames jitter) steps one level up. A step up that is followed by a step
- * down within `RELAPSE_FRAMES` frames doubles the wait before the next try (up to 16×), so a
- * page at the edge settles instead of flickering between two levels. After every change it
- * waits `WINDOW` frames (the new size takes a frame or two to show in the intervals). It
- * allocates nothing per frame.
+ * The controller watches the intervals between frames (a frame over 25 ms is a long one: a
+ * dropped frame at 60 Hz). It steps one level down
+ *
+ *  - at once, on a long frame that comes within `LONG_WINDOW` frames of the previous one (a
+ *    stutter every second or two; a lone long frame is jitter);
+ *  - at once, on any long frame within `RELAPSE_FRAMES` frames of a step up (the raise did not
+ *    hold: a failed try costs one dropped frame, not a window of them), and then doubles the
+ *    wait before the next try (up to 16×), so a page at the edge settles instead of
+ *    flickering between two levels;
+ *  - at the end of a window of `WINDOW` frames whose mean interval is longer than that of
+ *    `LOW_FPS`.
+ *
+ * A stretch of `RAISE_FRAMES` frames at the display's rate (a mean interval within
+ * `FAST_FRAME_MS` and at most `RAISE_LONG_FRAMES` long frames: a browser's frames jitter)
+ * steps one level up. After a step down it waits `DOWN_HOLD` frames (the new size shows in a
+ * frame or two), so a page that is far too slow reaches the lowest level in about two seconds; after
+ * a step up `UP_HOLD` frames (the frame that grows the canvas may be long itself); at the
+ * start `WINDOW` frames (the page's first frames compile and mount). It allocates nothing
+ * per frame.
  */
 
 /** One level of the page's quality. */
@@ -40,24 +48,26 @@ export const QUALITY_LEVELS: readonly QualityLevel[] = [
   { scale: 0.5, chartRate: 0.25 },
 ];
 
-/** Frames per evaluation window. */
+/** Frames per evaluation window of the mean rate; also the hold at the start. */
 export const WINDOW = 30;
-/** Below this frame rate over a window, draw at fewer pixels. */
+/** Below this frame rate over a window, step down. */
 export const LOW_FPS = 52;
-/** Frames over 25 ms in one window that step down even at a good mean rate. */
-export const LONG_FRAMES_DOWN = 3;
-/** Frames of the longer window that counts the odd dropped frame. */
+/** Two long frames (over 25 ms) closer than this many frames step down. */
 export const LONG_WINDOW = 120;
-/** Frames over 25 ms in a LONG_WINDOW that step down. */
-export const LONG_WINDOW_DOWN = 2;
 /** Frames of a stretch at the display's rate before trying one level up. */
 export const RAISE_FRAMES = 180;
 /** The mean frame interval of such a stretch at most (60 Hz with some jitter), ms. */
 export const FAST_FRAME_MS = 17.5;
 /** Frames over 25 ms that such a stretch may hold. */
 export const RAISE_LONG_FRAMES = 1;
-/** A drop this soon after a raise (frames) counts as a relapse. */
+/** After a step up, a long frame within this many frames is a relapse: down at once. */
 export const RELAPSE_FRAMES = 240;
+/** Frames not judged after a step down. */
+export const DOWN_HOLD = 8;
+/** Frames not judged after a step up. */
+export const UP_HOLD = 3;
+/** A frame interval over this is a long frame (a dropped frame at 60 Hz), ms. */
+const LONG_FRAME_MS = 25;
 
 /** Chooses the view's render scale and the charts' rate from the frame intervals. */
 export class AdaptiveRenderScale {
@@ -67,13 +77,13 @@ export class AdaptiveRenderScale {
   enabled = true;
   private sumMs = 0;
   private n = 0;
-  private long = 0;
-  private longWinN = 0;
-  private longWinLong = 0;
+  /** Frames judged so far, and the number of the last long one. */
+  private frameNo = 0;
+  private lastLongAt = Number.NEGATIVE_INFINITY;
   private fastSumMs = 0;
   private fastN = 0;
   private fastLong = 0;
-  private holdFrames = 0;
+  private holdFrames = WINDOW;
   private sinceRaise = Number.POSITIVE_INFINITY;
   private raiseWait = RAISE_FRAMES;
   /** Level changes made (for the benchmark and the debug overlay). */
@@ -105,35 +115,23 @@ export class AdaptiveRenderScale {
       this.holdFrames--;
       return false;
     }
+    this.frameNo++;
     this.sumMs += intervalMs;
     this.n++;
     this.fastSumMs += intervalMs;
     this.fastN++;
-    this.longWinN++;
-    if (intervalMs > 25) {
+    const canDown = this.level < QUALITY_LEVELS.length - 1;
+    if (intervalMs > LONG_FRAME_MS) {
       this.fastLong++;
-      this.long++;
-      this.longWinLong++;
+      const stutter = this.frameNo - this.lastLongAt < LONG_WINDOW;
+      this.lastLongAt = this.frameNo;
+      if (canDown && (stutter || this.sinceRaise < RELAPSE_FRAMES)) return this.stepDown();
     }
     if (this.n >= WINDOW) {
-      // Judged at the end of each short window; the long one starts again every LONG_WINDOW.
-      const slow =
-        this.sumMs / this.n > 1000 / LOW_FPS ||
-        this.long >= LONG_FRAMES_DOWN ||
-        this.longWinLong >= LONG_WINDOW_DOWN;
+      const slow = this.sumMs / this.n > 1000 / LOW_FPS;
       this.sumMs = 0;
       this.n = 0;
-      this.long = 0;
-      if (this.longWinN >= LONG_WINDOW) {
-        this.longWinN = 0;
-        this.longWinLong = 0;
-      }
-      if (slow && this.level < QUALITY_LEVELS.length - 1) {
-        if (this.sinceRaise < RELAPSE_FRAMES)
-          this.raiseWait = Math.min(16 * RAISE_FRAMES, 2 * this.raiseWait);
-        this.level++;
-        return this.changed();
-      }
+      if (slow && canDown) return this.stepDown();
     }
     if (this.fastN >= this.raiseWait) {
       const fast =
@@ -142,7 +140,7 @@ export class AdaptiveRenderScale {
       if (fast && this.level > 0) {
         this.level--;
         this.sinceRaise = 0;
-        return this.changed();
+        return this.changed(UP_HOLD);
       }
     }
     return false;
@@ -154,6 +152,17 @@ export class AdaptiveRenderScale {
     this.raiseWait = RAISE_FRAMES;
     this.sinceRaise = Number.POSITIVE_INFINITY;
     this.restartWindow();
+    this.restartStretch();
+    this.holdFrames = WINDOW;
+  }
+
+  /** One level down; a relapse (soon after a raise) doubles the wait before the next raise. */
+  private stepDown(): boolean {
+    if (this.sinceRaise < RELAPSE_FRAMES)
+      this.raiseWait = Math.min(16 * RAISE_FRAMES, 2 * this.raiseWait);
+    this.sinceRaise = Number.POSITIVE_INFINITY;
+    this.level++;
+    return this.changed(DOWN_HOLD);
   }
 
   private restartStretch(): void {
@@ -162,19 +171,17 @@ export class AdaptiveRenderScale {
     this.fastLong = 0;
   }
 
-  private changed(): boolean {
+  private changed(hold: number): boolean {
     this.changes++;
     this.restartStretch();
     this.restartWindow();
-    this.holdFrames = WINDOW;
+    this.holdFrames = hold;
     return true;
   }
 
   private restartWindow(): void {
     this.sumMs = 0;
     this.n = 0;
-    this.long = 0;
-    this.longWinN = 0;
-    this.longWinLong = 0;
+    this.lastLongAt = Number.NEGATIVE_INFINITY;
   }
 }

@@ -2,16 +2,33 @@ import { describe, expect, it } from 'vitest';
 
 import {
   AdaptiveRenderScale,
-  LONG_FRAMES_DOWN,
+  DOWN_HOLD,
   LONG_WINDOW,
-  LONG_WINDOW_DOWN,
   LOW_FPS,
   QUALITY_LEVELS,
   RAISE_FRAMES,
+  RELAPSE_FRAMES,
+  UP_HOLD,
   WINDOW,
 } from '../../src/render/render-scale';
 
 const RENDER_SCALES = QUALITY_LEVELS.map((l) => l.scale);
+const FAST = 1000 / 60;
+
+/** The controller's level, from what it shows (its scale and chart rate). */
+function levelOf(r: AdaptiveRenderScale): number {
+  return QUALITY_LEVELS.findIndex((l) => l.scale === r.scale && l.chartRate === r.chartRate);
+}
+
+/** A controller one level down: past the start's hold, two long frames in a row. */
+function atLevel1(): AdaptiveRenderScale {
+  const r = new AdaptiveRenderScale();
+  feed(r, WINDOW, FAST);
+  r.frame(30);
+  r.frame(30);
+  expect(levelOf(r)).toBe(1);
+  return r;
+}
 
 /** Feeds `n` frames of `ms` each; returns the scales seen after each. */
 function feed(r: AdaptiveRenderScale, n: number, ms: number): number[] {
@@ -32,15 +49,35 @@ describe('AdaptiveRenderScale (dynamic resolution of the view)', () => {
 
   it('steps down one level per window of slow frames, to the lowest level and no further', () => {
     const r = new AdaptiveRenderScale();
+    // Slow but no frame over 25 ms: only the windows' mean rate steps down.
     const slow = 1000 / (LOW_FPS - 10);
-    // Each level: a hold of WINDOW frames after a change, then a window to judge.
-    const seen = feed(r, 2 * WINDOW * (RENDER_SCALES.length + 2), slow);
-    expect(seen[WINDOW - 2]).toBe(1);
-    expect(seen[WINDOW - 1]).toBe(RENDER_SCALES[1]);
-    expect(r.scale).toBe(RENDER_SCALES[RENDER_SCALES.length - 1]);
+    const levels: number[] = [];
+    for (let i = 0; i < 2 * WINDOW * (QUALITY_LEVELS.length + 2); i++) {
+      r.frame(slow);
+      levels.push(levelOf(r));
+    }
+    // The start's hold (WINDOW frames), then a window to judge.
+    expect(levels[2 * WINDOW - 2]).toBe(0);
+    expect(levels[2 * WINDOW - 1]).toBe(1);
+    // After a step down: DOWN_HOLD frames, then the next window.
+    expect(levels[2 * WINDOW - 1 + DOWN_HOLD + WINDOW - 1]).toBe(1);
+    expect(levels[2 * WINDOW - 1 + DOWN_HOLD + WINDOW]).toBe(2);
+    expect(levelOf(r)).toBe(QUALITY_LEVELS.length - 1);
     expect(r.changes).toBe(QUALITY_LEVELS.length - 1);
     // Monotone: never up while slow.
-    for (let i = 1; i < seen.length; i++) expect(seen[i]).toBeLessThanOrEqual(seen[i - 1]!);
+    for (let i = 1; i < levels.length; i++)
+      expect(levels[i]).toBeGreaterThanOrEqual(levels[i - 1]!);
+  });
+
+  it("reaches the lowest level about two seconds after the start's hold when every frame is long", () => {
+    const r = new AdaptiveRenderScale();
+    // 25 fps: the start's hold and two long frames, then each level its hold and two more.
+    const frames = WINDOW + 2 + (QUALITY_LEVELS.length - 2) * (DOWN_HOLD + 2);
+    feed(r, frames - 1, 40);
+    expect(levelOf(r)).toBe(QUALITY_LEVELS.length - 2);
+    r.frame(40);
+    expect(levelOf(r)).toBe(QUALITY_LEVELS.length - 1);
+    expect((frames - WINDOW) * 40).toBeLessThan(2500);
   });
 
   it('slows the charts only once the view is at its lowest resolution', () => {
@@ -56,29 +93,24 @@ describe('AdaptiveRenderScale (dynamic resolution of the view)', () => {
     // And speeds them up first on the way back.
     const q = new AdaptiveRenderScale();
     feed(q, 2 * WINDOW * (QUALITY_LEVELS.length + 2), 40);
-    for (let i = 0; i < 20 * RAISE_FRAMES && q.chartRate < 1; i++) q.frame(1000 / 60);
+    for (let i = 0; i < 20 * RAISE_FRAMES && q.chartRate < 1; i++) q.frame(FAST);
     expect(q.chartRate).toBe(1);
     expect(q.scale).toBe(lowest);
   });
 
-  it('steps down for long frames even at a good mean rate (every tenth frame dropped)', () => {
+  it('steps down at once for a long frame within LONG_WINDOW frames of the last; a lone one is jitter', () => {
     const r = new AdaptiveRenderScale();
-    // 27 frames of 16 ms and LONG_FRAMES_DOWN of 30 ms: a mean of 57 fps.
-    for (let i = 0; i < WINDOW; i++) r.frame(i % 10 === 5 ? 30 : 16);
-    expect(LONG_FRAMES_DOWN).toBeLessThanOrEqual(WINDOW / 10);
-    expect(r.scale).toBe(RENDER_SCALES[1]);
-    // One long frame in a LONG_WINDOW is jitter, not a drop.
+    feed(r, WINDOW + 5, FAST);
+    r.frame(30);
+    feed(r, LONG_WINDOW - 20, FAST);
+    expect(levelOf(r)).toBe(0);
+    r.frame(30);
+    expect(levelOf(r)).toBe(1);
+    // One long frame every LONG_WINDOW frames: a 60 fps page with the odd dropped frame.
     const q = new AdaptiveRenderScale();
+    feed(q, WINDOW, FAST);
     for (let i = 0; i < 10 * LONG_WINDOW; i++) q.frame(i % LONG_WINDOW === 7 ? 30 : 16);
-    expect(q.scale).toBe(1);
-  });
-
-  it('steps down for LONG_WINDOW_DOWN long frames in a LONG_WINDOW (a stutter every second or two)', () => {
-    const r = new AdaptiveRenderScale();
-    // Two dropped frames 100 frames apart, in different short windows.
-    for (let i = 0; i < LONG_WINDOW; i++) r.frame(i === 5 || i === 105 ? 30 : 16);
-    expect(LONG_WINDOW_DOWN).toBe(2);
-    expect(r.scale).toBe(RENDER_SCALES[1]);
+    expect(levelOf(q)).toBe(0);
   });
 
   it('does not step down for a window just above the threshold rate', () => {
@@ -88,38 +120,39 @@ describe('AdaptiveRenderScale (dynamic resolution of the view)', () => {
   });
 
   it('steps up again after RAISE_FRAMES fast frames in a row', () => {
-    const r = new AdaptiveRenderScale();
-    feed(r, 2 * WINDOW, 40); // a window to judge, then the hold after the change
-    expect(r.scale).toBe(RENDER_SCALES[1]);
-    const seen = feed(r, RAISE_FRAMES, 1000 / 60);
-    expect(seen[RAISE_FRAMES - 2]).toBe(RENDER_SCALES[1]);
-    expect(seen[RAISE_FRAMES - 1]).toBe(1);
+    const r = atLevel1();
+    const seen = feed(r, DOWN_HOLD + RAISE_FRAMES, FAST);
+    expect(seen[DOWN_HOLD + RAISE_FRAMES - 2]).toBe(RENDER_SCALES[1]);
+    expect(seen[DOWN_HOLD + RAISE_FRAMES - 1]).toBe(1);
   });
 
   it("steps up through a browser's jitter: 60 Hz on average, the odd long frame", () => {
-    const r = new AdaptiveRenderScale();
-    feed(r, 2 * WINDOW, 40);
-    expect(r.scale).toBe(RENDER_SCALES[1]);
+    const r = atLevel1();
+    feed(r, DOWN_HOLD, FAST);
     for (let i = 0; i < RAISE_FRAMES; i++) r.frame(i === 90 ? 30 : i % 2 ? 19.4 : 13.9);
-    expect(r.scale).toBe(1);
-    // Not when the stretch holds two long frames.
-    const q = new AdaptiveRenderScale();
-    feed(q, 2 * WINDOW, 40);
-    for (let i = 0; i < RAISE_FRAMES; i++) q.frame(i % 60 === 0 ? 30 : 16);
-    expect(q.scale).toBeLessThanOrEqual(RENDER_SCALES[1]!);
+    expect(levelOf(r)).toBe(0);
+    // Not when the stretch holds two long frames (150 frames apart: no step down either).
+    const q = atLevel1();
+    feed(q, DOWN_HOLD, FAST);
+    for (let i = 0; i < RAISE_FRAMES; i++) q.frame(i === 10 || i === 160 ? 30 : 16);
+    expect(levelOf(q)).toBe(1);
   });
 
-  it('a drop soon after a raise doubles the wait before the next raise (no flicker)', () => {
-    const r = new AdaptiveRenderScale();
-    feed(r, 2 * WINDOW, 40); // down to level 1
-    feed(r, WINDOW + RAISE_FRAMES, 1000 / 60); // up to level 0
-    expect(r.scale).toBe(1);
-    feed(r, 2 * WINDOW, 40); // relapse: down again
-    expect(r.scale).toBe(RENDER_SCALES[1]);
-    feed(r, WINDOW + RAISE_FRAMES + 5, 1000 / 60);
-    expect(r.scale).toBe(RENDER_SCALES[1]);
-    feed(r, RAISE_FRAMES, 1000 / 60);
-    expect(r.scale).toBe(1);
+  it('a long frame soon after a raise steps down at once and doubles the wait before the next raise', () => {
+    const r = atLevel1();
+    feed(r, DOWN_HOLD + RAISE_FRAMES, FAST); // up to level 0
+    expect(levelOf(r)).toBe(0);
+    feed(r, UP_HOLD + 50, FAST);
+    r.frame(30); // one dropped frame: the raise did not hold
+    expect(levelOf(r)).toBe(1);
+    feed(r, DOWN_HOLD + RAISE_FRAMES + 5, FAST);
+    expect(levelOf(r)).toBe(1);
+    feed(r, RAISE_FRAMES, FAST);
+    expect(levelOf(r)).toBe(0);
+    // Past RELAPSE_FRAMES a lone long frame is jitter again.
+    feed(r, UP_HOLD + RELAPSE_FRAMES, FAST);
+    r.frame(30);
+    expect(levelOf(r)).toBe(0);
   });
 
   it('ignores gaps (a hidden tab, a pause: NaN or over a second) and can be switched off', () => {
