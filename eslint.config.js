@@ -13,7 +13,25 @@ export default tseslint.config(
     },
   },
   {
-    // The physics is pure: no DOM, no clock, no randomness (DESIGN §3).
+    // uPlot is loaded in one place, with the charts' pixel-ratio cap (src/telemetry/uplot.ts).
+    files: ['src/**/*.ts'],
+    rules: {
+      '@typescript-eslint/no-restricted-imports': [
+        'error',
+        {
+          paths: [
+            {
+              name: 'uplot',
+              message: "Import uPlot from src/telemetry/uplot.ts (the charts' pixel-ratio cap).",
+              allowTypeImports: true,
+            },
+          ],
+        },
+      ],
+    },
+  },
+  {
+    // The physics is pure: no DOM, no clock, no randomness (README, Architecture: src/physics/).
     files: ['src/physics/**/*.ts'],
     languageOptions: { globals: {} },
     rules: {

@@ -3,7 +3,7 @@
  * charts' operating points: which lines each chart gets for a parameter set, and the uPlot
  * draw hooks that put them on the canvas.
  */
-import uPlot from 'uplot';
+import uPlot from './uplot';
 import {
   ALPHA_FRONT_COLOR,
   ALPHA_REAR_COLOR,

@@ -2,7 +2,7 @@
  * The charts' uPlot options: scales (fixed where the parameters bound them), axes, series
  * and legends, the shared cursor of the time charts, and the draw hooks (./chart-markers).
  */
-import uPlot from 'uplot';
+import uPlot from './uplot';
 import { WHEEL_NAMES } from '../physics/config';
 import type { CarParams } from '../physics/schema';
 import { gearLabel } from '../render/labels';

@@ -31,7 +31,7 @@
  * reference lines and operating points (./chart-markers), the redraw timings (./timing-ring);
  * this file is the scheduler that reads the window and draws the charts.
  */
-import uPlot from 'uplot';
+import uPlot from './uplot';
 import 'uplot/dist/uPlot.min.css';
 import './telemetry.css';
 import type { CarParams } from '../physics/schema';

@@ -11,7 +11,7 @@
  * no frame draws both). A redraw copies the window into preallocated columns; their
  * views are made again only when the window's length changes (its first seconds).
  */
-import uPlot from 'uplot';
+import uPlot from './uplot';
 import 'uplot/dist/uPlot.min.css';
 import { CHANNELS, channelIndex } from '../physics/channels';
 import { fmt, hairlineCss } from './chart-options';

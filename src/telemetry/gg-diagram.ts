@@ -21,6 +21,7 @@
 import { GRAVITY_MPS2 } from '../physics/config';
 import { channelIndex } from '../physics/channels';
 import { loadSensitiveMu } from '../physics/magic-formula';
+import { MAX_PIXEL_RATIO } from '../render/canvas-fit';
 import type { CarParams } from '../physics/schema';
 import { TIME_CHANNEL, type TelemetryRecorder } from './recorder';
 import { chartReference } from './reference';
@@ -245,7 +246,10 @@ export class GgDiagram {
   resize(): void {
     const w = this.element.clientWidth || this.fallbackPx;
     const size = Math.max(120, Math.min(this.maxPx, Math.floor(w)));
-    const dpr = this.element.ownerDocument.defaultView?.devicePixelRatio || 1;
+    const dpr = Math.min(
+      MAX_PIXEL_RATIO,
+      this.element.ownerDocument.defaultView?.devicePixelRatio || 1,
+    );
     if (size === this.sizeCss && dpr === this.dpr) return;
     this.sizeCss = size;
     this.dpr = dpr;

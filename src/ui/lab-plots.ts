@@ -4,7 +4,7 @@
  * offered when at least one setup's report has its series. The setups' curves have their own
  * x values, so they are joined on one x axis (uPlot.join, gaps spanned).
  */
-import uPlot from 'uplot';
+import uPlot from '../telemetry/uplot';
 import 'uplot/dist/uPlot.min.css';
 import type { TestName } from '../lab/lab';
 import type { LabColumn } from './lab-table';

@@ -6,6 +6,7 @@ import type GUI from 'lil-gui';
 import type { CarParams, CurveSpec, ParamGroup } from '../physics/schema';
 import { sameValue, valueAt } from './param-values';
 import { type PanelHost, type Row, errorElement } from './panel-format';
+import { MAX_PIXEL_RATIO } from '../render/canvas-fit';
 import { OnScreen } from '../telemetry/on-screen';
 import { setText } from './dom-el';
 import { readNumberText } from './setup-codec';
@@ -218,7 +219,7 @@ function drawCurve(
 ): void {
   const ctx = typeof canvas.getContext === 'function' ? canvas.getContext('2d') : null;
   if (!ctx || pts.length === 0) return;
-  const dpr = globalThis.devicePixelRatio || 1;
+  const dpr = Math.min(MAX_PIXEL_RATIO, globalThis.devicePixelRatio || 1);
   if (canvas.width !== Math.round(CHART_W_PX * dpr)) {
     canvas.width = Math.round(CHART_W_PX * dpr);
     canvas.height = Math.round(CHART_H_PX * dpr);

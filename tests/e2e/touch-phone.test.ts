@@ -146,6 +146,29 @@ describe.skipIf(!available)('the page on a phone, driven by touch', () => {
     await until(page, '!h.helpVisible');
   });
 
+  it('draws the charts, the G–G diagram and the view at 2 device px per CSS px; the page still sees 3', async () => {
+    const r = await page.evaluate(() => {
+      const ratio = (c: HTMLCanvasElement) => c.width / c.getBoundingClientRect().width;
+      // The charts laid out (hidden ones have no box).
+      const charts = [
+        ...document.querySelectorAll<HTMLCanvasElement>('.tm-root .uplot canvas'),
+      ].filter((c) => c.getBoundingClientRect().width > 0);
+      const gg = document.querySelector<HTMLCanvasElement>('canvas.tm-gg-canvas')!;
+      const view = document.getElementById('view-canvas')!;
+      return {
+        page: window.devicePixelRatio,
+        charts: charts.map(ratio),
+        gg: ratio(gg),
+        view: window.__sandbox!.renderScale.fullPx.width / view.getBoundingClientRect().width,
+      };
+    });
+    expect(r.page).toBe(3);
+    expect(r.charts.length).toBeGreaterThan(3);
+    for (const x of r.charts) expect(x).toBeCloseTo(2, 1);
+    expect(r.gg).toBeCloseTo(2, 1);
+    expect(r.view).toBeCloseTo(2, 1);
+  });
+
   it('fits the HUD, its chips and the buttons in the view without overlaps, and leaves the road', async () => {
     const l = await layout(page);
     const rects = drawnRects(l);
