@@ -12,6 +12,12 @@
  * when the view leaves the drawn area, the zoom, size or tyre width changes, the skid marks
  * are cleared, or the marks reach their next fade level (every `fadeStepS`, ~3 s); in
  * between, only the skid-mark segments laid since the last frame are added to it.
+ *
+ * The offscreen canvas grows but never shrinks: each new size of a canvas costs a new backing
+ * store, and the first drawing into it took 30–60 ms at 4× CPU throttling in Chromium's
+ * software mode (a temporary trace of `npm run bench:browser`'s drive), at every step of
+ * the quality ladder (./render-scale.ts), which changes the view's size. A smaller ground is
+ * drawn into its top-left part, clipped to it.
  */
 import type { Affine, Camera } from './camera';
 import type { CanvasFactory } from './hud';
@@ -44,6 +50,9 @@ export class GroundCache {
   private k = 0;
   private viewW = 0;
   private viewH = 0;
+  /** The part of the canvas the ground is drawn in, device px (the canvas may be larger). */
+  private usedW = 0;
+  private usedH = 0;
   private widthM = 0;
   private generation = -1;
   private epoch = -1;
@@ -86,8 +95,8 @@ export class GroundCache {
       epoch !== this.epoch ||
       sx < 0 ||
       sy < 0 ||
-      sx + W > this.canvas.width ||
-      sy + H > this.canvas.height
+      sx + W > this.usedW ||
+      sy + H > this.usedH
     ) {
       if (!this.redraw(m, k, W, H, skids, timeS, widthM, epoch)) return false;
       sx = c.e - m.e;
@@ -116,11 +125,21 @@ export class GroundCache {
     const margin = Math.max(MIN_MARGIN_PX, Math.round(MARGIN_SHARE * Math.max(W, H)));
     const cw = W + 2 * margin;
     const ch = H + 2 * margin;
-    if (this.canvas.width !== cw) this.canvas.width = cw;
-    if (this.canvas.height !== ch) this.canvas.height = ch;
+    // Grown, never shrunk (see the file comment); setting a size resets the context's state.
+    if (this.canvas.width < cw || this.canvas.height < ch) {
+      this.canvas.width = Math.max(cw, this.canvas.width);
+      this.canvas.height = Math.max(ch, this.canvas.height);
+    }
     this.ctx ??= this.canvas.getContext('2d', { alpha: false }) as CanvasRenderingContext2D | null;
     const ctx = this.ctx;
     if (!ctx) return false;
+    this.usedW = cw;
+    this.usedH = ch;
+    ctx.save();
+    ctx.setTransform(1, 0, 0, 1, 0, 0);
+    ctx.beginPath();
+    ctx.rect(0, 0, cw, ch);
+    ctx.clip();
     const c = this.transform;
     c.a = m.a;
     c.b = m.b;
@@ -138,6 +157,7 @@ export class GroundCache {
     this.world.draw(ctx, this.cam, b);
     ctx.setTransform(c.a, c.b, c.c, c.d, c.e, c.f);
     skids.draw(ctx, timeS, widthM);
+    ctx.restore();
     this.k = k;
     this.viewW = W;
     this.viewH = H;

@@ -101,6 +101,30 @@ describe('ground cache', () => {
     expect(lastFull).toBeGreaterThan(0);
   });
 
+  it('keeps its canvas when the view shrinks (the quality ladder) and draws in its top-left part, clipped', () => {
+    const { cache, view, frame } = setup();
+    frame(1, 2);
+    const [w0, h0, sets0] = [cache.canvas.width, cache.canvas.height, cache.rec.sizeSets];
+    expect(w0).toBeGreaterThan(W);
+    expect(cache.rec.clips[cache.rec.clips.length - 1]).toEqual([0, 0, w0, h0]);
+    // Half the view: the same canvas (no new backing store), a smaller clipped area.
+    frame(1, 2, 0, W / 2, H / 2);
+    expect([cache.canvas.width, cache.canvas.height, cache.rec.sizeSets]).toEqual([w0, h0, sets0]);
+    const [, , cw, ch] = cache.rec.clips[cache.rec.clips.length - 1]!;
+    expect(cw! < w0 && ch! < h0 && cw! > W / 2 && ch! > H / 2).toBe(true);
+    // The copy comes from inside the drawn part: moving until it no longer fits draws anew.
+    for (let i = 0; i < 60; i++) {
+      frame(1 + 0.5 * i, 2, 0, W / 2, H / 2);
+      const [sx, sy] = view.rec.blits[view.rec.blits.length - 1]!;
+      const [, , uw, uh] = cache.rec.clips[cache.rec.clips.length - 1]!;
+      expect(sx! >= 0 && sy! >= 0 && sx! + W / 2 <= uw! && sy! + H / 2 <= uh!).toBe(true);
+    }
+    // A larger view than ever: the canvas grows.
+    frame(1, 2, 0, 2 * W, 2 * H);
+    expect(cache.canvas.width).toBeGreaterThan(w0);
+    expect(cache.canvas.height).toBeGreaterThan(h0);
+  });
+
   it('draws anew after a zoom, a resize, a new tyre width or cleared marks, else not', () => {
     const { g, cam, skids, frame } = setup();
     frame(1, 2);

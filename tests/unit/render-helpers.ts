@@ -56,15 +56,21 @@ export interface Recording {
   transforms: number[][];
   /** drawImage's arguments after the source. */
   blits: number[][];
+  /** The rectangles clipped to (rect then clip), x, y, width, height. */
+  clips: number[][];
+  /** How many times the canvas's width or height was set (each costs a new backing store). */
+  sizeSets: number;
 }
 
 /**
  * A canvas whose 2-D context records each stroke of the current path (a stroke of a Path2D
- * records an empty path), every setTransform and drawImage; every other call does nothing.
+ * records an empty path), every setTransform, drawImage and rectangle clip, and the canvas
+ * every size set; every other call does nothing.
  */
 export function recordingCanvas() {
-  const rec: Recording = { strokes: [], transforms: [], blits: [] };
+  const rec: Recording = { strokes: [], transforms: [], blits: [], clips: [], sizeSets: 0 };
   let path: PathOp[] = [];
+  let rect: number[] = [];
   const ctx = {
     strokeStyle: '',
     fillStyle: '',
@@ -79,7 +85,14 @@ export function recordingCanvas() {
     setLineDash() {},
     beginPath: () => {
       path = [];
+      rect = [];
     },
+    rect: (...r: number[]) => {
+      rect = r;
+    },
+    clip: () => rec.clips.push(rect),
+    save() {},
+    restore() {},
     moveTo: (x: number, y: number) => path.push({ op: 'moveTo', x, y }),
     lineTo: (x: number, y: number) => path.push({ op: 'lineTo', x, y }),
     arc() {},
@@ -89,7 +102,25 @@ export function recordingCanvas() {
       rec.strokes.push({ style: String(ctx.strokeStyle), path: p === undefined ? [...path] : [] }),
     drawImage: (_src: unknown, ...a: number[]) => rec.blits.push(a),
   };
-  const canvas = { width: 0, height: 0, getContext: () => ctx };
+  let width = 0;
+  let height = 0;
+  const canvas = {
+    get width() {
+      return width;
+    },
+    set width(v: number) {
+      width = v;
+      rec.sizeSets++;
+    },
+    get height() {
+      return height;
+    },
+    set height(v: number) {
+      height = v;
+      rec.sizeSets++;
+    },
+    getContext: () => ctx,
+  };
   ctx.canvas = canvas;
   return {
     canvas: canvas as unknown as HTMLCanvasElement,
