@@ -37,12 +37,15 @@ export interface QualityLevel {
   readonly chartRate: number;
 }
 
-/** The quality levels, best first. */
+/**
+ * The quality levels, best first. Each step of the view's scale about halves its pixels:
+ * few steps, because each change of the view's size costs a new backing store, and the
+ * first drawing into it took 40–60 ms at 4× CPU throttling (about three dropped frames);
+ * the charts' rate costs nothing to change.
+ */
 export const QUALITY_LEVELS: readonly QualityLevel[] = [
   { scale: 1, chartRate: 1 },
-  { scale: 0.85, chartRate: 1 },
   { scale: 0.7, chartRate: 1 },
-  { scale: 0.6, chartRate: 1 },
   { scale: 0.5, chartRate: 1 },
   { scale: 0.5, chartRate: 0.5 },
   { scale: 0.5, chartRate: 0.25 },
@@ -55,7 +58,7 @@ export const LOW_FPS = 52;
 /** Two long frames (over 25 ms) closer than this many frames step down. */
 export const LONG_WINDOW = 120;
 /** Frames of a stretch at the display's rate before trying one level up. */
-export const RAISE_FRAMES = 180;
+export const RAISE_FRAMES = 300;
 /** The mean frame interval of such a stretch at most (60 Hz with some jitter), ms. */
 export const FAST_FRAME_MS = 17.5;
 /** Frames over 25 ms that such a stretch may hold. */
