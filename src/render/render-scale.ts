@@ -20,6 +20,10 @@
  *  - at the end of a window of `WINDOW` frames whose mean interval is longer than that of
  *    `LOW_FPS`.
  *
+ * When a step down is due (but for a relapse) and the frames since the last judgement ran
+ * below `FAR_TOO_SLOW_FPS`, it steps two levels: a page that far behind needs the pixels
+ * halved twice, and each change of the view's size costs dropped frames of its own.
+ *
  * A stretch of `RAISE_FRAMES` frames at the display's rate (a mean interval within
  * `FAST_FRAME_MS` and at most `RAISE_LONG_FRAMES` long frames: a browser's frames jitter)
  * steps one level up. After a step down it waits `DOWN_HOLD` frames (the new size shows in a
@@ -55,6 +59,8 @@ export const QUALITY_LEVELS: readonly QualityLevel[] = [
 export const WINDOW = 30;
 /** Below this frame rate over a window, step down. */
 export const LOW_FPS = 52;
+/** Below this frame rate when a step down is due, step two levels. */
+export const FAR_TOO_SLOW_FPS = 40;
 /** Two long frames (over 25 ms) closer than this many frames step down. */
 export const LONG_WINDOW = 120;
 /** Frames of a stretch at the display's rate before trying one level up. */
@@ -124,17 +130,21 @@ export class AdaptiveRenderScale {
     this.fastSumMs += intervalMs;
     this.fastN++;
     const canDown = this.level < QUALITY_LEVELS.length - 1;
+    // Far too slow (a mean interval over that of FAR_TOO_SLOW_FPS since the last judgement):
+    // two levels at once, one size change instead of two.
+    const levels = this.sumMs / this.n > 1000 / FAR_TOO_SLOW_FPS ? 2 : 1;
     if (intervalMs > LONG_FRAME_MS) {
       this.fastLong++;
       const stutter = this.frameNo - this.lastLongAt < LONG_WINDOW;
       this.lastLongAt = this.frameNo;
-      if (canDown && (stutter || this.sinceRaise < RELAPSE_FRAMES)) return this.stepDown();
+      if (canDown && this.sinceRaise < RELAPSE_FRAMES) return this.stepDown(1);
+      if (canDown && stutter) return this.stepDown(levels);
     }
     if (this.n >= WINDOW) {
       const slow = this.sumMs / this.n > 1000 / LOW_FPS;
       this.sumMs = 0;
       this.n = 0;
-      if (slow && canDown) return this.stepDown();
+      if (slow && canDown) return this.stepDown(levels);
     }
     if (this.fastN >= this.raiseWait) {
       const fast =
@@ -159,12 +169,15 @@ export class AdaptiveRenderScale {
     this.holdFrames = WINDOW;
   }
 
-  /** One level down; a relapse (soon after a raise) doubles the wait before the next raise. */
-  private stepDown(): boolean {
+  /**
+   * `levels` down (as far as there are); a relapse (soon after a raise) doubles the wait
+   * before the next raise.
+   */
+  private stepDown(levels: number): boolean {
     if (this.sinceRaise < RELAPSE_FRAMES)
       this.raiseWait = Math.min(16 * RAISE_FRAMES, 2 * this.raiseWait);
     this.sinceRaise = Number.POSITIVE_INFINITY;
-    this.level++;
+    this.level = Math.min(QUALITY_LEVELS.length - 1, this.level + levels);
     return this.changed(DOWN_HOLD);
   }
 

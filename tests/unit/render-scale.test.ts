@@ -20,10 +20,10 @@ function levelOf(r: AdaptiveRenderScale): number {
   return QUALITY_LEVELS.findIndex((l) => l.scale === r.scale && l.chartRate === r.chartRate);
 }
 
-/** A controller one level down: past the start's hold, two long frames in a row. */
+/** A controller one level down: past the start's hold and a few fast frames, two long frames. */
 function atLevel1(): AdaptiveRenderScale {
   const r = new AdaptiveRenderScale();
-  feed(r, WINDOW, FAST);
+  feed(r, WINDOW + 10, FAST);
   r.frame(30);
   r.frame(30);
   expect(levelOf(r)).toBe(1);
@@ -69,15 +69,26 @@ describe('AdaptiveRenderScale (dynamic resolution of the view)', () => {
       expect(levels[i]).toBeGreaterThanOrEqual(levels[i - 1]!);
   });
 
-  it("reaches the lowest level about two seconds after the start's hold when every frame is long", () => {
+  it('steps two levels at a time when far too slow: the lowest level in half a second at 25 fps', () => {
     const r = new AdaptiveRenderScale();
-    // 25 fps: the start's hold and two long frames, then each level its hold and two more.
-    const frames = WINDOW + 2 + (QUALITY_LEVELS.length - 2) * (DOWN_HOLD + 2);
+    // The start's hold, then two long frames: two levels; its hold, two more: two more.
+    const frames = WINDOW + 2 + DOWN_HOLD + 2;
     feed(r, frames - 1, 40);
-    expect(levelOf(r)).toBe(QUALITY_LEVELS.length - 2);
+    expect(levelOf(r)).toBe(2);
     r.frame(40);
     expect(levelOf(r)).toBe(QUALITY_LEVELS.length - 1);
-    expect((frames - WINDOW) * 40).toBeLessThan(2500);
+    expect(r.changes).toBe(Math.ceil((QUALITY_LEVELS.length - 1) / 2));
+    expect((frames - WINDOW) * 40).toBeLessThanOrEqual(500);
+    // At 42 fps (slow, but not far too slow, and no frame over 25 ms): one level per window.
+    const q = new AdaptiveRenderScale();
+    feed(q, 2 * WINDOW, 1000 / 42);
+    expect(levelOf(q)).toBe(1);
+    // Two dropped frames at 60 fps otherwise: one level.
+    const j = new AdaptiveRenderScale();
+    feed(j, WINDOW + 50, FAST);
+    j.frame(30);
+    j.frame(30);
+    expect(levelOf(j)).toBe(1);
   });
 
   it('slows the charts only once the view is at its lowest resolution', () => {
