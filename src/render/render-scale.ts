@@ -25,12 +25,12 @@
  * halved twice, and each change of the view's size costs dropped frames of its own.
  *
  * A stretch of `RAISE_FRAMES` frames at the display's rate (a mean interval within
- * `FAST_FRAME_MS` and at most `RAISE_LONG_FRAMES` long frames: a browser's frames jitter)
- * steps one level up. After a step down it waits `DOWN_HOLD` frames (the new size shows in a
- * frame or two), so a page that is far too slow reaches the lowest level in about two seconds; after
- * a step up `UP_HOLD` frames (the frame that grows the canvas may be long itself); at the
- * start `WINDOW` frames (the page's first frames compile and mount). It allocates nothing
- * per frame.
+ * `FAST_FRAME_MS`: a browser's frames jitter) and without a long frame steps one level up: a
+ * page that drops one frame in a few hundred (the target is under 1 %) stays where it is
+ * rather than try a level that drops more. After a step down it waits `DOWN_HOLD` frames
+ * (the new size shows in a frame or two); after a step up `UP_HOLD` frames (the frame that
+ * grows the canvas may be long itself); at the start `WINDOW` frames (the page's first
+ * frames compile and mount). It allocates nothing per frame.
  */
 
 /** One level of the page's quality. */
@@ -67,8 +67,6 @@ export const LONG_WINDOW = 120;
 export const RAISE_FRAMES = 300;
 /** The mean frame interval of such a stretch at most (60 Hz with some jitter), ms. */
 export const FAST_FRAME_MS = 17.5;
-/** Frames over 25 ms that such a stretch may hold. */
-export const RAISE_LONG_FRAMES = 1;
 /** After a step up, a long frame within this many frames is a relapse: down at once. */
 export const RELAPSE_FRAMES = 240;
 /** Frames not judged after a step down. */
@@ -147,8 +145,7 @@ export class AdaptiveRenderScale {
       if (slow && canDown) return this.stepDown(levels);
     }
     if (this.fastN >= this.raiseWait) {
-      const fast =
-        this.fastSumMs / this.fastN <= FAST_FRAME_MS && this.fastLong <= RAISE_LONG_FRAMES;
+      const fast = this.fastSumMs / this.fastN <= FAST_FRAME_MS && this.fastLong === 0;
       this.restartStretch();
       if (fast && this.level > 0) {
         this.level--;

@@ -137,16 +137,19 @@ describe('AdaptiveRenderScale (dynamic resolution of the view)', () => {
     expect(seen[DOWN_HOLD + RAISE_FRAMES - 1]).toBe(1);
   });
 
-  it("steps up through a browser's jitter: 60 Hz on average, the odd long frame", () => {
+  it("steps up through a browser's jitter (60 Hz on average), not past a dropped frame", () => {
     const r = atLevel1();
     feed(r, DOWN_HOLD, FAST);
-    for (let i = 0; i < RAISE_FRAMES; i++) r.frame(i === 90 ? 30 : i % 2 ? 19.4 : 13.9);
+    for (let i = 0; i < RAISE_FRAMES; i++) r.frame(i % 2 ? 19.4 : 13.9);
     expect(levelOf(r)).toBe(0);
-    // Not when the stretch holds two long frames (150 frames apart: no step down either).
+    // Not when the stretch holds one long frame (a lone one: no step down either).
     const q = atLevel1();
     feed(q, DOWN_HOLD, FAST);
-    for (let i = 0; i < RAISE_FRAMES; i++) q.frame(i === 10 || i === 160 ? 30 : 16);
+    for (let i = 0; i < RAISE_FRAMES; i++) q.frame(i === 160 ? 30 : 16);
     expect(levelOf(q)).toBe(1);
+    // The next stretch without one does.
+    feed(q, RAISE_FRAMES, 16);
+    expect(levelOf(q)).toBe(0);
   });
 
   it('a long frame soon after a raise steps down at once and doubles the wait before the next raise', () => {
