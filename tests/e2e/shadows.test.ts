@@ -33,7 +33,19 @@ describe.skipIf(!available)('shadow cars', () => {
     // Open the comparison link as a fresh load.
     await page.goto(`${session.url}#shadow=${DEFAULT_PRESET}&shadow=${OTHER}`);
     await page.reload({ waitUntil: 'load' });
-    await until(page, 'h.frameStats().frames > 5 && h.shadows.length === 2', 30_000);
+    try {
+      await until(page, 'h.frameStats().frames > 5 && h.shadows.length === 2', 30_000);
+    } catch (e) {
+      // Say what the page had instead (frames drawn, shadows, address, errors).
+      const seen = await page.evaluate(() => ({
+        frames: window.__sandbox?.frameStats().frames,
+        shadows: window.__sandbox?.shadows.map((x) => x.label),
+        href: location.href,
+      }));
+      throw new Error(`${String(e)}; the page had ${JSON.stringify(seen)}, errors ${errors}`, {
+        cause: e,
+      });
+    }
     await closeHelp(page);
   }, 120_000);
 

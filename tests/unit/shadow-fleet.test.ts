@@ -52,27 +52,38 @@ const pose = (s: { xM: number; yM: number; headingRad: number; vLongMps: number 
 ];
 
 describe('shadow cars on the App', () => {
-  it('a shadow on the driver’s setup ends bit-identical after random drives; another preset separates', () => {
+  it('a shadow on the driver’s setup ends bit-identical after random drives; another preset goes apart', () => {
     fc.assert(
       fc.property(driveArb, (drive) => {
         const { app, shadows, frames } = makeShadowApp();
-        expect(shadows.add('current')).toBeNull();
-        expect(shadows.add('preset:lecture-basic')).toBeNull();
-        // Throttle first, so the cars have somewhere to go apart.
-        press('keydown', 'ArrowUp');
-        frames(60);
-        press('keyup', 'ArrowUp');
-        // One added mid-drive catches up on the recording so far.
-        expect(shadows.add('current')).toBeNull();
-        runDrive(frames, drive);
-        const [same, other, late] = shadows.shadows;
-        expect(pose(same!.state)).toEqual(pose(app.state));
-        expect(same!.state.wheelOmegaRadps).toEqual(app.state.wheelOmegaRadps);
-        expect(same!.state.gear).toBe(app.state.gear);
-        expect(pose(late!.state)).toEqual(pose(app.state));
-        const gapM = Math.hypot(other!.state.xM - app.state.xM, other!.state.yM - app.state.yM);
-        expect(gapM).toBeGreaterThan(0.5);
-        disposeApps();
+        // Disposed however the run ends: a failing one is shrunk, i.e. run many more times.
+        try {
+          expect(shadows.add('current')).toBeNull();
+          expect(shadows.add('preset:lecture-basic')).toBeNull();
+          // Throttle first, so the cars have somewhere to go apart.
+          press('keydown', 'ArrowUp');
+          frames(60);
+          press('keyup', 'ArrowUp');
+          // The other car's largest distance from the driver, m, at the end of each segment.
+          let apartM = 0;
+          const gap = (): void => {
+            const o = shadows.shadows[1]!.state;
+            apartM = Math.max(apartM, Math.hypot(o.xM - app.state.xM, o.yM - app.state.yM));
+          };
+          gap();
+          // One added mid-drive catches up on the recording so far.
+          expect(shadows.add('current')).toBeNull();
+          runDrive(frames, drive, gap);
+          const [same, , late] = shadows.shadows;
+          expect(pose(same!.state)).toEqual(pose(app.state));
+          expect(same!.state.wheelOmegaRadps).toEqual(app.state.wheelOmegaRadps);
+          expect(same!.state.gear).toBe(app.state.gear);
+          expect(pose(late!.state)).toEqual(pose(app.state));
+          // Apart somewhere on the drive (where it ends, the same inputs may bring them together).
+          expect(apartM).toBeGreaterThan(0.5);
+        } finally {
+          disposeApps();
+        }
       }),
       { numRuns: 8 },
     );
