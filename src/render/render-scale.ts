@@ -12,7 +12,9 @@
  * dropped frame at 60 Hz). It steps one level down
  *
  *  - at once, on a long frame that comes within `LONG_WINDOW` frames of the previous one (a
- *    stutter every second or two; a lone long frame is jitter);
+ *    stutter every second or two; a lone long frame is jitter), or within
+ *    `CHEAP_LONG_WINDOW` where the step keeps the view's size and only slows the charts
+ *    (it costs nothing, so it is taken for a page that drops one frame in two hundred);
  *  - at once, on any long frame within `RELAPSE_FRAMES` frames of a step up (the raise did not
  *    hold: a failed try costs one dropped frame, not a window of them), and then doubles the
  *    wait before the next try (up to 16×), so a page at the edge settles instead of
@@ -63,6 +65,8 @@ export const LOW_FPS = 52;
 export const FAR_TOO_SLOW_FPS = 40;
 /** Two long frames (over 25 ms) closer than this many frames step down. */
 export const LONG_WINDOW = 120;
+/** The same where the step down keeps the view's size (it only slows the charts). */
+export const CHEAP_LONG_WINDOW = 240;
 /** Frames of a stretch at the display's rate before trying one level up. */
 export const RAISE_FRAMES = 300;
 /** The mean frame interval of such a stretch at most (60 Hz with some jitter), ms. */
@@ -133,7 +137,10 @@ export class AdaptiveRenderScale {
     const levels = this.sumMs / this.n > 1000 / FAR_TOO_SLOW_FPS ? 2 : 1;
     if (intervalMs > LONG_FRAME_MS) {
       this.fastLong++;
-      const stutter = this.frameNo - this.lastLongAt < LONG_WINDOW;
+      // A step that only slows the charts costs nothing: taken on sparser stutters.
+      const cheap =
+        canDown && QUALITY_LEVELS[this.level + 1]!.scale === QUALITY_LEVELS[this.level]!.scale;
+      const stutter = this.frameNo - this.lastLongAt < (cheap ? CHEAP_LONG_WINDOW : LONG_WINDOW);
       this.lastLongAt = this.frameNo;
       if (canDown && this.sinceRaise < RELAPSE_FRAMES) return this.stepDown(1);
       if (canDown && stutter) return this.stepDown(levels);

@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 
 import {
   AdaptiveRenderScale,
+  CHEAP_LONG_WINDOW,
   DOWN_HOLD,
   LONG_WINDOW,
   LOW_FPS,
@@ -122,6 +123,29 @@ describe('AdaptiveRenderScale (dynamic resolution of the view)', () => {
     feed(q, WINDOW, FAST);
     for (let i = 0; i < 10 * LONG_WINDOW; i++) q.frame(i % LONG_WINDOW === 7 ? 30 : 16);
     expect(levelOf(q)).toBe(0);
+  });
+
+  it('where a step only slows the charts, takes it for long frames up to CHEAP_LONG_WINDOW apart', () => {
+    const gapFrames = Math.round((LONG_WINDOW + CHEAP_LONG_WINDOW) / 2);
+    // At full resolution, two long frames that far apart are jitter: the next step resizes.
+    const r = new AdaptiveRenderScale();
+    feed(r, WINDOW + 5, FAST);
+    r.frame(30);
+    feed(r, gapFrames, FAST);
+    r.frame(30);
+    expect(levelOf(r)).toBe(0);
+    // At the lowest resolution, where the next step halves the charts' rate, they step down.
+    const q = new AdaptiveRenderScale();
+    feed(q, WINDOW, FAST);
+    for (let i = 0; i < 4; i++) q.frame(40); // two levels at a time: to the lowest resolution
+    const first = QUALITY_LEVELS.findIndex((l) => l.chartRate < 1) - 1;
+    expect(levelOf(q)).toBe(first);
+    feed(q, DOWN_HOLD + 60, FAST);
+    q.frame(30);
+    feed(q, gapFrames, FAST);
+    q.frame(30);
+    expect(levelOf(q)).toBe(first + 1);
+    expect(q.scale).toBe(QUALITY_LEVELS[first]!.scale);
   });
 
   it('does not step down for a window just above the threshold rate', () => {
