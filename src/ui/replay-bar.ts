@@ -16,7 +16,7 @@ import { REPLAY_SPEEDS } from '../sim/replay';
 import { downloadText } from '../telemetry/download';
 import { type CheckedRecording, loadedText, readRecording } from './replay-file';
 import './replay.css';
-import { el } from './dom-el';
+import { el, setText } from './dom-el';
 
 /** How often the bar's text and timeline follow the car, ms. */
 const REFRESH_MS = 100;
@@ -181,7 +181,7 @@ export class ReplayBar {
     if (mode !== 'replay') {
       // Whole seconds: a tenth ticking ten times a second cost a layout and a paint each time.
       const text = `Recording ${Math.floor(rec.durationS)} s`;
-      if (this.liveClock.textContent !== text) this.liveClock.textContent = text;
+      setText(this.liveClock, text);
       return;
     }
     const playing = !app.paused;

@@ -15,7 +15,7 @@ import { type LabSetupSource, changeChoiceId, labNumberParams, shortName } from 
 import { chapterIndex } from './panel-chapters';
 import type { ShadowCars } from './shadow-cars';
 import './shadow-panel.css';
-import { el } from './dom-el';
+import { el, setText } from './dom-el';
 
 /** The <option> value of "the current setup with one change" (a parameter and a value follow). */
 const CHANGE = 'change';
@@ -76,7 +76,7 @@ export function mountShadowPanel(
   /** The line under the button: why it is disabled, else the last thing said. */
   const showMessage = (): void => {
     const text = shadows.full && note === '' ? fullText : note;
-    if (msg.textContent !== text) msg.textContent = text;
+    setText(msg, text);
   };
   const say = (text: string): void => {
     note = text;
