@@ -433,7 +433,9 @@ describe.skipIf(!available)('the sandbox in headless Chromium', () => {
     const used = await page.evaluate(() => window.__sandbox!.groundCache());
     const frames = (await snapshot(page)).stats.frames - f0;
     expect(used.enabled).toBe(true);
-    // Drawn anew now and then (the car leaves the drawn area, a fade step), not every frame.
+    // The cache has drawn (a canvas without a 2-D context would leave it at 0 and the view
+    // drawn directly, and the comparison below would compare that with itself), and during
+    // the drive it was drawn anew now and then, not every frame.
     expect(used.redraws).toBeGreaterThan(0);
     expect(used.redraws - r0).toBeLessThan(frames / 2);
     await page.keyboard.up('ArrowLeft');
