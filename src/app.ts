@@ -32,6 +32,7 @@ import { DriverInput } from './input/driver';
 import { GamepadInput } from './input/gamepad';
 import { KeyboardInput } from './input/keyboard';
 import { steerRefSpeedMps } from './input/shaping';
+import { attachWheelZoom } from './input/wheel-zoom';
 import type { TouchInput } from './input/touch';
 import { type CarConfig, compileConfig } from './physics/config';
 import { LIMITER_BAND_RPM } from './physics/engine';
@@ -49,6 +50,7 @@ import {
 import { DEFAULT_DT_S, step } from './physics/step';
 import { DEFAULT_PX_PER_M } from './render/camera';
 import { fitCanvas } from './render/canvas-fit';
+import { FrameBusyProbe } from './render/frame-busy';
 import { FrameView } from './render/frame-view';
 import { AdaptiveRenderScale } from './render/render-scale';
 import type { SpeedUnit } from './render/hud';
@@ -108,6 +110,8 @@ export class App {
   readonly help: HelpOverlay;
   /** Dynamic resolution of the view: fewer pixels when the frames cannot keep up. */
   readonly renderScale = new AdaptiveRenderScale();
+  /** Each frame's main-thread time with the browser's rendering, for the quality ladder. */
+  private readonly busy = new FrameBusyProbe(() => this.now());
   /** Speed unit of the HUD. */
   units: SpeedUnit = 'kmh';
   /** Debug overlay on. */
@@ -433,6 +437,7 @@ export class App {
     this.stop();
     this.keyboard.dispose();
     this.sound.dispose();
+    this.busy.dispose();
     for (const fn of this.cleanups) fn();
     this.cleanups.length = 0;
   }
@@ -449,7 +454,7 @@ export class App {
     this.draw();
     const work = this.now() - t0;
     this.stats.record(nowMs, work);
-    if (this.renderScale.frame(this.stats.intervalAgo(0)))
+    if (this.renderScale.frame(this.stats.intervalAgo(0), this.busy.take()))
       this.renderer.setRenderScale(this.renderScale.scale);
     if (Number.isNaN(this.firstFrameMs)) this.firstFrameMs = this.now();
     const fi = this.frameInfo;
@@ -464,6 +469,7 @@ export class App {
       // The whole frame on the page's clock: input, physics, drawing and the frame listeners
       // (telemetry charts, panel), so that what they cost shows in the figures.
       this.wholeFrameStats.record(nowMs, this.now() - t0);
+      this.busy.mark(t0);
     }
   }
 
@@ -561,13 +567,6 @@ export class App {
     const win = this.win;
     const doc = win.document;
     const canvas = this.elements.canvas;
-    const onWheel = (e: WheelEvent): void => {
-      e.preventDefault();
-      // One notch (100 px of deltaY) zooms by e^0.15 ≈ 1.16.
-      const dy = e.deltaMode === 1 ? e.deltaY * 33 : e.deltaY;
-      this.renderer.camera.zoomBy(Math.exp(-dy * 0.0015));
-    };
-    canvas.addEventListener('wheel', onWheel, { passive: false });
     const onVisibility = (): void => {
       this.sound.setHidden(doc.hidden);
       // The clock stood still for the simulation while the tab was away: no catch-up.
@@ -591,7 +590,7 @@ export class App {
       this.cleanups.push(() => win.removeEventListener('gamepadconnected', onPad));
     }
     this.cleanups.push(
-      () => canvas.removeEventListener('wheel', onWheel),
+      attachWheelZoom(canvas, this.renderer.camera),
       () => doc.removeEventListener('visibilitychange', onVisibility),
       () => win.removeEventListener('blur', onBlur),
       fitCanvas(win, canvas, this.renderer),

@@ -29,7 +29,14 @@
  * A stretch of `RAISE_FRAMES` frames at the display's rate (a mean interval within
  * `FAST_FRAME_MS`: a browser's frames jitter) and without a long frame steps one level up: a
  * page that drops one frame in a few hundred (the target is under 1 %) stays where it is
- * rather than try a level that drops more. After a step down it waits `DOWN_HOLD` frames
+ * rather than try a level that drops more. A step up that grows the view (about twice the
+ * pixels) also needs room in the frames: at most `VIEW_RAISE_BUSY_SHARE` of the stretch's
+ * frames may keep the main thread busy for more than `VIEW_RAISE_BUSY_MS` (./frame-busy.ts;
+ * frames not measured do not count). A page that holds 60 fps with little to spare would
+ * drop frames at the larger size, and each try costs about four (a new backing store, the
+ * HUD's glyphs and the ground drawn again at the new size, then the step back): at 4× CPU
+ * throttling the page is busy 8–9 ms a frame on average, with every tenth frame over 13 ms;
+ * at 1× 3–4 ms, with nine frames in ten under 6 ms (bench/browser-bench.ts, both viewports). After a step down it waits `DOWN_HOLD` frames
  * (the new size shows in a frame or two); after a step up `UP_HOLD` frames (the frame that
  * grows the canvas may be long itself); at the start `WINDOW` frames (the page's first
  * frames compile and mount). It allocates nothing per frame.
@@ -77,6 +84,10 @@ export const RELAPSE_FRAMES = 240;
 export const DOWN_HOLD = 8;
 /** Frames not judged after a step up. */
 export const UP_HOLD = 3;
+/** A step up that grows the view wants frames busy at most this long, ms (half a 60 Hz frame). */
+export const VIEW_RAISE_BUSY_MS = 8;
+/** The share of a stretch's measured frames that may be busier before the view grows. */
+export const VIEW_RAISE_BUSY_SHARE = 0.1;
 /** A frame interval over this is a long frame (a dropped frame at 60 Hz), ms. */
 const LONG_FRAME_MS = 25;
 
@@ -94,6 +105,9 @@ export class AdaptiveRenderScale {
   private fastSumMs = 0;
   private fastN = 0;
   private fastLong = 0;
+  /** Frames of the stretch whose busy time was measured, and those busier than the limit. */
+  private fastBusyN = 0;
+  private fastBusyOver = 0;
   private holdFrames = WINDOW;
   private sinceRaise = Number.POSITIVE_INFINITY;
   private raiseWait = RAISE_FRAMES;
@@ -112,9 +126,10 @@ export class AdaptiveRenderScale {
 
   /**
    * Feeds the interval since the previous frame, ms (NaN after a pause or a hidden tab: the
-   * window starts again). Returns true when the scale changed.
+   * window starts again), and the main thread's busy time of a recent frame, ms (NaN when not
+   * measured; ./frame-busy.ts). Returns true when the scale changed.
    */
-  frame(intervalMs: number): boolean {
+  frame(intervalMs: number, busyMs = Number.NaN): boolean {
     if (!this.enabled) return false;
     if (!(intervalMs > 0) || !Number.isFinite(intervalMs) || intervalMs > 1000) {
       this.restartWindow();
@@ -131,6 +146,10 @@ export class AdaptiveRenderScale {
     this.n++;
     this.fastSumMs += intervalMs;
     this.fastN++;
+    if (busyMs >= 0) {
+      this.fastBusyN++;
+      if (busyMs > VIEW_RAISE_BUSY_MS) this.fastBusyOver++;
+    }
     const canDown = this.level < QUALITY_LEVELS.length - 1;
     // Far too slow (a mean interval over that of FAR_TOO_SLOW_FPS since the last judgement):
     // two levels at once, one size change instead of two.
@@ -153,8 +172,10 @@ export class AdaptiveRenderScale {
     }
     if (this.fastN >= this.raiseWait) {
       const fast = this.fastSumMs / this.fastN <= FAST_FRAME_MS && this.fastLong === 0;
+      const grows = this.level > 0 && QUALITY_LEVELS[this.level - 1]!.scale > this.scale;
+      const room = this.fastBusyOver <= VIEW_RAISE_BUSY_SHARE * this.fastBusyN;
       this.restartStretch();
-      if (fast && this.level > 0) {
+      if (fast && (room || !grows) && this.level > 0) {
         this.level--;
         this.sinceRaise = 0;
         return this.changed(UP_HOLD);
@@ -189,6 +210,8 @@ export class AdaptiveRenderScale {
     this.fastSumMs = 0;
     this.fastN = 0;
     this.fastLong = 0;
+    this.fastBusyN = 0;
+    this.fastBusyOver = 0;
   }
 
   private changed(hold: number): boolean {

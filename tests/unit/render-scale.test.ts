@@ -10,6 +10,8 @@ import {
   RAISE_FRAMES,
   RELAPSE_FRAMES,
   UP_HOLD,
+  VIEW_RAISE_BUSY_MS,
+  VIEW_RAISE_BUSY_SHARE,
   WINDOW,
 } from '../../src/render/render-scale';
 
@@ -174,6 +176,41 @@ describe('AdaptiveRenderScale (dynamic resolution of the view)', () => {
     // The next stretch without one does.
     feed(q, RAISE_FRAMES, 16);
     expect(levelOf(q)).toBe(0);
+  });
+
+  it('grows the view only with room in the frames: at most a tenth of them busier than half a frame', () => {
+    const busy = VIEW_RAISE_BUSY_MS + 1;
+    const idle = VIEW_RAISE_BUSY_MS - 1;
+    // Every frame at 60 Hz, but the main thread busy past the limit: no try at twice the pixels.
+    const r = atLevel1();
+    feed(r, DOWN_HOLD, FAST);
+    for (let i = 0; i < 4 * RAISE_FRAMES; i++) r.frame(FAST, busy);
+    expect(levelOf(r)).toBe(1);
+    expect(r.changes).toBe(1);
+    // With the share of busy frames just within the limit, it does; just past it, not.
+    const every = Math.ceil(1 / VIEW_RAISE_BUSY_SHARE);
+    const q = atLevel1();
+    feed(q, DOWN_HOLD, FAST);
+    for (let i = 0; i < RAISE_FRAMES; i++) q.frame(FAST, i % every === 0 ? busy : idle);
+    expect(levelOf(q)).toBe(0);
+    const over = atLevel1();
+    feed(over, DOWN_HOLD, FAST);
+    for (let i = 0; i < RAISE_FRAMES; i++) over.frame(FAST, i % every < 2 ? busy : idle);
+    expect(levelOf(over)).toBe(1);
+    // Frames not measured (NaN) do not count: without a measure the rule is the frame rate's.
+    const unknown = atLevel1();
+    feed(unknown, DOWN_HOLD, FAST);
+    for (let i = 0; i < RAISE_FRAMES; i++) unknown.frame(FAST, i % 2 ? Number.NaN : idle);
+    expect(levelOf(unknown)).toBe(0);
+    // A step that only speeds the charts up keeps the view's size: busy frames do not hold it.
+    const c = new AdaptiveRenderScale();
+    feed(c, 2 * WINDOW * (QUALITY_LEVELS.length + 2), 40);
+    expect(c.chartRate).toBeLessThan(1);
+    const lowest = c.scale;
+    for (let i = 0; i < 20 * RAISE_FRAMES && c.chartRate < 1; i++) c.frame(FAST, busy);
+    expect(c.chartRate).toBe(1);
+    for (let i = 0; i < 4 * RAISE_FRAMES; i++) c.frame(FAST, busy);
+    expect(c.scale).toBe(lowest);
   });
 
   it('a long frame soon after a raise steps down at once and doubles the wait before the next raise', () => {
