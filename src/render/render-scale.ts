@@ -23,8 +23,12 @@
  *    `LOW_FPS`.
  *
  * When a step down is due (but for a relapse) and the frames since the last judgement ran
- * below `FAR_TOO_SLOW_FPS`, it steps two levels: a page that far behind needs the pixels
- * halved twice, and each change of the view's size costs dropped frames of its own.
+ * below `FAR_TOO_SLOW_FPS`, or more than `FAR_TOO_BUSY_SHARE` of the recent frames kept
+ * the main thread busy past `VIEW_RAISE_BUSY_MS` (see below), it steps two levels: a page
+ * that far behind needs the pixels halved twice, and each change of the view's size costs
+ * dropped frames of its own. At 4× CPU throttling a page at full resolution can hold 60 fps
+ * with a dropped frame every second or two while four frames in five are that busy; with
+ * the view at 0.7 it is still every second frame (at 1×, one frame in a hundred).
  *
  * A stretch of `RAISE_FRAMES` frames at the display's rate (a mean interval within
  * `FAST_FRAME_MS`: a browser's frames jitter) and without a long frame steps one level up: a
@@ -88,6 +92,12 @@ export const UP_HOLD = 3;
 export const VIEW_RAISE_BUSY_MS = 8;
 /** The share of a stretch's measured frames that may be busier before the view grows. */
 export const VIEW_RAISE_BUSY_SHARE = 0.1;
+/**
+ * When a step down is due and more than this share of the recent frames (a running mean over
+ * about `WINDOW` frames; at least `WINDOW` measured since the last change) were busier than
+ * `VIEW_RAISE_BUSY_MS`, it steps two levels.
+ */
+export const FAR_TOO_BUSY_SHARE = 0.5;
 /** A frame interval over this is a long frame (a dropped frame at 60 Hz), ms. */
 const LONG_FRAME_MS = 25;
 
@@ -108,6 +118,12 @@ export class AdaptiveRenderScale {
   /** Frames of the stretch whose busy time was measured, and those busier than the limit. */
   private fastBusyN = 0;
   private fastBusyOver = 0;
+  /**
+   * The share of recent frames busier than the limit: a running mean over about `WINDOW`
+   * measured frames since the last change (a change of the CPU's speed shows within it).
+   */
+  private busyShare = 0;
+  private busyN = 0;
   private holdFrames = WINDOW;
   private sinceRaise = Number.POSITIVE_INFINITY;
   private raiseWait = RAISE_FRAMES;
@@ -147,13 +163,18 @@ export class AdaptiveRenderScale {
     this.fastSumMs += intervalMs;
     this.fastN++;
     if (busyMs >= 0) {
+      const over = busyMs > VIEW_RAISE_BUSY_MS ? 1 : 0;
       this.fastBusyN++;
-      if (busyMs > VIEW_RAISE_BUSY_MS) this.fastBusyOver++;
+      this.fastBusyOver += over;
+      this.busyN++;
+      this.busyShare += (over - this.busyShare) / Math.min(this.busyN, WINDOW);
     }
     const canDown = this.level < QUALITY_LEVELS.length - 1;
-    // Far too slow (a mean interval over that of FAR_TOO_SLOW_FPS since the last judgement):
-    // two levels at once, one size change instead of two.
-    const levels = this.sumMs / this.n > 1000 / FAR_TOO_SLOW_FPS ? 2 : 1;
+    // Far too slow (a mean interval over that of FAR_TOO_SLOW_FPS since the last judgement,
+    // or most recent frames far too busy): two levels at once, one size change
+    // instead of two.
+    const farTooBusy = this.busyN >= WINDOW && this.busyShare > FAR_TOO_BUSY_SHARE;
+    const levels = farTooBusy || this.sumMs / this.n > 1000 / FAR_TOO_SLOW_FPS ? 2 : 1;
     if (intervalMs > LONG_FRAME_MS) {
       this.fastLong++;
       // A step that only slows the charts costs nothing: taken on sparser stutters.
@@ -216,6 +237,8 @@ export class AdaptiveRenderScale {
 
   private changed(hold: number): boolean {
     this.changes++;
+    this.busyShare = 0;
+    this.busyN = 0;
     this.restartStretch();
     this.restartWindow();
     this.holdFrames = hold;

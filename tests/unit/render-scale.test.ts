@@ -4,6 +4,7 @@ import {
   AdaptiveRenderScale,
   CHEAP_LONG_WINDOW,
   DOWN_HOLD,
+  FAR_TOO_BUSY_SHARE,
   LONG_WINDOW,
   LOW_FPS,
   QUALITY_LEVELS,
@@ -211,6 +212,37 @@ describe('AdaptiveRenderScale (dynamic resolution of the view)', () => {
     expect(c.chartRate).toBe(1);
     for (let i = 0; i < 4 * RAISE_FRAMES; i++) c.frame(FAST, busy);
     expect(c.scale).toBe(lowest);
+  });
+
+  it('steps two levels at once when most recent frames were far too busy', () => {
+    const busy = VIEW_RAISE_BUSY_MS + 1;
+    const idle = VIEW_RAISE_BUSY_MS - 1;
+    /**
+     * The level after a stutter (two long frames) that follows `busyMs`, frame by frame (not
+     * a multiple of WINDOW frames: the stutter alone in a window would be far too slow).
+     */
+    const after = (busyMs: number[]): number => {
+      const r = new AdaptiveRenderScale();
+      feed(r, WINDOW, FAST);
+      for (const b of busyMs) r.frame(FAST, b);
+      r.frame(30);
+      r.frame(30);
+      return levelOf(r);
+    };
+    const of = (n: number, ms: number): number[] => new Array<number>(n).fill(ms);
+    expect(after(of(100, busy))).toBe(2);
+    expect(after(of(100, idle))).toBe(1);
+    expect(after(of(100, Number.NaN))).toBe(1); // not measured: the frame rate's rule
+    // Recent frames weigh: a CPU that just became slow shows within a window of frames ...
+    expect(after([...of(250, idle), ...of(WINDOW, busy)])).toBe(2);
+    // ... and one that just became fast.
+    expect(after([...of(250, busy), ...of(WINDOW, idle)])).toBe(1);
+    // Below the share (a third of the frames busy), one level.
+    const third = Array.from({ length: 110 }, (_, i) => (i % 3 === 0 ? busy : idle));
+    expect(FAR_TOO_BUSY_SHARE).toBeGreaterThan(1 / 3 + 0.05);
+    expect(after(third)).toBe(1);
+    // Too few frames measured since the last change to judge: one level.
+    expect(after([...of(100, Number.NaN), ...of(WINDOW - 3, busy)])).toBe(1);
   });
 
   it('a long frame soon after a raise steps down at once and doubles the wait before the next raise', () => {
