@@ -9,6 +9,9 @@
  *    25 ms (the target at 4×: ≥ 58 fps, under 1 % over 25 ms);
  *  - the whole frame on the page's clock (input, physics, drawing, telemetry, panel), p50 and
  *    p95, and the telemetry redraw;
+ *  - the main thread's busy time per frame, to the next task after the frame (the hook's
+ *    `busyLog`, src/render/frame-busy.ts): mean, p90 and the share over the quality ladder's
+ *    VIEW_RAISE_BUSY_MS;
  *  - where the main thread's time goes (CDP `Performance.getMetrics` over the window): busy
  *    (TaskDuration), script, layout and style recalculation, per second, and the layouts and
  *    style recalculations per second (a forced layout shows as a layout count that follows
@@ -46,6 +49,7 @@ import { writeFileSync } from 'node:fs';
 import { loadavg } from 'node:os';
 import type { CDPSession, Page } from 'playwright-core';
 import { type DeviceOptions, resultPath, startSession } from '../tests/e2e/harness';
+import { VIEW_RAISE_BUSY_MS } from '../src/render/render-scale';
 import { labBrowserBench } from './lab-browser-bench';
 import { type BreakdownRow, mainThreadBreakdown } from './trace-breakdown';
 import { shadowBrowserBench } from './shadow-browser-bench';
@@ -173,6 +177,12 @@ interface Profile {
     layouts: number;
     styleRecalcs: number;
   };
+  /**
+   * The main thread's busy time per frame, ms: from the frame's callback to the next task,
+   * the browser's rendering included (the hook's busyLog; what the quality ladder reads),
+   * and the share of frames busier than the ladder's VIEW_RAISE_BUSY_MS, %.
+   */
+  busyMs: { mean: number; p50: number; p90: number; overLimitPct: number };
   /** The quality ladder at the end of the window: the view's scale, the charts' rate, its changes. */
   renderScale: { scale: number; changes: number; chartRate: number };
   /** With --trace: the main thread's busiest trace events, self ms per s (./trace-breakdown.ts). */
@@ -229,11 +239,13 @@ async function profileViewport(name: string, rates: number[], seconds: number): 
             chartRate: h.renderScale.chartRate,
           },
           log: h.frameLog(n),
+          busy: h.busyLog(n),
           redraws: h.telemetry.redrawDurations(),
           count: h.telemetry.redrawCount,
         };
       }, s0.frames);
       const intervals = r.log.intervalMs.filter((x) => Number.isFinite(x));
+      const busy = r.busy.filter((x) => Number.isFinite(x));
       const sum = intervals.reduce((a, b) => a + b, 0);
       const dm = (k: string): number => (m1[k] ?? 0) - (m0[k] ?? 0);
       const span = dm('Timestamp') || wall;
@@ -257,6 +269,12 @@ async function profileViewport(name: string, rates: number[], seconds: number): 
           max: percentile(r.redraws, 1),
         },
         chartUpdatesPerS: (r.count - s0.redraws) / wall,
+        busyMs: {
+          mean: busy.reduce((a, b) => a + b, 0) / busy.length,
+          p50: percentile(busy, 0.5),
+          p90: percentile(busy, 0.9),
+          overLimitPct: (100 * busy.filter((x) => x > VIEW_RAISE_BUSY_MS).length) / busy.length,
+        },
         perSecond: {
           busyMs: (1000 * dm('TaskDuration')) / span,
           scriptMs: (1000 * dm('ScriptDuration')) / span,
@@ -274,6 +292,8 @@ async function profileViewport(name: string, rates: number[], seconds: number): 
         `${vp.label}, CPU ${rate}×: ${p.fps.toFixed(1)} fps, ${p.over25MsPct.toFixed(2)} % of frames over 25 ms; ` +
           `whole frame p50 ${p.wholeFrameMs.p50.toFixed(2)} ms, p95 ${p.wholeFrameMs.p95.toFixed(2)} ms; ` +
           `redraw p95 ${p.telemetryRedrawMs.p95.toFixed(2)} ms, ${p.chartUpdatesPerS.toFixed(1)} chart updates/s; ` +
+          `busy per frame mean ${p.busyMs.mean.toFixed(1)} ms, p90 ${p.busyMs.p90.toFixed(1)} ms, ` +
+          `${p.busyMs.overLimitPct.toFixed(0)} % over ${VIEW_RAISE_BUSY_MS} ms; ` +
           `main thread per s: busy ${ps.busyMs.toFixed(0)} ms (script ${ps.scriptMs.toFixed(0)}, layout ${ps.layoutMs.toFixed(1)}, style ${ps.styleMs.toFixed(1)}), ` +
           `${ps.layouts.toFixed(1)} layouts/s, ${ps.styleRecalcs.toFixed(1)} style recalcs/s; ` +
           `view drawn at ${p.renderScale.scale} of full resolution, charts at ${p.renderScale.chartRate} of their rate (${p.renderScale.changes} changes)`,

@@ -111,7 +111,7 @@ export class App {
   /** Dynamic resolution of the view: fewer pixels when the frames cannot keep up. */
   readonly renderScale = new AdaptiveRenderScale();
   /** Each frame's main-thread time with the browser's rendering, for the quality ladder. */
-  private readonly busy = new FrameBusyProbe(() => this.now());
+  readonly frameBusy = new FrameBusyProbe(() => this.now());
   /** Speed unit of the HUD. */
   units: SpeedUnit = 'kmh';
   /** Debug overlay on. */
@@ -437,7 +437,7 @@ export class App {
     this.stop();
     this.keyboard.dispose();
     this.sound.dispose();
-    this.busy.dispose();
+    this.frameBusy.dispose();
     for (const fn of this.cleanups) fn();
     this.cleanups.length = 0;
   }
@@ -454,7 +454,7 @@ export class App {
     this.draw();
     const work = this.now() - t0;
     this.stats.record(nowMs, work);
-    if (this.renderScale.frame(this.stats.intervalAgo(0), this.busy.take()))
+    if (this.renderScale.frame(this.stats.intervalAgo(0), this.frameBusy.take()))
       this.renderer.setRenderScale(this.renderScale.scale);
     if (Number.isNaN(this.firstFrameMs)) this.firstFrameMs = this.now();
     const fi = this.frameInfo;
@@ -469,7 +469,7 @@ export class App {
       // The whole frame on the page's clock: input, physics, drawing and the frame listeners
       // (telemetry charts, panel), so that what they cost shows in the figures.
       this.wholeFrameStats.record(nowMs, this.now() - t0);
-      this.busy.mark(t0);
+      this.frameBusy.mark(t0);
     }
   }
 

@@ -139,6 +139,12 @@ export type SandboxHook = {
    * listeners) and the interval before each, ms.
    */
   frameLog(n: number): { workMs: number[]; frameMs: number[]; intervalMs: number[] };
+  /**
+   * The main thread's busy time of the last `n` frames measured (oldest first), ms: from the
+   * start of each frame's callback to the next task, the browser's rendering included
+   * (src/render/frame-busy.ts; what the quality ladder reads).
+   */
+  busyLog(n: number): number[];
   /** Where the view, the HUD's parts, its chips and the touch buttons are on screen. */
   layout(): ScreenLayout;
 };
@@ -231,6 +237,12 @@ export function createTestHook(app: App, canvas: HTMLCanvasElement): SandboxHook
       clampedFrames: app.loop.clampedFrames,
       bailouts: app.loop.bailouts,
     };
+  };
+  hook.busyLog = (n: number) => {
+    const b = app.frameBusy;
+    const out: number[] = [];
+    for (let k = Math.min(Math.floor(n), b.count) - 1; k >= 0; k--) out.push(b.ago(k));
+    return out;
   };
   hook.frameLog = (n: number) => {
     const st = app.stats;

@@ -14,15 +14,23 @@ export class FrameBusyProbe {
   private channel: MessageChannel | null;
   private startMs = Number.NaN;
   private lastMs = Number.NaN;
+  /** The last readings, a ring (for the test hook and the benchmark). */
+  private readonly ring: Float64Array;
+  private head = 0;
+  /** Readings held in the ring. */
+  count = 0;
 
   /**
    * @param now The clock the frame's start is read on, ms (the App's).
    * @param Channel The MessageChannel constructor (default: the global one); null for none.
+   * @param capacity Readings kept for `ago` (default 1024).
    */
   constructor(
     private readonly now: () => number,
     Channel: typeof MessageChannel | null = globalThis.MessageChannel ?? null,
+    capacity = 1024,
   ) {
+    this.ring = new Float64Array(Math.max(1, Math.floor(capacity)));
     this.channel = Channel ? new Channel() : null;
     if (this.channel) this.channel.port1.onmessage = this.onMessage;
   }
@@ -41,6 +49,13 @@ export class FrameBusyProbe {
     return v;
   }
 
+  /** The k-th most recent reading (k = 0: the last), ms; NaN past `count`. */
+  ago(k: number): number {
+    if (!(k >= 0 && k < this.count)) return Number.NaN;
+    const n = this.ring.length;
+    return this.ring[(this.head - 1 - k + 2 * n) % n]!;
+  }
+
   /** Closes the channel (it would keep a Node process alive); later marks do nothing. */
   dispose(): void {
     if (!this.channel) return;
@@ -52,7 +67,12 @@ export class FrameBusyProbe {
   }
 
   private readonly onMessage = (): void => {
-    if (!Number.isNaN(this.startMs)) this.lastMs = this.now() - this.startMs;
+    if (Number.isNaN(this.startMs)) return;
+    const ms = this.now() - this.startMs;
     this.startMs = Number.NaN;
+    this.lastMs = ms;
+    this.ring[this.head] = ms;
+    this.head = (this.head + 1) % this.ring.length;
+    if (this.count < this.ring.length) this.count++;
   };
 }

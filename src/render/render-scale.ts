@@ -26,9 +26,10 @@
  * below `FAR_TOO_SLOW_FPS`, or more than `FAR_TOO_BUSY_SHARE` of the recent frames kept
  * the main thread busy past `VIEW_RAISE_BUSY_MS` (see below), it steps two levels: a page
  * that far behind needs the pixels halved twice, and each change of the view's size costs
- * dropped frames of its own. At 4× CPU throttling a page at full resolution can hold 60 fps
- * with a dropped frame every second or two while four frames in five are that busy; with
- * the view at 0.7 it is still every second frame (at 1×, one frame in a hundred).
+ * dropped frames of its own. At 4× CPU throttling the page at full resolution drops one or
+ * two frames a second while four frames in five are that busy; with the view at 0.7 it is
+ * still every second frame; at 1×, one frame in a hundred (`npm run bench:browser` reports
+ * the share, "% over 8 ms").
  *
  * A stretch of `RAISE_FRAMES` frames at the display's rate (a mean interval within
  * `FAST_FRAME_MS`: a browser's frames jitter) and without a long frame steps one level up: a
@@ -39,11 +40,13 @@
  * frames not measured do not count). A page that holds 60 fps with little to spare would
  * drop frames at the larger size, and each try costs about four (a new backing store, the
  * HUD's glyphs and the ground drawn again at the new size, then the step back): at 4× CPU
- * throttling the page is busy 8–9 ms a frame on average, with every tenth frame over 13 ms;
- * at 1× 3–4 ms, with nine frames in ten under 6 ms (bench/browser-bench.ts, both viewports). After a step down it waits `DOWN_HOLD` frames
- * (the new size shows in a frame or two); after a step up `UP_HOLD` frames (the frame that
- * grows the canvas may be long itself); at the start `WINDOW` frames (the page's first
- * frames compile and mount). It allocates nothing per frame.
+ * throttling the page at half resolution is busy 8 ms a frame on average, with every tenth
+ * frame over 13 ms; at 1× 3–4 ms, with nine frames in ten under 6 ms (both viewports).
+ *
+ * After a step down it waits `DOWN_HOLD` frames (the new size shows in a frame or two);
+ * after a step up `UP_HOLD` frames (the frame that grows the canvas may be long itself); at
+ * the start `WINDOW` frames (the page's first frames compile and mount). It allocates
+ * nothing per frame.
  */
 
 /** One level of the page's quality. */
@@ -208,6 +211,8 @@ export class AdaptiveRenderScale {
   /** Back to full resolution (a resize, or the user asked). */
   reset(): void {
     this.level = 0;
+    this.busyShare = 0;
+    this.busyN = 0;
     this.raiseWait = RAISE_FRAMES;
     this.sinceRaise = Number.POSITIVE_INFINITY;
     this.restartWindow();

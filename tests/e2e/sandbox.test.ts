@@ -146,6 +146,11 @@ describe.skipIf(!available)('the sandbox in headless Chromium', () => {
     expect(box.width).toBeGreaterThan(500);
     expect(box.height).toBe(720);
     expect(s.canvasPx).toEqual(box);
+    // The quality ladder's measure of each frame's main-thread time (to the next task) runs
+    // in the browser: a reading for most frames, none negative or absurd.
+    const busy = await page.evaluate(() => window.__sandbox!.busyLog(8));
+    expect(busy.length).toBeGreaterThanOrEqual(5);
+    for (const ms of busy) expect(ms >= 0 && ms < 10_000).toBe(true);
     await page.screenshot({ path: resultPath('e2e-first-visit.png') });
     await page.keyboard.press('h');
     expect((await snapshot(page)).helpVisible).toBe(false);

@@ -7,7 +7,7 @@ const nextTasks = (): Promise<void> => new Promise((r) => setTimeout(r, 5));
 describe('FrameBusyProbe (the main thread busy with a frame, up to the next task)', () => {
   it('measures from the frame start to the task after it, on the clock given', async () => {
     let clock = 1000;
-    const probe = new FrameBusyProbe(() => clock);
+    const probe = new FrameBusyProbe(() => clock, globalThis.MessageChannel, 2);
     try {
       expect(probe.take()).toBeNaN();
       probe.mark(1000);
@@ -15,8 +15,13 @@ describe('FrameBusyProbe (the main thread busy with a frame, up to the next task
       expect(probe.take()).toBeNaN(); // not before the next task
       await nextTasks();
       expect(probe.take()).toBe(12.5);
-      // Each reading is taken once.
+      // Each reading is taken once; the ring keeps them.
       expect(probe.take()).toBeNaN();
+      probe.mark(1020);
+      clock = 1024;
+      await nextTasks();
+      expect(probe.count).toBe(2);
+      expect([probe.ago(0), probe.ago(1), probe.ago(2)]).toEqual([4, 12.5, Number.NaN]);
     } finally {
       probe.dispose();
     }
