@@ -30,9 +30,14 @@ describe.skipIf(!available)('shadow cars', () => {
 
   beforeAll(async () => {
     ({ session, page, errors } = await openPage({ width: 1400, height: 900 }));
-    // Open the comparison link as a fresh load.
-    await page.goto(`${session.url}#shadow=${DEFAULT_PRESET}&shadow=${OTHER}`);
-    await page.reload({ waitUntil: 'load' });
+    // Open the comparison link as a fresh load. Not by a fragment change and a reload: the
+    // open page answers the change by adding the shadows one by one, each rewriting the
+    // address, and a reload that the browser takes between two of those rewrites loads the
+    // link with one shadow (it happened in CI: `#shadow=corvette`, one shadow).
+    await page.goto('about:blank');
+    await page.goto(`${session.url}#shadow=${DEFAULT_PRESET}&shadow=${OTHER}`, {
+      waitUntil: 'load',
+    });
     try {
       await until(page, 'h.frameStats().frames > 5 && h.shadows.length === 2', 30_000);
     } catch (e) {
