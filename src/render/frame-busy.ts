@@ -17,8 +17,7 @@ export class FrameBusyProbe {
   /** The last readings, a ring (for the test hook and the benchmark). */
   private readonly ring: Float64Array;
   private head = 0;
-  /** Readings held in the ring. */
-  count = 0;
+  private held = 0;
 
   /**
    * @param now The clock the frame's start is read on, ms (the App's).
@@ -49,9 +48,14 @@ export class FrameBusyProbe {
     return v;
   }
 
+  /** Readings held for `ago` (up to the capacity). */
+  get count(): number {
+    return this.held;
+  }
+
   /** The k-th most recent reading (k = 0: the last), ms; NaN past `count`. */
   ago(k: number): number {
-    if (!(k >= 0 && k < this.count)) return Number.NaN;
+    if (!(k >= 0 && k < this.held)) return Number.NaN;
     const n = this.ring.length;
     return this.ring[(this.head - 1 - k + 2 * n) % n]!;
   }
@@ -73,6 +77,6 @@ export class FrameBusyProbe {
     this.lastMs = ms;
     this.ring[this.head] = ms;
     this.head = (this.head + 1) % this.ring.length;
-    if (this.count < this.ring.length) this.count++;
+    if (this.held < this.ring.length) this.held++;
   };
 }
