@@ -26,10 +26,11 @@
  * below `FAR_TOO_SLOW_FPS`, or more than `FAR_TOO_BUSY_SHARE` of the recent frames kept
  * the main thread busy past `VIEW_RAISE_BUSY_MS` (see below), it steps two levels: a page
  * that far behind needs the pixels halved twice, and each change of the view's size costs
- * dropped frames of its own. At 4× CPU throttling the page at full resolution drops one or
- * two frames a second while four frames in five are that busy; with the view at 0.7 it is
- * still every second frame; at 1×, one frame in a hundred (`npm run bench:browser` reports
- * the share, "% over 8 ms").
+ * dropped frames of its own. With the ladder held at each scale on the benchmark's drive, at
+ * 4× CPU throttling the page at full resolution dropped one or two frames a second while four
+ * frames in five were that busy; with the view at 0.7 it was every second frame; at 1×, one
+ * frame in a hundred. `npm run bench:browser` reports the share ("% over 8 ms") at the level
+ * where the ladder settles.
  *
  * A stretch of `RAISE_FRAMES` frames at the display's rate (a mean interval within
  * `FAST_FRAME_MS`: a browser's frames jitter) and without a long frame steps one level up: a
@@ -96,9 +97,9 @@ export const VIEW_RAISE_BUSY_MS = 8;
 /** The share of a stretch's measured frames that may be busier before the view grows. */
 export const VIEW_RAISE_BUSY_SHARE = 0.1;
 /**
- * When a step down is due and more than this share of the recent frames (a running mean over
- * about `WINDOW` frames; at least `WINDOW` measured since the last change) were busier than
- * `VIEW_RAISE_BUSY_MS`, it steps two levels.
+ * When a step down is due and more than this share of the recent frames (a running mean
+ * over about `WINDOW` frames; at least `WINDOW` measured since the last change or gap) were
+ * busier than `VIEW_RAISE_BUSY_MS`, it steps two levels.
  */
 export const FAR_TOO_BUSY_SHARE = 0.5;
 /** A frame interval over this is a long frame (a dropped frame at 60 Hz), ms. */
@@ -123,7 +124,7 @@ export class AdaptiveRenderScale {
   private fastBusyOver = 0;
   /**
    * The share of recent frames busier than the limit: a running mean over about `WINDOW`
-   * measured frames since the last change (a change of the CPU's speed shows within it).
+   * measured frames since the last change or gap (a change of the CPU's speed shows in it).
    */
   private busyShare = 0;
   private busyN = 0;
@@ -211,8 +212,6 @@ export class AdaptiveRenderScale {
   /** Back to full resolution (a resize, or the user asked). */
   reset(): void {
     this.level = 0;
-    this.busyShare = 0;
-    this.busyN = 0;
     this.raiseWait = RAISE_FRAMES;
     this.sinceRaise = Number.POSITIVE_INFINITY;
     this.restartWindow();
@@ -242,17 +241,18 @@ export class AdaptiveRenderScale {
 
   private changed(hold: number): boolean {
     this.changes++;
-    this.busyShare = 0;
-    this.busyN = 0;
     this.restartStretch();
     this.restartWindow();
     this.holdFrames = hold;
     return true;
   }
 
+  /** A new start for the windowed judgements: the mean rate, the stutter, the busy share. */
   private restartWindow(): void {
     this.sumMs = 0;
     this.n = 0;
     this.lastLongAt = Number.NEGATIVE_INFINITY;
+    this.busyShare = 0;
+    this.busyN = 0;
   }
 }
