@@ -47,9 +47,13 @@
  * holding one wheel alone would move one carrier, and letting it turn back would let the
  * brake do positive work (a limit cycle near rest that makes energy).
  */
+import * as config from './config';
 import type { CarConfig } from './config';
 import type { CarState } from './state';
 import type { StepContext } from './step-context';
+
+// Imports bound once to module constants (see step.ts).
+const { copyWheels } = config;
 
 /** Solves driven axle `axle` (0 front, 1 rear) at its wheels' drive torques x.driveNm. */
 export type AxleSolver = (s: CarState, cfg: CarConfig, x: StepContext, axle: number) => void;
@@ -86,7 +90,7 @@ export function solveCentre(s: CarState, cfg: CarConfig, x: StepContext, solve: 
   const p = cfg.params;
   const dt = x.dt;
   const r = p.wheels.radiusM;
-  base.set(x.driveNm);
+  copyWheels(base, x.driveNm);
   const tIn = base[0]! + base[1]! + base[2]! + base[3]!;
   const tF0 = base[0]! + base[1]!;
   io[2] = tF0;

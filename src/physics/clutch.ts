@@ -59,7 +59,7 @@ import type { CarState } from './state';
 import type { StepContext } from './step-context';
 
 // Imports bound once to module constants (see step.ts).
-const { WHEEL_COUNT } = config;
+const { WHEEL_COUNT, copyWheels } = config;
 const { RADPS_TO_RPM, evalEngineTorqueSlope } = engine;
 
 /**
@@ -225,7 +225,7 @@ export function stageEngineDrive(s: CarState, cfg: CarConfig, x: StepContext): v
  */
 export function clutchBeforeWheels(cfg: CarConfig, x: StepContext): void {
   const p = cfg.params;
-  spin0.set(x.omega0);
+  copyWheels(spin0, x.omega0);
   let sum = 0;
   for (let k = 0; k < WHEEL_COUNT; k++) sum += x.driveNm[k]!;
   const trim = cw.driveSum !== 0 ? sum / cw.driveSum : 1;
@@ -273,7 +273,7 @@ export function clutchAfterWheels(s: CarState, cfg: CarConfig, x: StepContext): 
     return false;
   }
   cw.sigma = tc > 0 ? 1 : -1;
-  x.omega0.set(spin0);
+  copyWheels(x.omega0, spin0);
   const iw = cfg.wheelInertiaKgM2;
   for (let k = 0; k < WHEEL_COUNT; k++) x.wheelInertia[k] = iw;
   slip(cfg, x);

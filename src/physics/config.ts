@@ -23,6 +23,17 @@ export const RR = 3;
 /** Number of wheels (always four). */
 export const WHEEL_COUNT = 4;
 
+/**
+ * Copies the four per-wheel numbers of `src` into `dst`. Written out: `TypedArray.set` is a
+ * builtin call that V8 does not inline, about 15 ns a call in the hot step; this is inlined.
+ */
+export function copyWheels(dst: Float64Array, src: Float64Array): void {
+  dst[0] = src[0]!;
+  dst[1] = src[1]!;
+  dst[2] = src[2]!;
+  dst[3] = src[3]!;
+}
+
 export interface CarConfig {
   /** The parameter set this config was compiled from (not copied: recompile on change). */
   readonly params: CarParams;

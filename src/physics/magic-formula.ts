@@ -280,7 +280,7 @@ export function mfWheel(w: WheelSolve, lon: MfCurve, lat: MfCurve): void {
   const dSlip = w.slipDenomMps;
   const w0 = w.omegaRadps;
   const drive = w.driveNm;
-  const iOverDt = w.inertiaKgM2 / w.dt;
+  const iOverDt = w.inertiaPerStep;
   const dN = w.frictionN;
   const io = MF_IO;
   const sigma = w.relaxLengthM;

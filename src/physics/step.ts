@@ -30,6 +30,7 @@
  */
 import * as aids from './aids';
 import * as bodySolve from './body-solve';
+import * as config from './config';
 import type { CarConfig } from './config';
 import * as gearbox from './gearbox';
 import * as lateral from './lateral';
@@ -45,6 +46,7 @@ import * as wheels from './wheels';
 // Vitest runner) every use of an imported name is a getter call, which would cost the hot
 // step about half its time. Bundled for the browser, these are plain constants either way.
 const { trig, rotation } = rotations;
+const { copyWheels } = config;
 const { writeLoads, writeFrictionLimits } = loadsStage;
 const { stagePatches, stageSlipAngles } = slipAngles;
 const { stageTorques } = torques;
@@ -138,8 +140,8 @@ export function step(s: CarState, controls: Controls, cfg: CarConfig, dt: number
   stageTorques(s, cfg, x);
   stageAids(s, cfg, x);
   stageWheels(s, cfg, x);
-  s.brakeTorqueNm.set(x.brakeNm);
-  s.driveTorqueNm.set(x.driveNm);
+  copyWheels(s.brakeTorqueNm, x.brakeNm);
+  copyWheels(s.driveTorqueNm, x.driveNm);
   stageLateral(s, cfg, x);
   stageResistance(cfg, x);
   stageBlendPull(s, cfg, x);

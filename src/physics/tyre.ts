@@ -60,10 +60,13 @@ export interface WheelSolve {
   driveNm: number;
   /** Brake torque available, N·m (≥ 0; opposes the spin, never reverses it). */
   brakeNm: number;
-  /** Wheel radius r, m; spin inertia I_w, kg·m²; C_t per unit slip; μ; friction circle on. */
+  /** Wheel radius r, m. */
   radiusM: number;
-  inertiaKgM2: number;
-  tractionStiffness: number;
+  /** The spin inertia over the step, I_w/dt, kg·m²/s. */
+  inertiaPerStep: number;
+  /** The lecture tyre's slip gain a = C_t/(max(|v|, floor)·μ), so that s_x = a·(ω·r − v), s/m. */
+  slipGain: number;
+  /** Friction coefficient μ; friction circle on. */
   mu: number;
   circle: boolean;
   /** Time step, s. */
@@ -130,11 +133,11 @@ export function solveWheelOmega(w: WheelSolve): void {
   const sy = circle ? w.lateralDemand : 0;
   const sy2 = sy * sy;
   const drive = w.driveNm;
-  const iOverDt = w.inertiaKgM2 / w.dt;
+  const iOverDt = w.inertiaPerStep;
   const fmax = mu * w.loadN; // μ·W, N
   const rfmax = r * fmax;
   // s_x = a·(ω·r − v), a = C_t/(d·μ);  F_x = μ·W·s_x / max(1, |s|)  (|s|² = s_x² + s_y²)
-  const a = w.tractionStiffness / (w.slipDenomMps * mu);
+  const a = w.slipGain;
   const grip = fmax * a; // ∂F_x/∂(ω·r) while the tyre grips
 
   // With a brake on, h(0) = −I/dt·ω0 + r·F_x(0) − τ_drive decides: it holds the wheel if it
@@ -234,6 +237,13 @@ export function solveWheelOmega(w: WheelSolve): void {
   }
   const sx = a * (om * r - v);
   w.omegaOutRadps = om;
-  w.forceN = longForceN(sx, sy, w.loadN, mu, circle);
-  w.demand = circle ? Math.sqrt(sx * sx + sy2) : Math.abs(w.lateralDemand);
+  // longForceN(sx, sy, W, μ, circle) written out, with one square root for the force and the
+  // demand (none without a lateral share: √(s_x²) = |s_x|), as the hot step wants.
+  const m = sy2 === 0 ? (sx < 0 ? -sx : sx) : Math.sqrt(sx * sx + sy2);
+  w.forceN = circle
+    ? m > 1
+      ? (fmax * sx) / m
+      : fmax * sx
+    : fmax * (sx > 1 ? 1 : sx < -1 ? -1 : sx);
+  w.demand = circle ? m : Math.abs(w.lateralDemand);
 }

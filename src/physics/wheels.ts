@@ -16,7 +16,7 @@ import * as clutch from './clutch';
 import * as centre from './centre-differential';
 
 // Imports bound once to module constants (see step.ts).
-const { FL, FR, RL, RR, WHEEL_COUNT } = config;
+const { FL, FR, RL, RR, WHEEL_COUNT, copyWheels } = config;
 const { solveWheelOmega } = tyre;
 const { mfWheel, mfSecants, MF_IO } = magicFormula;
 const { carcassDamping, damping } = relaxation;
@@ -33,8 +33,8 @@ const wheel: WheelSolve = {
   driveNm: 0,
   brakeNm: 0,
   radiusM: 1,
-  inertiaKgM2: 1,
-  tractionStiffness: 1,
+  inertiaPerStep: 1000,
+  slipGain: 1,
   mu: 1,
   circle: true,
   dt: 0.001,
@@ -70,12 +70,14 @@ export function stageWheels(s: CarState, cfg: CarConfig, x: StepContext): void {
   const p = cfg.params;
   x.centreHeld = false;
   if (p.model.wheels === 'slip') {
+    // What every wheel's solve shares, set once a step.
     wheel.radiusM = p.wheels.radiusM;
-    wheel.tractionStiffness = p.tyres.tractionStiffness;
     wheel.mu = p.tyres.frictionCoefficient;
     wheel.circle = p.model.frictionCircle;
     wheel.dt = x.dt;
-    x.omega0.set(s.wheelOmegaRadps);
+    wheel.floorMps = p.tyres.slipSpeedFloorMps;
+    wheel.relaxLengthM = x.sigma;
+    copyWheels(x.omega0, s.wheelOmegaRadps);
     // x.wheelInertia is I_w, or more for the driven wheels (torques.ts, clutch.ts). An engine with inertia (clutch.ts): the locked clutch's try merges it into the driven
     // wheels; if it asks more than the clutch holds, the wheels are solved again, slipping.
     if (x.clutchOn) clutchBeforeWheels(cfg, x);
@@ -172,79 +174,78 @@ function lectureTyreCoefficients(s: CarState, cfg: CarConfig, x: StepContext, k:
  * the start of the step, x.omega0[k], and its drive torque x.driveNm[k].
  */
 export function solveWheel(s: CarState, cfg: CarConfig, x: StepContext, k: number): void {
-  const p = cfg.params;
-  const r = p.wheels.radiusM;
-  const floor = p.tyres.slipSpeedFloorMps;
+  // wheel.radiusM, .mu, .circle, .dt, .floorMps and .relaxLengthM are set by stageWheels.
+  const r = wheel.radiusM;
+  const floor = wheel.floorMps;
   const relax = x.relax;
-  const sigma = x.sigma;
   const loads = s.wheelLoadN;
-  const { groundSpeed, lateralDemand, driveNm, brakeNm, frictionN, latSecant } = x;
-  const { longC, wheelResp, restForce, restSlope, relaxQc, relaxGain } = x;
   // I_w, or with a locked clutch I_w + the wheel's share of the engine's (x.wheelInertia).
   const iwOverDt = x.wheelInertia[k]! / x.dt;
-  wheel.inertiaKgM2 = x.wheelInertia[k]!;
-  const gs = groundSpeed[k]!;
-  const d = Math.abs(gs) > floor ? Math.abs(gs) : floor;
+  wheel.inertiaPerStep = iwOverDt;
+  const gs = x.groundSpeed[k]!;
+  const d = gs > floor ? gs : gs < -floor ? -gs : floor;
+  const load = loads[k]!;
   wheel.omegaRadps = x.omega0[k]!;
   wheel.groundSpeedMps = gs;
   wheel.slipDenomMps = d;
-  wheel.loadN = loads[k]!;
-  wheel.lateralDemand = lateralDemand[k]!;
-  wheel.driveNm = driveNm[k]!;
-  wheel.brakeNm = brakeNm[k]!;
+  wheel.loadN = load;
+  wheel.driveNm = x.driveNm[k]!;
+  wheel.brakeNm = x.brakeNm[k]!;
   if (x.mfTyre) {
     const mfLong = cfg.mfLong;
+    const frictionN = x.frictionN[k]!;
     wheel.slipAngleRad = k < RL ? x.alphaF : x.alphaR;
-    wheel.frictionN = frictionN[k]!;
-    wheel.relaxLengthM = sigma;
+    wheel.frictionN = frictionN;
     wheel.relaxSlip = s.relaxedSlipRatio[k]!;
-    wheel.floorMps = floor;
     if (relax) {
-      damping[1] = frictionN[k]!;
-      damping[2] = loads[k]!;
-      damping[3] = sigma;
+      damping[1] = frictionN;
+      damping[2] = load;
+      damping[3] = x.sigma;
       damping[4] = gs < 0 ? -gs : gs;
       damping[5] = floor;
       carcassDamping(mfLong);
     }
     wheel.dampNsPerM = relax ? damping[0]! : 0;
     mfWheel(wheel, mfLong, cfg.mfLat);
-    latSecant[k] = wheel.latSecantNPerRad;
-    relaxQc[k] = wheel.relaxQc;
-    relaxGain[k] = wheel.relaxGain;
+    x.latSecant[k] = wheel.latSecantNPerRad;
+    x.relaxQc[k] = wheel.relaxQc;
+    x.relaxGain[k] = wheel.relaxGain;
     x.mfK[k] = wheel.mfK;
     x.mfFc[k] = wheel.mfFc;
     x.mfCap[k] = wheel.mfCap;
   } else {
-    solveWheelOmega(wheel);
     const mu = wheel.mu;
-    x.aSlip[k] = wheel.tractionStiffness / (d * mu);
-    x.fmaxN[k] = mu * wheel.loadN;
-    x.sySlip[k] = wheel.circle ? wheel.lateralDemand : 0;
+    const a = cfg.params.tyres.tractionStiffness / (d * mu);
+    const sy = x.lateralDemand[k]!;
+    wheel.slipGain = a;
+    wheel.lateralDemand = sy;
+    solveWheelOmega(wheel);
+    // The tyre's coefficients for an axle solved as one (differential.ts).
+    x.aSlip[k] = a;
+    x.fmaxN[k] = mu * load;
+    x.sySlip[k] = wheel.circle ? sy : 0;
   }
-  s.wheelOmegaRadps[k] = wheel.omegaOutRadps;
-  s.tyreForceLongN[k] = wheel.forceN;
+  const om = wheel.omegaOutRadps;
+  const force = wheel.forceN;
+  s.wheelOmegaRadps[k] = om;
+  s.tyreForceLongN[k] = force;
   s.gripDemand[k] = wheel.demand;
   // The tyre as a damper on the slip velocity u = ω·r − v: F_x = k·u with the secant
   // k = F_x/u frozen over the step (the tangent where u = 0). A sliding tyre then slows
   // the slip without ever pushing it through zero within a step, as Coulomb friction does.
-  restForce[k] = wheel.forceAtRestN;
-  restSlope[k] = wheel.slopeAtRestNPerMps;
-  const u = wheel.omegaOutRadps * r - gs;
+  x.restForce[k] = wheel.forceAtRestN;
+  x.restSlope[k] = wheel.slopeAtRestNPerMps;
+  const u = om * r - gs;
   // With relaxation the force is affine in u (it remembers its slip): its tangent.
-  const kk = relax
-    ? wheel.slopeNPerMps
-    : u > 1e-9 || u < -1e-9
-      ? wheel.forceN / u
-      : wheel.slopeNPerMps;
+  const kk = relax ? wheel.slopeNPerMps : u > 1e-9 || u < -1e-9 ? force / u : wheel.slopeNPerMps;
   if (wheel.held) {
-    longC[k] = kk;
-    wheelResp[k] = 0;
+    x.longC[k] = kk;
+    x.wheelResp[k] = 0;
     x.spinInvDen[k] = 0;
   } else {
     const inv = 1 / (iwOverDt + r * r * kk);
-    longC[k] = kk * iwOverDt * inv;
-    wheelResp[k] = r * kk * inv;
+    x.longC[k] = kk * iwOverDt * inv;
+    x.wheelResp[k] = r * kk * inv;
     x.spinInvDen[k] = inv;
   }
 }
