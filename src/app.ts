@@ -213,7 +213,9 @@ export class App {
    * Follows the store: recompiles the config; the car keeps its position and speed. Returns
    * a note for the user when the running car had to be adapted to the new set, or nothing:
    * a gear that no longer exists (6th after the gearbox lost a ratio) is replaced by the new
-   * top gear, rpm following the ratio.
+   * top gear, rpm following the ratio. A change that leaves the preset and every parameter as
+   * they were (an import of the setup in use) keeps the recording, the replay and the car,
+   * and says so.
    */
   private readonly onSetup = (change: SetupChange): string | null => {
     const p = change.params as CarParams;
@@ -223,6 +225,11 @@ export class App {
     if (change.cause === 'recording') {
       this.fitShaping();
       return null;
+    }
+    // The same setup is the same drive: restarting would throw away the drive so far (and
+    // leave the replay) for nothing. `changed` compares every parameter by value.
+    if (change.changed.length === 0 && !change.presetChanged) {
+      return 'Nothing changed: the recording and the drive so far are kept.';
     }
     // Another setup is another drive: the replay ends, live from the car as it is.
     this.replay.leave();

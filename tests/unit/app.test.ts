@@ -155,9 +155,12 @@ describe('App', () => {
     ]);
     app.stepFrame();
     expect(app.state.gear).toBe(4);
+    // The same ratios again change nothing: no adaptation, and the recording is kept.
     expect(
       app.setup.apply({ kind: 'params', patch: { gearbox: { ratios } } }, 'hook', '4').replies,
-    ).toEqual([]);
+    ).toEqual([
+      { text: 'Nothing changed: the recording and the drive so far are kept.', kind: 'note' },
+    ]);
   });
 
   it('announces pause, resume and single steps as loop events', () => {
