@@ -103,21 +103,22 @@ function solveAll(s: CarState, cfg: CarConfig, x: StepContext): void {
   // A driven axle held by its differential on the lecture tyre is solved as one first
   // (differential.ts), which needs only its tyres' coefficients, not their open solutions.
   const paired = cfg.params.drivetrain.differential !== 'open' && !x.mfTyre;
-  for (let k = 0; k < WHEEL_COUNT; k++) {
-    if (paired && cfg.driveShare[k]! > 0) lectureTyreCoefficients(s, cfg, x, k);
-    else solveWheel(s, cfg, x, k);
+  if (!paired) solveWheels(s, cfg, x, 0, WHEEL_COUNT);
+  else {
+    for (let k = 0; k < WHEEL_COUNT; k++) {
+      if (cfg.driveShare[k]! > 0) lectureTyreCoefficients(s, cfg, x, k);
+      else solveWheels(s, cfg, x, k, k + 1);
+    }
   }
   x.pairOn[0] = 0;
   x.pairOn[1] = 0;
   if (cfg.params.drivetrain.differential !== 'open') {
     // A limited-slip axle past its bound goes back to its wheels, with the biased torques.
     if (cfg.driveShare[FL]! > 0 && solveAxle(s, cfg, x, 0) === AXLE_SLIPS) {
-      solveWheel(s, cfg, x, FL);
-      solveWheel(s, cfg, x, FR);
+      solveWheels(s, cfg, x, FL, FR + 1);
     }
     if (cfg.driveShare[RL]! > 0 && solveAxle(s, cfg, x, 1) === AXLE_SLIPS) {
-      solveWheel(s, cfg, x, RL);
-      solveWheel(s, cfg, x, RR);
+      solveWheels(s, cfg, x, RL, RR + 1);
     }
   }
 }
@@ -132,22 +133,19 @@ function solveAxleWheels(s: CarState, cfg: CarConfig, x: StepContext, axle: numb
   const k1 = 2 * axle;
   const k2 = k1 + 1;
   if (cfg.params.drivetrain.differential === 'open') {
-    solveWheel(s, cfg, x, k1);
-    solveWheel(s, cfg, x, k2);
+    solveWheels(s, cfg, x, k1, k2 + 1);
     x.pairOn[axle] = 0;
     return;
   }
   if (x.mfTyre) {
-    solveWheel(s, cfg, x, k1);
-    solveWheel(s, cfg, x, k2);
+    solveWheels(s, cfg, x, k1, k2 + 1);
   } else {
     lectureTyreCoefficients(s, cfg, x, k1);
     lectureTyreCoefficients(s, cfg, x, k2);
   }
   x.pairOn[axle] = 0;
   if (solveAxle(s, cfg, x, axle) === AXLE_SLIPS) {
-    solveWheel(s, cfg, x, k1);
-    solveWheel(s, cfg, x, k2);
+    solveWheels(s, cfg, x, k1, k2 + 1);
   } else {
     x.spinInvDen[k1] = 0;
     x.spinInvDen[k2] = 0;
@@ -170,83 +168,94 @@ function lectureTyreCoefficients(s: CarState, cfg: CarConfig, x: StepContext, k:
 }
 
 /**
- * Solves wheel k on its own (an open differential, or a wheel without drive) from its spin at
- * the start of the step, x.omega0[k], and its drive torque x.driveNm[k].
+ * Solves wheels `from` … `to − 1` each on its own (an open differential, or a wheel without
+ * drive) from its spin at the start of the step, x.omega0[k], and its drive torque x.driveNm[k].
+ * One call for a range: the four wheels of a car with open differentials cost one call, not four.
  */
-export function solveWheel(s: CarState, cfg: CarConfig, x: StepContext, k: number): void {
+export function solveWheels(
+  s: CarState,
+  cfg: CarConfig,
+  x: StepContext,
+  from: number,
+  to: number,
+): void {
   // wheel.radiusM, .mu, .circle, .dt, .floorMps and .relaxLengthM are set by stageWheels.
   const r = wheel.radiusM;
   const floor = wheel.floorMps;
   const relax = x.relax;
+  const mfTyre = x.mfTyre;
   const loads = s.wheelLoadN;
-  // I_w, or with a locked clutch I_w + the wheel's share of the engine's (x.wheelInertia).
-  const iwOverDt = x.wheelInertia[k]! / x.dt;
-  wheel.inertiaPerStep = iwOverDt;
-  const gs = x.groundSpeed[k]!;
-  const d = gs > floor ? gs : gs < -floor ? -gs : floor;
-  const load = loads[k]!;
-  wheel.omegaRadps = x.omega0[k]!;
-  wheel.groundSpeedMps = gs;
-  wheel.slipDenomMps = d;
-  wheel.loadN = load;
-  wheel.driveNm = x.driveNm[k]!;
-  wheel.brakeNm = x.brakeNm[k]!;
-  if (x.mfTyre) {
-    const mfLong = cfg.mfLong;
-    const frictionN = x.frictionN[k]!;
-    wheel.slipAngleRad = k < RL ? x.alphaF : x.alphaR;
-    wheel.frictionN = frictionN;
-    wheel.relaxSlip = s.relaxedSlipRatio[k]!;
-    if (relax) {
-      damping[1] = frictionN;
-      damping[2] = load;
-      damping[3] = x.sigma;
-      damping[4] = gs < 0 ? -gs : gs;
-      damping[5] = floor;
-      carcassDamping(mfLong);
+  const ct = cfg.params.tyres.tractionStiffness;
+  for (let k = from; k < to; k++) {
+    // I_w, or with a locked clutch I_w + the wheel's share of the engine's (x.wheelInertia).
+    const iwOverDt = x.wheelInertia[k]! / x.dt;
+    wheel.inertiaPerStep = iwOverDt;
+    const gs = x.groundSpeed[k]!;
+    const d = gs > floor ? gs : gs < -floor ? -gs : floor;
+    const load = loads[k]!;
+    wheel.omegaRadps = x.omega0[k]!;
+    wheel.groundSpeedMps = gs;
+    wheel.slipDenomMps = d;
+    wheel.loadN = load;
+    wheel.driveNm = x.driveNm[k]!;
+    wheel.brakeNm = x.brakeNm[k]!;
+    if (mfTyre) {
+      const mfLong = cfg.mfLong;
+      const frictionN = x.frictionN[k]!;
+      wheel.slipAngleRad = k < RL ? x.alphaF : x.alphaR;
+      wheel.frictionN = frictionN;
+      wheel.relaxSlip = s.relaxedSlipRatio[k]!;
+      if (relax) {
+        damping[1] = frictionN;
+        damping[2] = load;
+        damping[3] = x.sigma;
+        damping[4] = gs < 0 ? -gs : gs;
+        damping[5] = floor;
+        carcassDamping(mfLong);
+      }
+      wheel.dampNsPerM = relax ? damping[0]! : 0;
+      mfWheel(wheel, mfLong, cfg.mfLat);
+      x.latSecant[k] = wheel.latSecantNPerRad;
+      x.relaxQc[k] = wheel.relaxQc;
+      x.relaxGain[k] = wheel.relaxGain;
+      x.mfK[k] = wheel.mfK;
+      x.mfFc[k] = wheel.mfFc;
+      x.mfCap[k] = wheel.mfCap;
+    } else {
+      const mu = wheel.mu;
+      const a = ct / (d * mu);
+      const sy = x.lateralDemand[k]!;
+      wheel.slipGain = a;
+      wheel.lateralDemand = sy;
+      solveWheelOmega(wheel);
+      // The tyre's coefficients for an axle solved as one (differential.ts).
+      x.aSlip[k] = a;
+      x.fmaxN[k] = mu * load;
+      x.sySlip[k] = wheel.circle ? sy : 0;
     }
-    wheel.dampNsPerM = relax ? damping[0]! : 0;
-    mfWheel(wheel, mfLong, cfg.mfLat);
-    x.latSecant[k] = wheel.latSecantNPerRad;
-    x.relaxQc[k] = wheel.relaxQc;
-    x.relaxGain[k] = wheel.relaxGain;
-    x.mfK[k] = wheel.mfK;
-    x.mfFc[k] = wheel.mfFc;
-    x.mfCap[k] = wheel.mfCap;
-  } else {
-    const mu = wheel.mu;
-    const a = cfg.params.tyres.tractionStiffness / (d * mu);
-    const sy = x.lateralDemand[k]!;
-    wheel.slipGain = a;
-    wheel.lateralDemand = sy;
-    solveWheelOmega(wheel);
-    // The tyre's coefficients for an axle solved as one (differential.ts).
-    x.aSlip[k] = a;
-    x.fmaxN[k] = mu * load;
-    x.sySlip[k] = wheel.circle ? sy : 0;
-  }
-  const om = wheel.omegaOutRadps;
-  const force = wheel.forceN;
-  s.wheelOmegaRadps[k] = om;
-  s.tyreForceLongN[k] = force;
-  s.gripDemand[k] = wheel.demand;
-  // The tyre as a damper on the slip velocity u = ω·r − v: F_x = k·u with the secant
-  // k = F_x/u frozen over the step (the tangent where u = 0). A sliding tyre then slows
-  // the slip without ever pushing it through zero within a step, as Coulomb friction does.
-  x.restForce[k] = wheel.forceAtRestN;
-  x.restSlope[k] = wheel.slopeAtRestNPerMps;
-  const u = om * r - gs;
-  // With relaxation the force is affine in u (it remembers its slip): its tangent.
-  const kk = relax ? wheel.slopeNPerMps : u > 1e-9 || u < -1e-9 ? force / u : wheel.slopeNPerMps;
-  if (wheel.held) {
-    x.longC[k] = kk;
-    x.wheelResp[k] = 0;
-    x.spinInvDen[k] = 0;
-  } else {
-    const inv = 1 / (iwOverDt + r * r * kk);
-    x.longC[k] = kk * iwOverDt * inv;
-    x.wheelResp[k] = r * kk * inv;
-    x.spinInvDen[k] = inv;
+    const om = wheel.omegaOutRadps;
+    const force = wheel.forceN;
+    s.wheelOmegaRadps[k] = om;
+    s.tyreForceLongN[k] = force;
+    s.gripDemand[k] = wheel.demand;
+    // The tyre as a damper on the slip velocity u = ω·r − v: F_x = k·u with the secant
+    // k = F_x/u frozen over the step (the tangent where u = 0). A sliding tyre then slows
+    // the slip without ever pushing it through zero within a step, as Coulomb friction does.
+    x.restForce[k] = wheel.forceAtRestN;
+    x.restSlope[k] = wheel.slopeAtRestNPerMps;
+    const u = om * r - gs;
+    // With relaxation the force is affine in u (it remembers its slip): its tangent.
+    const kk = relax ? wheel.slopeNPerMps : u > 1e-9 || u < -1e-9 ? force / u : wheel.slopeNPerMps;
+    if (wheel.held) {
+      x.longC[k] = kk;
+      x.wheelResp[k] = 0;
+      x.spinInvDen[k] = 0;
+    } else {
+      const inv = 1 / (iwOverDt + r * r * kk);
+      x.longC[k] = kk * iwOverDt * inv;
+      x.wheelResp[k] = r * kk * inv;
+      x.spinInvDen[k] = inv;
+    }
   }
 }
 
