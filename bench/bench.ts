@@ -10,8 +10,13 @@
  *  - the CLI's work for 60 s at 1 kHz: simulation alone, and with CSV text for every step;
  *  - the test-track lab's `--test all` on the default car.
  *
- * `npm run bench -- --quick` runs shorter loops (for CI). Figures are printed as a table and
- * as one JSON line at the end.
+ *  - what each feature beyond the lecture costs the step while it is off (bench/feature-cost.ts);
+ *  - with `--against REV`: the default car's step here against commit REV's, built in a git
+ *    worktree and run in alternating rounds in this process (bench/against.ts).
+ *
+ * The targets are ratios measured in one run on one machine, never absolute rates from another
+ * machine. `npm run bench -- --quick` runs shorter loops (for CI). Figures are printed as a
+ * table and as one JSON line at the end.
  */
 import { PerformanceObserver } from 'node:perf_hooks';
 import { type CarConfig, compileConfig } from '../src/physics/config';
@@ -26,8 +31,17 @@ import { runScenario } from '../src/sim/runner';
 import { parseScenario } from '../src/sim/scenario';
 import { shadowBench } from './shadow-bench';
 import { replayBench } from './replay-bench';
+import { againstCommit } from './against';
+import { featureCosts } from './feature-cost';
+import { execFileSync } from 'node:child_process';
 
 const quick = process.argv.includes('--quick');
+const againstAt = process.argv.indexOf('--against');
+const againstRev = againstAt >= 0 ? process.argv[againstAt + 1] : undefined;
+if (againstAt >= 0 && (againstRev === undefined || againstRev.startsWith('--'))) {
+  console.error('bench: --against needs a commit, e.g. --against d6b45e4');
+  process.exit(2);
+}
 const DT = 0.001;
 
 /** A 20 s cycle of launch, corners, braking and coasting: the controls at step i. */
@@ -215,8 +229,36 @@ function cliWork(): { simulateS: number; withCsvS: number; rows: number; csvMB: 
   return { simulateS, withCsvS, rows, csvMB: chars / 1e6 };
 }
 
+/** The commit `rev` names, or exit 2 with a message that says why not. */
+function resolveCommit(rev: string): string {
+  try {
+    return execFileSync('git', ['rev-parse', '--verify', '--quiet', `${rev}^{commit}`], {
+      encoding: 'utf8',
+    }).trim();
+  } catch {
+    console.error(`bench: --against ${rev}: no such commit in this repository`);
+    process.exit(2);
+  }
+}
+
 async function main(): Promise<void> {
   const n = quick ? 300_000 : 1_000_000;
+  // This tree against another commit's physics, first, on a machine as quiet as it gets.
+  const against =
+    againstRev === undefined
+      ? []
+      : (resolveCommit(againstRev),
+        await againstCommit(
+          againstRev,
+          [
+            { name: 'mixed drive', script: mixedDrive },
+            { name: 'power drift', script: drift },
+          ],
+          DT,
+          quick ? 150_000 : 300_000,
+          quick ? 7 : 11,
+        ));
+  const features = await featureCosts(mixedDrive, DT, quick ? 100_000 : 300_000, quick ? 5 : 9);
   const mixed = stepsPerSecond(mixedDrive, n, 'lecture');
   const worst = stepsPerSecond(drift, n, 'lecture');
   const mfMixed = stepsPerSecond(mixedDrive, n, 'magicFormula');
@@ -240,19 +282,19 @@ async function main(): Promise<void> {
     [
       'physics step, mixed drive (best of 5)',
       `${(mixed / 1e6).toFixed(2)} M steps/s`,
-      '≥ 3 M steps/s',
+      '(the figure to compare is the ratio against d6b45e4: --against)',
     ],
     ['physics step, power drift', `${(worst / 1e6).toFixed(2)} M steps/s`, '(worst case)'],
     ['ns per step, mixed drive', `${(1e9 / mixed).toFixed(0)} ns`, ''],
     [
       'Magic Formula tyre, mixed drive',
       `${(mfMixed / 1e6).toFixed(2)} M steps/s (${(mfMixed / mixed).toFixed(2)} × lecture)`,
-      '≥ 0.6 × lecture',
+      '≥ 0.85 × lecture',
     ],
     [
       'Magic Formula tyre, power drift',
       `${(mfWorst / 1e6).toFixed(2)} M steps/s (${(mfWorst / worst).toFixed(2)} × lecture)`,
-      '≥ 0.6 × lecture',
+      '≥ 0.85 × lecture',
     ],
     [
       'MF tyre, relaxation 0.3 m, mixed drive',
@@ -262,7 +304,7 @@ async function main(): Promise<void> {
     [
       'all aids + LSD, mixed drive',
       `${(aidsMixed / 1e6).toFixed(2)} M steps/s (${(aidsMixed / plainPaired).toFixed(2)} × plain, in alternating rounds; an aid acts in ${(aidsShare * 100).toFixed(0)} % of the steps)`,
-      '≥ 0.7 × plain',
+      '≥ 0.8 × plain',
     ],
     ['GCs in 1 round of steps (quietest of 5)', String(alloc.gcs), '0 (no allocation)'],
     ['heap growth during the loop', `${(alloc.heapGrowthBytes / 1024).toFixed(1)} KiB`, '≈ 0'],
@@ -291,6 +333,16 @@ async function main(): Promise<void> {
       '',
     ],
     ['lab: --test all, default car', `${lab.toFixed(2)} s`, '< 3 s'],
+    ...features.map((f): [string, string, string] => [
+      `switched off: ${f.feature}`,
+      `${f.ratio.toFixed(3)} × the step without its code (${f.nsFull.toFixed(0)} / ${f.nsStripped.toFixed(0)} ns)`,
+      '≤ 1.02 ×',
+    ]),
+    ...against.map((a): [string, string, string] => [
+      `default car vs ${againstRev}, ${a.drive}`,
+      `${a.ratio.toFixed(3)} × (${a.nsHere.toFixed(0)} ns here, ${a.nsThere.toFixed(0)} ns there; alternating rounds)`,
+      '≤ 1.0 × d6b45e4 (aim 0.8 ×)',
+    ]),
   ];
   const w0 = Math.max(...rows.map((r) => r[0].length));
   const w1 = Math.max(...rows.map((r) => r[1].length));
@@ -318,6 +370,13 @@ async function main(): Promise<void> {
       cliSimulate60sMs: +(cli.simulateS * 1000).toFixed(2),
       cliWithCsv60sMs: +(cli.withCsvS * 1000).toFixed(1),
       labAllDefaultCarS: +lab.toFixed(3),
+      switchedOffCost: Object.fromEntries(features.map((f) => [f.feature, +f.ratio.toFixed(4)])),
+      ...(againstRev === undefined
+        ? {}
+        : {
+            against: againstRev,
+            againstRatio: Object.fromEntries(against.map((a) => [a.drive, +a.ratio.toFixed(4)])),
+          }),
     }),
   );
 }

@@ -28,8 +28,8 @@ export function stageAids(s: CarState, cfg: CarConfig, x: StepContext): void {
   s.absActive = 0;
   s.tcsActive = 0;
   s.escActive = 0;
-  if (!a.abs && !a.tcs && !a.esc) return;
-  if (p.model.wheels !== 'slip') return;
+  // x.aids: an aid is on, and the wheels have slip ratios (step.ts).
+  if (!x.aids) return;
   if (a.tcs) stageTcs(s, cfg, x);
   if (a.abs) stageAbs(s, cfg, x);
   if (a.esc) stageEsc(s, cfg, x);

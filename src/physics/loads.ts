@@ -45,12 +45,17 @@ export function writeLoads(s: CarState, cfg: CarConfig, out: Float64Array): void
 
 /**
  * Each tyre's friction limit at its load, N: μ·W on the lecture tyre, μ(F_z)·F_z with the
- * Magic Formula tyre's load sensitivity (magic-formula.ts loadSensitiveMu).
+ * Magic Formula tyre's load sensitivity (magic-formula.ts loadSensitiveMu) when `mfTyre`.
  */
-export function writeFrictionLimits(cfg: CarConfig, loads: Float64Array, out: Float64Array): void {
+export function writeFrictionLimits(
+  cfg: CarConfig,
+  mfTyre: boolean,
+  loads: Float64Array,
+  out: Float64Array,
+): void {
   const t = cfg.params.tyres;
   const mu = t.frictionCoefficient;
-  if (cfg.params.model.tyre === 'magicFormula') {
+  if (mfTyre) {
     const ks = t.loadSensitivity;
     const z0 = t.nominalLoadN;
     for (let k = 0; k < WHEEL_COUNT; k++) {

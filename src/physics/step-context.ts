@@ -27,6 +27,17 @@ export interface StepContext {
   /** The MF tyre's relaxation length, m (0: off), and whether it is on. */
   sigma: number;
   relax: boolean;
+  /**
+   * The features beyond the lecture that have code of their own in the step, each read from
+   * here as one flag (bench/feature-cost.ts times the step with each flag's code taken out):
+   * a driver's aid on (with slip-ratio wheels), a locked or limited-slip axle differential, a
+   * locked or limited-slip centre differential (all-wheel drive), an engine that spins on its
+   * own behind a clutch (clutch.ts engineSpins).
+   */
+  aids: boolean;
+  axleDiff: boolean;
+  centreDiff: boolean;
+  spinning: boolean;
   /** Body velocity at the start of the step, turned by r·dt: forward, left (m/s), yaw (rad/s). */
   vx: number;
   vy: number;
@@ -158,6 +169,10 @@ export function createStepContext(): StepContext {
     mfTyre: false,
     sigma: 0,
     relax: false,
+    aids: false,
+    axleDiff: false,
+    centreDiff: false,
+    spinning: false,
     vx: 0,
     vy: 0,
     yr: 0,

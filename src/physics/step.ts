@@ -112,6 +112,12 @@ export function step(s: CarState, controls: Controls, cfg: CarConfig, dt: number
   x.mfTyre = mfTyre;
   x.sigma = sigma;
   x.relax = sigma > 0;
+  const aid = p.aids;
+  const drivetrain = p.drivetrain;
+  x.aids = (aid.abs || aid.tcs || aid.esc) && model.wheels === 'slip';
+  x.axleDiff = drivetrain.differential !== 'open';
+  x.centreDiff = drivetrain.layout === 'awd' && drivetrain.centreDifferential !== 'open';
+  x.spinning = p.engine.inertiaKgM2 > 0 && model.drive === 'engine' && model.wheels === 'slip';
 
   const yr = s.yawRateRadps;
   let vx = s.vLongMps;
@@ -134,7 +140,7 @@ export function step(s: CarState, controls: Controls, cfg: CarConfig, dt: number
   x.yr = yr;
 
   writeLoads(s, cfg, s.wheelLoadN);
-  writeFrictionLimits(cfg, s.wheelLoadN, x.frictionN);
+  writeFrictionLimits(cfg, x.mfTyre, s.wheelLoadN, x.frictionN);
   stagePatches(cfg, x);
   stageSlipAngles(s, cfg, x);
   stageTorques(s, cfg, x);

@@ -23,14 +23,13 @@ const engineIo: engine.EngineEval = engine.createEngineEval();
  * the handbrake on the rear), or a constant force on the body, x.bodyBrakeN.
  */
 export function stageTorques(s: CarState, cfg: CarConfig, x: StepContext): void {
-  const p = cfg.params;
   x.clutchOn = false;
   // Each wheel's inertia in this step's wheel solve: I_w, or with a spinning engine behind a
   // locked clutch I_w + its share of the engine's (clutch.ts); the aids may read it.
   const iw = cfg.wheelInertiaKgM2;
   const inertia = x.wheelInertia;
   for (let k = 0; k < WHEEL_COUNT; k++) inertia[k] = iw;
-  if (p.engine.inertiaKgM2 > 0 && p.model.drive === 'engine' && p.model.wheels === 'slip') {
+  if (x.spinning) {
     // An engine with inertia behind a clutch (clutch.ts, beyond the lecture).
     stageEngineDrive(s, cfg, x);
   } else {

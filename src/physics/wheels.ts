@@ -91,10 +91,7 @@ export function stageWheels(s: CarState, cfg: CarConfig, x: StepContext): void {
 /** Every wheel on its own, then each driven axle with a locked or limited-slip differential. */
 function solveAll(s: CarState, cfg: CarConfig, x: StepContext): void {
   x.centreHeld = false;
-  if (
-    cfg.params.drivetrain.layout === 'awd' &&
-    cfg.params.drivetrain.centreDifferential !== 'open'
-  ) {
+  if (x.centreDiff) {
     // A locked or limited-slip centre differential: each axle solved at trial torques
     // (centre-differential.ts).
     solveCentre(s, cfg, x, solveAxleWheels);
@@ -102,7 +99,7 @@ function solveAll(s: CarState, cfg: CarConfig, x: StepContext): void {
   }
   // A driven axle held by its differential on the lecture tyre is solved as one first
   // (differential.ts), which needs only its tyres' coefficients, not their open solutions.
-  const paired = cfg.params.drivetrain.differential !== 'open' && !x.mfTyre;
+  const paired = x.axleDiff && !x.mfTyre;
   if (!paired) solveWheels(s, cfg, x, 0, WHEEL_COUNT);
   else {
     for (let k = 0; k < WHEEL_COUNT; k++) {
@@ -112,7 +109,7 @@ function solveAll(s: CarState, cfg: CarConfig, x: StepContext): void {
   }
   x.pairOn[0] = 0;
   x.pairOn[1] = 0;
-  if (cfg.params.drivetrain.differential !== 'open') {
+  if (x.axleDiff) {
     // A limited-slip axle past its bound goes back to its wheels, with the biased torques.
     if (cfg.driveShare[FL]! > 0 && solveAxle(s, cfg, x, 0) === AXLE_SLIPS) {
       solveWheels(s, cfg, x, FL, FR + 1);
@@ -132,7 +129,7 @@ function solveAll(s: CarState, cfg: CarConfig, x: StepContext): void {
 function solveAxleWheels(s: CarState, cfg: CarConfig, x: StepContext, axle: number): void {
   const k1 = 2 * axle;
   const k2 = k1 + 1;
-  if (cfg.params.drivetrain.differential === 'open') {
+  if (!x.axleDiff) {
     solveWheels(s, cfg, x, k1, k2 + 1);
     x.pairOn[axle] = 0;
     return;

@@ -1,0 +1,111 @@
+/**
+ * What each feature beyond the lecture costs the step while it is switched off.
+ *
+ * Each such feature reaches the step through one flag of the working record (x.mfTyre,
+ * x.relax, x.aids, x.axleDiff, x.centreDiff, x.spinning and x.clutchOn; step-context.ts). For
+ * each feature this copies src/physics into a temporary folder and writes `false` in place of
+ * every read of its flags (and drops the lines that set them), so that the compiler removes
+ * the feature's code: the step as if the feature had never been written. The default car,
+ * with every feature off, then runs on this tree's step and on the stripped one in alternating
+ * rounds (bench/physics-tree.ts). The ratio full / stripped is the feature's cost while off
+ * (1.00: nothing; the target is ≤ 1.02). Code of a feature outside its flags' branches is in
+ * both trees and is not counted here.
+ */
+import { cpSync, mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, resolve } from 'node:path';
+import {
+  alternatingNsPerStep,
+  controlTable,
+  loadPhysicsTree,
+  type TreeControls,
+} from './physics-tree';
+
+/** Each feature and the working record's flags that gate its code. */
+export const FEATURE_FLAGS: readonly { feature: string; flags: readonly string[] }[] = [
+  { feature: 'Magic Formula tyre', flags: ['mfTyre'] },
+  { feature: 'relaxation length', flags: ['relax'] },
+  { feature: "driver's aids", flags: ['aids'] },
+  { feature: 'axle differentials', flags: ['axleDiff'] },
+  { feature: 'centre differential', flags: ['centreDiff', 'centreHeld'] },
+  { feature: 'engine inertia and clutch', flags: ['spinning', 'clutchOn'] },
+];
+
+/**
+ * `source` with every read of `x.<flag>` replaced by `false` and every statement that sets
+ * it removed. Throws if the flag does not occur (a renamed flag must not pass silently).
+ */
+export function stripFlag(source: string, flag: string): string {
+  const set = new RegExp(`^\\s*x\\.${flag} = [^;]*;\\s*$`, 'gm');
+  const read = new RegExp(`\\bx\\.${flag}\\b(?!\\s*=[^=])`, 'g');
+  return source.replace(set, '').replace(read, 'false');
+}
+
+/** One row: the feature, ns per step of the full and the stripped step, full / stripped. */
+export interface FeatureCostRow {
+  feature: string;
+  nsFull: number;
+  nsStripped: number;
+  ratio: number;
+}
+
+/**
+ * Times the default car's step (every feature off) against the step with each feature's code
+ * taken out, on `script`.
+ */
+export async function featureCosts(
+  script: (i: number, c: TreeControls) => void,
+  dtS: number,
+  stepsPerRound: number,
+  rounds: number,
+  presetId = 'corvette',
+): Promise<FeatureCostRow[]> {
+  const repo = resolve(import.meta.dirname, '..');
+  const full = await loadPhysicsTree(repo);
+  const controls = controlTable(script, 20_000);
+  const rows: FeatureCostRow[] = [];
+  for (const { feature, flags } of FEATURE_FLAGS) {
+    const dir = mkdtempSync(join(tmpdir(), 'bench-feature-'));
+    try {
+      const physics = join(dir, 'src', 'physics');
+      cpSync(join(repo, 'src', 'physics'), physics, { recursive: true });
+      // The tree's package.json makes its .ts files ES modules, as in the repo.
+      cpSync(join(repo, 'package.json'), join(dir, 'package.json'));
+      const seen = new Set<string>();
+      for (const file of readdirSync(physics)) {
+        if (!file.endsWith('.ts')) continue;
+        const path = join(physics, file);
+        let text = readFileSync(path, 'utf8');
+        for (const flag of flags) {
+          const next = stripFlag(text, flag);
+          if (next !== text) seen.add(flag);
+          text = next;
+        }
+        writeFileSync(path, text);
+      }
+      for (const flag of flags) {
+        if (!seen.has(flag)) throw new Error(`feature cost: no x.${flag} in src/physics`);
+      }
+      const stripped = await loadPhysicsTree(dir);
+      const [nsFull, nsStripped] = alternatingNsPerStep(
+        [
+          { label: 'full', car: full.car(presetId) },
+          { label: feature, car: stripped.car(presetId) },
+        ],
+        controls,
+        dtS,
+        stepsPerRound,
+        rounds,
+      );
+      rows.push({
+        feature,
+        nsFull: nsFull!,
+        nsStripped: nsStripped!,
+        ratio: nsFull! / nsStripped!,
+      });
+    } finally {
+      rmSync(dir, { recursive: true, force: true });
+    }
+  }
+  return rows;
+}

@@ -1,0 +1,684 @@
+/**
+ * Deterministic transcendental functions: `atan`, `atan2`, `sin` and `cos` in plain IEEE 754
+ * arithmetic, so that the physics step gives bit-identical results in every JS engine and on
+ * every CPU (issue 21).
+ *
+ * Why: ECMAScript leaves `Math.sin`, `Math.cos`, `Math.atan`, `Math.atan2` (and `**`,
+ * `Math.pow`, `Math.exp`, `Math.log`, ...) "implementation-approximated", and engines do differ
+ * (V8 ports fdlibm, SpiderMonkey and JavaScriptCore use other libms, and a C library may pick a
+ * different code path per CPU). Only + − × ÷ and `Math.sqrt` are exactly rounded everywhere.
+ * Box2D v3.1 and Rapier's enhanced determinism solve this the same way, with their own software
+ * functions.
+ *
+ * Source: a port of fdlibm 5.3 (Sun Microsystems' freely distributable libm, "Developed at
+ * SunSoft ... Permission to use, copy, modify, and distribute this software is freely granted,
+ * provided that this notice is preserved"): s_atan.c, e_atan2.c, s_sin.c, s_cos.c, k_sin.c,
+ * k_cos.c, e_rem_pio2.c and k_rem_pio2.c, as V8 adapted them in v8/src/base/ieee754.cc (which
+ * Node 20 on x86-64 runs for `Math.*`, so these functions agree with it bit for bit). The
+ * algorithms, the branch thresholds and every coefficient are fdlibm's (the hexadecimal words in
+ * the comments are fdlibm's intended bit patterns); the code is written anew in TypeScript.
+ * Accuracy is fdlibm's: an error below 1 ulp (fdlibm: "nearly rounded").
+ *
+ * Rules this file keeps, for determinism and for the step's budget:
+ *  - only + − × ÷, comparisons, integer bit operations, `Math.abs` and `Math.floor` (exact
+ *    operations); no library transcendental and no reliance on fused multiply-add (JS has none);
+ *  - the high and low 32-bit words of a double (fdlibm's GET_HIGH_WORD and friends) are read and
+ *    written through one module-level Float64Array with Int32Array/Uint32Array views of the same
+ *    bytes. The word order is detected once at load (every platform JS runs on today is
+ *    little-endian; the detection only keeps a big-endian one correct);
+ *  - no allocation per call: scratch arrays are module-level, and the internal helpers return
+ *    small integers (Smis) and pass doubles out through the `Y` typed array, because a double
+ *    returned from a call V8 does not inline is boxed on the heap.
+ *
+ * @module
+ */
+
+// ---------------------------------------------------------------------------------------------
+// Words of a double (fdlibm's EXTRACT_WORDS / INSERT_WORDS / SET_HIGH_WORD)
+
+/** Scratch double whose bytes `I32` views as two 32-bit words. */
+const F64 = new Float64Array(1);
+const I32 = new Int32Array(F64.buffer);
+/** Index of the high (sign, exponent, top of the mantissa) word in `I32`: 1 on little-endian. */
+const HI = new Uint8Array(Float64Array.of(1).buffer)[7] === 0x3f ? 1 : 0;
+/** Index of the low word. */
+const LO = 1 - HI;
+
+/** The high 32-bit word of `x`, as a signed integer (fdlibm's GET_HIGH_WORD into int32_t). */
+function highWord(x: number): number {
+  F64[0] = x;
+  return I32[HI]!;
+}
+
+/** The double whose high word is `hi` and whose low word is 0 (INSERT_WORDS(d, hi, 0)). */
+function fromHighWord(hi: number): number {
+  I32[HI] = hi;
+  I32[LO] = 0;
+  return F64[0]!;
+}
+
+/**
+ * x·2^n, exact (fdlibm's scalbn where it is exact): valid for −1022 ≤ n ≤ 1023 and a normal,
+ * finite result, which is all that k_rem_pio2 asks of it (there |n| stays below about 500).
+ */
+function scalbn(x: number, n: number): number {
+  return x * fromHighWord((n + 0x3ff) << 20);
+}
+
+/**
+ * The two doubles of a reduced argument y[0] + y[1] = x − n·π/2 (fdlibm's y[]), written by the
+ * reductions, read by sin and cos.
+ */
+const Y = new Float64Array(2);
+
+// ---------------------------------------------------------------------------------------------
+// Kernels on [−π/4, π/4] (k_sin.c, k_cos.c)
+
+// k_sin.c: sin(x)/x − (1 + S1·x² + … + S6·x¹²) is within 2^−58 on [0, π/4].
+const S1 = -1.66666666666666324348e-1; // 0xBFC55555, 0x55555549
+const S2 = 8.33333333332248946124e-3; // 0x3F811111, 0x1110F8A6
+const S3 = -1.98412698298579493134e-4; // 0xBF2A01A0, 0x19C161D5
+const S4 = 2.75573137070700676789e-6; // 0x3EC71DE3, 0x57B1FE7D
+const S5 = -2.50507602534068634195e-8; // 0xBE5AE5E6, 0x8A2B9CEB
+const S6 = 1.58969099521155010221e-10; // 0x3DE5D93A, 0x5ACFD57C
+
+// k_cos.c: cos(x) − (1 − x²/2 + C1·x⁴ + … + C6·x¹⁴) is within 2^−58 on [0, π/4].
+const C1 = 4.16666666666666019037e-2; // 0x3FA55555, 0x5555554C
+const C2 = -1.38888888888741095749e-3; // 0xBF56C16C, 0x16C15177
+const C3 = 2.48015872894767294178e-5; // 0x3EFA01A0, 0x19CB1590
+const C4 = -2.75573143513906633035e-7; // 0xBE927E4F, 0x809C52AD
+const C5 = 2.0875723212981748279e-9; // 0x3E21EE9E, 0xBDB4B1C4
+const C6 = -1.13596475577881948265e-11; // 0xBDA8FAE9, 0xBE8838D4
+
+/**
+ * fdlibm's __kernel_sin(x, y, iy): sin(x + y) for |x| ≲ π/4, y the tail of x (taken as 0 when
+ * `iy` is 0); `ix` is the high word of |x|.
+ */
+function kernelSin(x: number, y: number, iy: number, ix: number): number {
+  if (ix < 0x3e400000) return x; // |x| < 2^−27: sin x = x (keeps −0)
+  const z = x * x;
+  const v = z * x;
+  const r = S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)));
+  if (iy === 0) return x + v * (S1 + z * r);
+  return x - (z * (0.5 * y - v * r) - y - v * S1);
+}
+
+/**
+ * fdlibm's __kernel_cos(x, y): cos(x + y) for |x| ≲ π/4, y the tail of x; `ix` is the high word
+ * of |x|. Above |x| = 0.3 it subtracts qx ≈ |x|/4 (exactly) from both parts for accuracy.
+ */
+function kernelCos(x: number, y: number, ix: number): number {
+  if (ix < 0x3e400000) return 1; // |x| < 2^−27: cos x = 1
+  const z = x * x;
+  const r = z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
+  if (ix < 0x3fd33333) return 1 - (0.5 * z - (z * r - x * y)); // |x| < 0.3
+  // qx = |x|/4 with its low word cleared, or 0.28125 above |x| = 0.78125.
+  const qx = ix > 0x3fe90000 ? 0.28125 : fromHighWord(ix - 0x00200000);
+  const iz = 0.5 * z - qx;
+  const a = 1 - qx;
+  return a - (iz - (z * r - x * y));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Argument reduction x − n·π/2 (e_rem_pio2.c)
+
+// e_rem_pio2.c: 53 bits of 2/π, and π/2 cut into three 33-bit pieces, each with its tail.
+const INVPIO2 = 6.36619772367581382433e-1; // 0x3FE45F30, 0x6DC9C883
+const PIO2_1 = 1.57079632673412561417; // 0x3FF921FB, 0x54400000: first 33 bits of π/2
+const PIO2_1T = 6.07710050650619224932e-11; // 0x3DD0B461, 0x1A626331: π/2 − PIO2_1
+const PIO2_2 = 6.0771005063039659766e-11; // 0x3DD0B461, 0x1A600000: second 33 bits
+const PIO2_2T = 2.02226624879595063154e-21; // 0x3BA3198A, 0x2E037073: π/2 − (PIO2_1 + PIO2_2)
+const PIO2_3 = 2.0222662487111664558e-21; // 0x3BA3198A, 0x2E000000: third 33 bits
+const PIO2_3T = 8.47842766036889956997e-32; // 0x397B839A, 0x252049C1: the rest
+const TWO24 = 1.6777216e7; // 0x41700000, 0x00000000: 2^24
+const TWON24 = 5.9604644775390625e-8; // 0x3E700000, 0x00000000: 2^−24
+
+/** e_rem_pio2.c: the high words of n·π/2 for n = 1…32 (where the one-step reduction cancels). */
+// prettier-ignore
+const NPIO2_HW = Int32Array.of(
+  0x3ff921fb, 0x400921fb, 0x4012d97c, 0x401921fb, 0x401f6a7a, 0x4022d97c, 0x4025fdbb, 0x402921fb,
+  0x402c463a, 0x402f6a7a, 0x4031475c, 0x4032d97c, 0x40346b9c, 0x4035fdbb, 0x40378fdb, 0x403921fb,
+  0x403ab41b, 0x403c463a, 0x403dd85a, 0x403f6a7a, 0x40407e4c, 0x4041475c, 0x4042106c, 0x4042d97c,
+  0x4043a28c, 0x40446b9c, 0x404534ac, 0x4045fdbb, 0x4046c6cb, 0x40478fdb, 0x404858eb, 0x404921fb,
+);
+
+/**
+ * fdlibm's __ieee754_rem_pio2 for π/4 < |x| < ∞ (the callers handle |x| ≤ π/4, Inf and NaN):
+ * writes y[0] + y[1] = x − n·π/2 (|y| ≤ π/4 nearly) into `Y` and returns n (only n mod 4 is
+ * meaningful above 2^19·π/2). `hx` is the high word of x, `ix` that of |x|.
+ */
+function remPio2(x: number, hx: number, ix: number): number {
+  if (ix < 0x4002d97c) {
+    // |x| < 3π/4: n = ±1, with 33 + 53 bits of π/2 (33 + 33 + 53 near π/2 itself).
+    if (hx > 0) {
+      let z = x - PIO2_1;
+      if (ix !== 0x3ff921fb) {
+        Y[0] = z - PIO2_1T;
+        Y[1] = z - Y[0]! - PIO2_1T;
+      } else {
+        z -= PIO2_2;
+        Y[0] = z - PIO2_2T;
+        Y[1] = z - Y[0]! - PIO2_2T;
+      }
+      return 1;
+    }
+    let z = x + PIO2_1;
+    if (ix !== 0x3ff921fb) {
+      Y[0] = z + PIO2_1T;
+      Y[1] = z - Y[0]! + PIO2_1T;
+    } else {
+      z += PIO2_2;
+      Y[0] = z + PIO2_2T;
+      Y[1] = z - Y[0]! + PIO2_2T;
+    }
+    return -1;
+  }
+  if (ix > 0x413921fb) return remPio2Large(x, hx, ix); // |x| ≳ 2^19·π/2
+  // Medium size: n = nearest integer to |x|·2/π, then |x| − n·π/2 with 33 + 53 bits of π/2,
+  // a second (118 bits) and third (151 bits) step when the first one cancels too much.
+  const t = Math.abs(x);
+  const n = (t * INVPIO2 + 0.5) | 0;
+  const fn = n;
+  let r = t - fn * PIO2_1;
+  let w = fn * PIO2_1T; // 1st round good to 85 bits
+  let y0: number;
+  if (n < 32 && ix !== NPIO2_HW[n - 1]) {
+    y0 = r - w; // quick check: no cancellation
+  } else {
+    const j = ix >> 20;
+    y0 = r - w;
+    let i = j - ((highWord(y0) >> 20) & 0x7ff);
+    if (i > 16) {
+      // 2nd iteration needed, good to 118 bits
+      let tt = r;
+      w = fn * PIO2_2;
+      r = tt - w;
+      w = fn * PIO2_2T - (tt - r - w);
+      y0 = r - w;
+      i = j - ((highWord(y0) >> 20) & 0x7ff);
+      if (i > 49) {
+        // 3rd iteration, 151 bits: covers all possible cases
+        tt = r;
+        w = fn * PIO2_3;
+        r = tt - w;
+        w = fn * PIO2_3T - (tt - r - w);
+        y0 = r - w;
+      }
+    }
+  }
+  const y1 = r - y0 - w;
+  if (hx < 0) {
+    Y[0] = -y0;
+    Y[1] = -y1;
+    return -n;
+  }
+  Y[0] = y0;
+  Y[1] = y1;
+  return n;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Payne–Hanek reduction for |x| ≥ 2^19·π/2 (the large branch of e_rem_pio2.c, k_rem_pio2.c)
+
+/** e_rem_pio2.c: 2/π in 24-bit chunks, 396 hex digits (the bits after the binary point). */
+// prettier-ignore
+const TWO_OVER_PI = Int32Array.of(
+  0xa2f983, 0x6e4e44, 0x1529fc, 0x2757d1, 0xf534dd, 0xc0db62, 0x95993c, 0x439041, 0xfe5163,
+  0xabdebb, 0xc561b7, 0x246e3a, 0x424dd2, 0xe00649, 0x2eea09, 0xd1921c, 0xfe1deb, 0x1cb129,
+  0xa73ee8, 0x8235f5, 0x2ebb44, 0x84e99c, 0x7026b4, 0x5f7e41, 0x3991d6, 0x398353, 0x39f49c,
+  0x845f8b, 0xbdf928, 0x3b1ff8, 0x97ffde, 0x05980f, 0xef2f11, 0x8b5a0a, 0x6d1f6d, 0x367ecf,
+  0x27cb09, 0xb74f46, 0x3f669e, 0x5fea2d, 0x7527ba, 0xc7ebe5, 0xf17b3d, 0x0739f7, 0x8a5292,
+  0xea6bfb, 0x5fb11f, 0x8d5d08, 0x560330, 0x46fc7b, 0x6babf0, 0xcfbc20, 0x9af436, 0x1da9e3,
+  0x91615e, 0xe61b08, 0x659985, 0x5f14a0, 0x68408d, 0xffd880, 0x4d7327, 0x310606, 0x1556ca,
+  0x73a8c9, 0x60e27b, 0xc08c6b,
+);
+
+/** k_rem_pio2.c: π/2 cut into 24-bit pieces (each a double with its low bits zero). */
+const PIO2 = Float64Array.of(
+  1.57079625129699707031, // 0x3FF921FB, 0x40000000
+  7.54978941586159635335e-8, // 0x3E74442D, 0x00000000
+  5.39030252995776476554e-15, // 0x3CF84698, 0x80000000
+  3.28200341580791294123e-22, // 0x3B78CC51, 0x60000000
+  1.27065575308067607349e-29, // 0x39F01B83, 0x80000000
+  1.22933308981111328932e-36, // 0x387A2520, 0x40000000
+  2.73370053816464559624e-44, // 0x36E38222, 0x80000000
+  2.16741683877804819444e-51, // 0x3569F31D, 0x00000000
+);
+
+// k_rem_pio2.c's local arrays (sized 20 as there), module-level so that nothing is allocated.
+/** |x| in 24-bit pieces. */
+const TX = new Float64Array(3);
+/** The chunks of 2/π in use, as doubles. */
+const FW = new Float64Array(20);
+/** The 24-bit-chunked product x·(2/π), as doubles. */
+const Q = new Float64Array(20);
+/** The product's fraction in 24-bit integers. */
+const IQ = new Int32Array(20);
+/** The fraction times π/2. */
+const FQ = new Float64Array(20);
+
+/**
+ * The large branch of __ieee754_rem_pio2: |x| split into three 24-bit pieces scaled by 2^−e0,
+ * then __kernel_rem_pio2 with prec = 2 (jk = 4), as fdlibm calls it. Writes `Y`, returns n.
+ */
+function remPio2Large(x: number, hx: number, ix: number): number {
+  // z = scalbn(|x|, −e0), e0 = ilogb(x) − 23: keep x's low word, set the exponent to 2^23.
+  F64[0] = x;
+  const e0 = (ix >> 20) - 1046;
+  I32[HI] = ix - (e0 << 20);
+  let z = F64[0]!;
+  for (let i = 0; i < 2; i++) {
+    TX[i] = z | 0;
+    z = (z - TX[i]!) * TWO24;
+  }
+  TX[2] = z;
+  let nx = 3;
+  while (TX[nx - 1] === 0) nx--; // skip zero terms
+  const n = kernelRemPio2(e0, nx);
+  if (hx < 0) {
+    Y[0] = -Y[0]!;
+    Y[1] = -Y[1]!;
+    return -n;
+  }
+  return n;
+}
+
+/**
+ * fdlibm's __kernel_rem_pio2(x = TX, y = Y, e0, nx, prec = 2, ipio2 = TWO_OVER_PI): the last
+ * three bits of N and y = x·2^e0 − N·π/2 (|y| < π/2) for the positive x in `TX[0..nx-1]`,
+ * computing only the part of x·(2/π) that is not a multiple of 8 (so the cost does not grow
+ * with the exponent), with more chunks of 2/π until the fraction has enough bits.
+ */
+function kernelRemPio2(e0: number, nx: number): number {
+  const jk = 4; // init_jk[prec = 2]: jk + 1 chunks of 2/π to start with
+  const jp = jk;
+  const jx = nx - 1;
+  let jv = ((e0 - 3) / 24) | 0; // C's integer division truncates toward zero, as | 0 does
+  if (jv < 0) jv = 0;
+  let q0 = e0 - 24 * (jv + 1);
+
+  // FW[0..jx+jk] = TWO_OVER_PI[jv-jx..jv+jk] (zero before its start).
+  let j = jv - jx;
+  const m = jx + jk;
+  for (let i = 0; i <= m; i++, j++) FW[i] = j < 0 ? 0 : TWO_OVER_PI[j]!;
+
+  // Q[0..jk]
+  for (let i = 0; i <= jk; i++) {
+    let fw = 0;
+    for (j = 0; j <= jx; j++) fw += TX[j]! * FW[jx + i - j]!;
+    Q[i] = fw;
+  }
+
+  let jz = jk;
+  let n: number;
+  let ih: number;
+  let z: number;
+  for (;;) {
+    // Distill Q[] into IQ[], reversed.
+    z = Q[jz]!;
+    for (let i = 0, k = jz; k > 0; i++, k--) {
+      const fw = (TWON24 * z) | 0;
+      IQ[i] = (z - TWO24 * fw) | 0;
+      z = Q[k - 1]! + fw;
+    }
+
+    // n = the integer part mod 8, z = the fraction.
+    z = scalbn(z, q0);
+    z -= 8 * Math.floor(z * 0.125); // trim off the integer ≥ 8
+    n = z | 0;
+    z -= n;
+    ih = 0;
+    if (q0 > 0) {
+      // IQ[jz−1] holds bits of n
+      const i = IQ[jz - 1]! >> (24 - q0);
+      n += i;
+      IQ[jz - 1] = IQ[jz - 1]! - (i << (24 - q0));
+      ih = IQ[jz - 1]! >> (23 - q0);
+    } else if (q0 === 0) {
+      ih = IQ[jz - 1]! >> 23;
+    } else if (z >= 0.5) {
+      ih = 2;
+    }
+
+    if (ih > 0) {
+      // fraction ≥ 0.5: n + 1, and the fraction becomes 1 − fraction
+      n += 1;
+      let carry = 0;
+      for (let i = 0; i < jz; i++) {
+        const w = IQ[i]!;
+        if (carry === 0) {
+          if (w !== 0) {
+            carry = 1;
+            IQ[i] = 0x1000000 - w;
+          }
+        } else {
+          IQ[i] = 0xffffff - w;
+        }
+      }
+      if (q0 === 1) IQ[jz - 1] = IQ[jz - 1]! & 0x7fffff;
+      else if (q0 === 2) IQ[jz - 1] = IQ[jz - 1]! & 0x3fffff;
+      if (ih === 2) {
+        z = 1 - z;
+        if (carry !== 0) z -= scalbn(1, q0);
+      }
+    }
+
+    // Recompute with more chunks of 2/π if the fraction's leading chunks are all zero.
+    if (z === 0) {
+      let w = 0;
+      for (let i = jz - 1; i >= jk; i--) w |= IQ[i]!;
+      if (w === 0) {
+        let k = 1;
+        while (k <= jk && IQ[jk - k] === 0) k++; // k = number of terms needed
+        for (let i = jz + 1; i <= jz + k; i++) {
+          FW[jx + i] = TWO_OVER_PI[jv + i]!;
+          let fw = 0;
+          for (j = 0; j <= jx; j++) fw += TX[j]! * FW[jx + i - j]!;
+          Q[i] = fw;
+        }
+        jz += k;
+        continue;
+      }
+    }
+    break;
+  }
+
+  // Chop off zero terms, or break z into 24-bit pieces if necessary.
+  if (z === 0) {
+    jz -= 1;
+    q0 -= 24;
+    while (IQ[jz] === 0) {
+      jz--;
+      q0 -= 24;
+    }
+  } else {
+    z = scalbn(z, -q0);
+    if (z >= TWO24) {
+      const fw = (TWON24 * z) | 0;
+      IQ[jz] = z - TWO24 * fw; // the store truncates, as C's conversion to int does
+      jz += 1;
+      q0 += 24;
+      IQ[jz] = fw;
+    } else {
+      IQ[jz] = z;
+    }
+  }
+
+  // Integer chunks back to doubles.
+  let fw = scalbn(1, q0);
+  for (let i = jz; i >= 0; i--) {
+    Q[i] = fw * IQ[i]!;
+    fw *= TWON24;
+  }
+
+  // FQ = PIO2[0..jp] · Q[jz..0]
+  for (let i = jz; i >= 0; i--) {
+    fw = 0;
+    for (let k = 0; k <= jp && k <= jz - i; k++) fw += PIO2[k]! * Q[i + k]!;
+    FQ[jz - i] = fw;
+  }
+
+  // Compress FQ[] into Y[0] + Y[1] (the prec 1 and 2 case).
+  fw = 0;
+  for (let i = jz; i >= 0; i--) fw += FQ[i]!;
+  Y[0] = ih === 0 ? fw : -fw;
+  fw = FQ[0]! - fw;
+  for (let i = 1; i <= jz; i++) fw += FQ[i]!;
+  Y[1] = ih === 0 ? fw : -fw;
+  return n & 7;
+}
+
+// ---------------------------------------------------------------------------------------------
+// sin, cos (s_sin.c, s_cos.c)
+
+/**
+ * sin x, computed in plain IEEE 754 arithmetic so that it is the same in every engine and on
+ * every CPU (ECMAScript leaves `Math.sin` implementation-approximated).
+ *
+ * fdlibm's s_sin.c with k_sin.c, k_cos.c, e_rem_pio2.c and k_rem_pio2.c (algorithm and
+ * coefficients are fdlibm's): for |x| ≤ π/4 the degree-13 kernel polynomial alone; otherwise
+ * x is reduced to y = x − n·π/2 (Cody–Waite with 33-bit pieces of π/2 up to 2^19·π/2,
+ * Payne–Hanek with 2/π to 1188 bits beyond) and the kernel for n mod 4 applied. Error below
+ * 1 ulp; bit-identical to V8's `Math.sin` (its port of the same code) on x86-64.
+ *
+ * Special cases as fdlibm: sin(±0) = ±0, sin(x) = x for |x| < 2^−27 (subnormals included),
+ * sin(±Infinity) = NaN, sin(NaN) = NaN. Allocates nothing.
+ */
+export function sin(x: number): number {
+  F64[0] = x;
+  const hx = I32[HI]!;
+  const ix = hx & 0x7fffffff;
+  if (ix <= 0x3fe921fb) return kernelSin(x, 0, 0, ix); // |x| ≲ π/4
+  if (ix >= 0x7ff00000) return x - x; // Inf or NaN: NaN
+  const n = remPio2(x, hx, ix);
+  const y0 = Y[0]!;
+  const y1 = Y[1]!;
+  const iy = highWord(y0) & 0x7fffffff;
+  switch (n & 3) {
+    case 0:
+      return kernelSin(y0, y1, 1, iy);
+    case 1:
+      return kernelCos(y0, y1, iy);
+    case 2:
+      return -kernelSin(y0, y1, 1, iy);
+    default:
+      return -kernelCos(y0, y1, iy);
+  }
+}
+
+/**
+ * cos x, computed in plain IEEE 754 arithmetic so that it is the same in every engine and on
+ * every CPU (ECMAScript leaves `Math.cos` implementation-approximated).
+ *
+ * fdlibm's s_cos.c with k_cos.c, k_sin.c, e_rem_pio2.c and k_rem_pio2.c (algorithm and
+ * coefficients are fdlibm's): for |x| ≤ π/4 the degree-14 kernel polynomial alone; otherwise
+ * x is reduced to y = x − n·π/2 (Cody–Waite up to 2^19·π/2, Payne–Hanek beyond) and the kernel
+ * for n mod 4 applied. Error below 1 ulp; bit-identical to V8's `Math.cos` on x86-64.
+ *
+ * Special cases as fdlibm: cos(±0) = 1, cos(x) = 1 for |x| < 2^−27, cos(±Infinity) = NaN,
+ * cos(NaN) = NaN. Allocates nothing.
+ */
+export function cos(x: number): number {
+  F64[0] = x;
+  const hx = I32[HI]!;
+  const ix = hx & 0x7fffffff;
+  if (ix <= 0x3fe921fb) return kernelCos(x, 0, ix); // |x| ≲ π/4
+  if (ix >= 0x7ff00000) return x - x; // Inf or NaN: NaN
+  const n = remPio2(x, hx, ix);
+  const y0 = Y[0]!;
+  const y1 = Y[1]!;
+  const iy = highWord(y0) & 0x7fffffff;
+  switch (n & 3) {
+    case 0:
+      return kernelCos(y0, y1, iy);
+    case 1:
+      return -kernelSin(y0, y1, 1, iy);
+    case 2:
+      return -kernelCos(y0, y1, iy);
+    default:
+      return kernelSin(y0, y1, 1, iy);
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// atan, atan2 (s_atan.c, e_atan2.c)
+
+// s_atan.c: atan(0.5), atan(1), atan(1.5), atan(∞) as hi + lo.
+const ATANHI = Float64Array.of(
+  4.63647609000806093515e-1, // 0x3FDDAC67, 0x0561BB4F
+  7.85398163397448278999e-1, // 0x3FE921FB, 0x54442D18
+  9.82793723247329054082e-1, // 0x3FEF730B, 0xD281F69B
+  1.570796326794896558, // 0x3FF921FB, 0x54442D18
+);
+const ATANLO = Float64Array.of(
+  2.26987774529616870924e-17, // 0x3C7A2B7F, 0x222F65E2
+  3.06161699786838301793e-17, // 0x3C81A626, 0x33145C07
+  1.39033110312309984516e-17, // 0x3C700788, 0x7AF0CBBD
+  6.12323399573676603587e-17, // 0x3C91A626, 0x33145C07
+);
+const PIO2_HI = 1.570796326794896558; // 0x3FF921FB, 0x54442D18: atanhi[3]
+const PIO2_LO = 6.12323399573676603587e-17; // 0x3C91A626, 0x33145C07: atanlo[3]
+
+// s_atan.c: atan(x) = x − x³·(aT0 + aT1·x² + … + aT10·x²⁰) on [0, 7/16].
+const AT0 = 3.33333333333329318027e-1; // 0x3FD55555, 0x5555550D
+const AT1 = -1.99999999998764832476e-1; // 0xBFC99999, 0x9998EBC4
+const AT2 = 1.42857142725034663711e-1; // 0x3FC24924, 0x920083FF
+const AT3 = -1.1111110405462355788e-1; // 0xBFBC71C6, 0xFE231671
+const AT4 = 9.09088713343650656196e-2; // 0x3FB745CD, 0xC54C206E
+const AT5 = -7.69187620504482999495e-2; // 0xBFB3B0F2, 0xAF749A6D
+const AT6 = 6.66107313738753120669e-2; // 0x3FB10D66, 0xA0D03D51
+const AT7 = -5.83357013379057348645e-2; // 0xBFADDE2D, 0x52DEFD9A
+const AT8 = 4.97687799461593236017e-2; // 0x3FA97B4B, 0x24760DEB
+const AT9 = -3.6531572744216915527e-2; // 0xBFA2B444, 0x2C6A6C2F
+const AT10 = 1.62858201153657823623e-2; // 0x3F90AD3A, 0xE322DA11
+
+/**
+ * atan x (radians, in [−π/2, π/2]), computed in plain IEEE 754 arithmetic so that it is the
+ * same in every engine and on every CPU (ECMAScript leaves `Math.atan`
+ * implementation-approximated).
+ *
+ * fdlibm's s_atan.c (algorithm and coefficients are fdlibm's): |x| is reduced to one of
+ * [0, 7/16], and t relative to 1/2, 1, 3/2 or ∞ (atan x = atan c + atan((x − c)/(1 + c·x))),
+ * then an odd polynomial of degree 23 is added to the hi + lo parts of atan c. Error below
+ * 1 ulp; bit-identical to V8's `Math.atan` (its port of the same code) on x86-64.
+ *
+ * Special cases as fdlibm: atan(±0) = ±0, atan(x) = x for |x| < 2^−27 (subnormals included),
+ * atan(±Infinity) = ±π/2 (also for |x| ≥ 2^66), atan(NaN) = NaN. Allocates nothing.
+ */
+export function atan(x: number): number {
+  F64[0] = x;
+  const hx = I32[HI]!;
+  const ix = hx & 0x7fffffff;
+  let t = x;
+  let id: number;
+  if (ix >= 0x44100000) {
+    // |x| ≥ 2^66, Inf or NaN
+    if (x !== x) return x + x; // NaN
+    return hx > 0 ? PIO2_HI + PIO2_LO : -PIO2_HI - PIO2_LO;
+  }
+  if (ix < 0x3fdc0000) {
+    // |x| < 7/16
+    if (ix < 0x3e400000) return x; // |x| < 2^−27: atan x = x (keeps −0)
+    id = -1;
+  } else {
+    t = Math.abs(x);
+    if (ix < 0x3ff30000) {
+      // |x| < 19/16
+      if (ix < 0x3fe60000) {
+        // 7/16 ≤ |x| < 11/16
+        id = 0;
+        t = (2 * t - 1) / (2 + t);
+      } else {
+        // 11/16 ≤ |x| < 19/16
+        id = 1;
+        t = (t - 1) / (t + 1);
+      }
+    } else if (ix < 0x40038000) {
+      // 19/16 ≤ |x| < 39/16
+      id = 2;
+      t = (t - 1.5) / (1 + 1.5 * t);
+    } else {
+      // 39/16 ≤ |x| < 2^66
+      id = 3;
+      t = -1 / t;
+    }
+  }
+  const z = t * t;
+  const w = z * z;
+  // The sum of aT[i]·z^(i+1) split into odd and even polynomials in w = z².
+  const s1 = z * (AT0 + w * (AT2 + w * (AT4 + w * (AT6 + w * (AT8 + w * AT10)))));
+  const s2 = w * (AT1 + w * (AT3 + w * (AT5 + w * (AT7 + w * AT9))));
+  if (id < 0) return t - t * (s1 + s2);
+  const r = ATANHI[id]! - (t * (s1 + s2) - ATANLO[id]! - t);
+  return hx < 0 ? -r : r;
+}
+
+// e_atan2.c
+const TINY = 1e-300; // makes the special values inexact in C; no effect on the result here
+const PI_O_4 = 7.85398163397448279e-1; // 0x3FE921FB, 0x54442D18
+const PI_O_2 = 1.570796326794896558; // 0x3FF921FB, 0x54442D18
+const PI = 3.141592653589793116; // 0x400921FB, 0x54442D18
+const PI_LO = 1.2246467991473532e-16; // 0x3CA1A626, 0x33145C07 (fdlibm: 1.2246467991473531772E-16)
+
+/**
+ * atan2(y, x): the angle of the point (x, y) from the positive x axis, in [−π, π], computed in
+ * plain IEEE 754 arithmetic so that it is the same in every engine and on every CPU (ECMAScript
+ * leaves `Math.atan2` implementation-approximated).
+ *
+ * fdlibm's e_atan2.c (algorithm and constants are fdlibm's): atan(|y/x|) by {@link atan},
+ * placed in its quadrant with π and π's tail (π − (z − π_lo)); |y/x| > 2^60 gives ±π/2 and
+ * x < 0 with |y/x| < 2^−60 gives ±π directly. Error below 1 ulp (fdlibm's bound for atan
+ * plus the quadrant's correction); bit-identical to V8's `Math.atan2` on x86-64.
+ *
+ * Special cases, fdlibm's table (and ECMAScript's): NaN in either gives NaN; atan2(±0, +0 or
+ * x > 0) = ±0; atan2(±0, −0 or x < 0) = ±π; atan2(y ≠ 0, ±0) = ±π/2; atan2(finite ±y, +∞) =
+ * ±0; atan2(finite ±y, −∞) = ±π; atan2(±∞, +∞) = ±π/4; atan2(±∞, −∞) = ±3π/4; atan2(±∞,
+ * finite x) = ±π/2. Allocates nothing.
+ */
+export function atan2(y: number, x: number): number {
+  if (x !== x || y !== y) return x + y; // x or y is NaN
+  if (x === 1) return atan(y);
+  F64[0] = x;
+  const hx = I32[HI]!;
+  F64[0] = y;
+  const hy = I32[HI]!;
+  const ix = hx & 0x7fffffff;
+  const iy = hy & 0x7fffffff;
+  let m = ((hy >> 31) & 1) | ((hx >> 30) & 2); // 2·sign(x) + sign(y)
+
+  if (y === 0) {
+    // y = ±0
+    if (m <= 1) return y; // atan2(±0, +anything) = ±0
+    return m === 2 ? PI + TINY : -PI - TINY; // atan2(±0, −anything) = ±π
+  }
+  if (x === 0) return hy < 0 ? -PI_O_2 - TINY : PI_O_2 + TINY;
+
+  if (ix === 0x7ff00000) {
+    // x = ±∞
+    if (iy === 0x7ff00000) {
+      switch (m) {
+        case 0:
+          return PI_O_4 + TINY; // atan2(+∞, +∞)
+        case 1:
+          return -PI_O_4 - TINY; // atan2(−∞, +∞)
+        case 2:
+          return 3 * PI_O_4 + TINY; // atan2(+∞, −∞)
+        default:
+          return -3 * PI_O_4 - TINY; // atan2(−∞, −∞)
+      }
+    }
+    switch (m) {
+      case 0:
+        return 0; // atan2(+finite, +∞)
+      case 1:
+        return -0; // atan2(−finite, +∞)
+      case 2:
+        return PI + TINY; // atan2(+finite, −∞)
+      default:
+        return -PI - TINY; // atan2(−finite, −∞)
+    }
+  }
+  if (iy === 0x7ff00000) return hy < 0 ? -PI_O_2 - TINY : PI_O_2 + TINY; // y = ±∞
+
+  // Compute y/x.
+  const k = (iy - ix) >> 20;
+  let z: number;
+  if (k > 60) {
+    z = PI_O_2 + 0.5 * PI_LO; // |y/x| > 2^60
+    m &= 1;
+  } else if (hx < 0 && k < -60) {
+    z = 0; // 0 > |y|/x > −2^−60
+  } else {
+    z = atan(Math.abs(y / x)); // safe to do y/x
+  }
+  switch (m) {
+    case 0:
+      return z; // atan(+, +)
+    case 1:
+      return -z; // atan(−, +)
+    case 2:
+      return PI - (z - PI_LO); // atan(+, −)
+    default:
+      return z - PI_LO - PI; // atan(−, −)
+  }
+}
