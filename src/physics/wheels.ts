@@ -176,9 +176,12 @@ export function solveWheels(
   from: number,
   to: number,
 ): void {
-  // wheel.radiusM, .mu, .circle, .dt, .floorMps and .relaxLengthM are set by stageWheels.
-  const r = wheel.radiusM;
-  const floor = wheel.floorMps;
+  // The module's record in a local: V8 reloads and re-checks a module-level object at every
+  // use after a store (about 100 ns a step here); a local it checks once.
+  const w = wheel;
+  // w.radiusM, .mu, .circle, .dt, .floorMps and .relaxLengthM are set by stageWheels.
+  const r = w.radiusM;
+  const floor = w.floorMps;
   const relax = x.relax;
   const mfTyre = x.mfTyre;
   const loads = s.wheelLoadN;
@@ -186,22 +189,22 @@ export function solveWheels(
   for (let k = from; k < to; k++) {
     // I_w, or with a locked clutch I_w + the wheel's share of the engine's (x.wheelInertia).
     const iwOverDt = x.wheelInertia[k]! / x.dt;
-    wheel.inertiaPerStep = iwOverDt;
+    w.inertiaPerStep = iwOverDt;
     const gs = x.groundSpeed[k]!;
     const d = gs > floor ? gs : gs < -floor ? -gs : floor;
     const load = loads[k]!;
-    wheel.omegaRadps = x.omega0[k]!;
-    wheel.groundSpeedMps = gs;
-    wheel.slipDenomMps = d;
-    wheel.loadN = load;
-    wheel.driveNm = x.driveNm[k]!;
-    wheel.brakeNm = x.brakeNm[k]!;
+    w.omegaRadps = x.omega0[k]!;
+    w.groundSpeedMps = gs;
+    w.slipDenomMps = d;
+    w.loadN = load;
+    w.driveNm = x.driveNm[k]!;
+    w.brakeNm = x.brakeNm[k]!;
     if (mfTyre) {
       const mfLong = cfg.mfLong;
       const frictionN = x.frictionN[k]!;
-      wheel.slipAngleRad = k < RL ? x.alphaF : x.alphaR;
-      wheel.frictionN = frictionN;
-      wheel.relaxSlip = s.relaxedSlipRatio[k]!;
+      w.slipAngleRad = k < RL ? x.alphaF : x.alphaR;
+      w.frictionN = frictionN;
+      w.relaxSlip = s.relaxedSlipRatio[k]!;
       if (relax) {
         damping[1] = frictionN;
         damping[2] = load;
@@ -210,40 +213,40 @@ export function solveWheels(
         damping[5] = floor;
         carcassDamping(mfLong);
       }
-      wheel.dampNsPerM = relax ? damping[0]! : 0;
-      mfWheel(wheel, mfLong, cfg.mfLat);
-      x.latSecant[k] = wheel.latSecantNPerRad;
-      x.relaxQc[k] = wheel.relaxQc;
-      x.relaxGain[k] = wheel.relaxGain;
-      x.mfK[k] = wheel.mfK;
-      x.mfFc[k] = wheel.mfFc;
-      x.mfCap[k] = wheel.mfCap;
+      w.dampNsPerM = relax ? damping[0]! : 0;
+      mfWheel(w, mfLong, cfg.mfLat);
+      x.latSecant[k] = w.latSecantNPerRad;
+      x.relaxQc[k] = w.relaxQc;
+      x.relaxGain[k] = w.relaxGain;
+      x.mfK[k] = w.mfK;
+      x.mfFc[k] = w.mfFc;
+      x.mfCap[k] = w.mfCap;
     } else {
-      const mu = wheel.mu;
+      const mu = w.mu;
       const a = ct / (d * mu);
       const sy = x.lateralDemand[k]!;
-      wheel.slipGain = a;
-      wheel.lateralDemand = sy;
-      solveWheelOmega(wheel);
+      w.slipGain = a;
+      w.lateralDemand = sy;
+      solveWheelOmega(w);
       // The tyre's coefficients for an axle solved as one (differential.ts).
       x.aSlip[k] = a;
       x.fmaxN[k] = mu * load;
-      x.sySlip[k] = wheel.circle ? sy : 0;
+      x.sySlip[k] = w.circle ? sy : 0;
     }
-    const om = wheel.omegaOutRadps;
-    const force = wheel.forceN;
+    const om = w.omegaOutRadps;
+    const force = w.forceN;
     s.wheelOmegaRadps[k] = om;
     s.tyreForceLongN[k] = force;
-    s.gripDemand[k] = wheel.demand;
+    s.gripDemand[k] = w.demand;
     // The tyre as a damper on the slip velocity u = ω·r − v: F_x = k·u with the secant
     // k = F_x/u frozen over the step (the tangent where u = 0). A sliding tyre then slows
     // the slip without ever pushing it through zero within a step, as Coulomb friction does.
-    x.restForce[k] = wheel.forceAtRestN;
-    x.restSlope[k] = wheel.slopeAtRestNPerMps;
+    x.restForce[k] = w.forceAtRestN;
+    x.restSlope[k] = w.slopeAtRestNPerMps;
     const u = om * r - gs;
     // With relaxation the force is affine in u (it remembers its slip): its tangent.
-    const kk = relax ? wheel.slopeNPerMps : u > 1e-9 || u < -1e-9 ? force / u : wheel.slopeNPerMps;
-    if (wheel.held) {
+    const kk = relax ? w.slopeNPerMps : u > 1e-9 || u < -1e-9 ? force / u : w.slopeNPerMps;
+    if (w.held) {
       x.longC[k] = kk;
       x.wheelResp[k] = 0;
       x.spinInvDen[k] = 0;
