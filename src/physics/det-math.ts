@@ -4,10 +4,12 @@
  * every CPU (issue 21).
  *
  * Why: ECMAScript leaves `Math.sin`, `Math.cos`, `Math.atan`, `Math.atan2` (and `**`,
- * `Math.pow`, `Math.exp`, `Math.log`, ...) "implementation-approximated", and engines do differ
- * (V8 ports fdlibm, SpiderMonkey and JavaScriptCore use other libms, and a C library may pick a
- * different code path per CPU). Only + − × ÷ and `Math.sqrt` are exactly rounded everywhere.
- * Box2D v3.1 and Rapier's enhanced determinism solve this the same way, with their own software
+ * `Math.pow`, `Math.exp`, `Math.log`, ...) "implementation-approximated": engines may use
+ * different libraries, a C library may take a different code path on another CPU, and a
+ * compiler may fuse multiply-adds where the CPU has them. Even V8 changes: after Node 20's V8
+ * 11.3 it moved `Math.sin` and `Math.cos` from its fdlibm port to LLVM's libc
+ * (v8/src/base/ieee754.cc). Only + − × ÷ and `Math.sqrt` are exactly rounded everywhere. Box2D
+ * v3.1 and Rapier's enhanced determinism solve this the same way, with their own software
  * functions.
  *
  * Source: a port of fdlibm 5.3 (Sun Microsystems' freely distributable libm, "Developed at
@@ -23,12 +25,19 @@
  *  - only + − × ÷, comparisons, integer bit operations, `Math.abs` and `Math.floor` (exact
  *    operations); no library transcendental and no reliance on fused multiply-add (JS has none);
  *  - the high and low 32-bit words of a double (fdlibm's GET_HIGH_WORD and friends) are read and
- *    written through one module-level Float64Array with Int32Array/Uint32Array views of the same
+ *    written in line through one module-level Float64Array and an Int32Array view of the same
  *    bytes. The word order is detected once at load (every platform JS runs on today is
  *    little-endian; the detection only keeps a big-endian one correct);
- *  - no allocation per call: scratch arrays are module-level, and the internal helpers return
- *    small integers (Smis) and pass doubles out through the `Y` typed array, because a double
- *    returned from a call V8 does not inline is boxed on the heap.
+ *  - no allocation per call. A double passed to or returned from a call that V8 does not inline
+ *    is boxed on the heap, and V8 may leave even a tiny function uninlined (at a call site that
+ *    was rare when it optimized the caller), so no double crosses a call inside this module: the
+ *    exported functions are small wrappers that write their arguments into the module-level
+ *    `IO` array, call the implementation, and read the result back from `IO`; the
+ *    implementations pass doubles to one another through `IO` and `Y` and return only small
+ *    integers (Smis) or nothing. Whether an implementation is inlined or called is left to
+ *    TurboFan: either way nothing is allocated. Only the wrapper's own argument and result are
+ *    boxed if the caller does not inline the wrapper (or is not optimized), as for any function
+ *    taking and returning a double.
  *
  * @module
  */
@@ -44,80 +53,26 @@ const HI = new Uint8Array(Float64Array.of(1).buffer)[7] === 0x3f ? 1 : 0;
 /** Index of the low word. */
 const LO = 1 - HI;
 
-/** The high 32-bit word of `x`, as a signed integer (fdlibm's GET_HIGH_WORD into int32_t). */
-function highWord(x: number): number {
-  F64[0] = x;
-  return I32[HI]!;
-}
-
-/** The double whose high word is `hi` and whose low word is 0 (INSERT_WORDS(d, hi, 0)). */
-function fromHighWord(hi: number): number {
-  I32[HI] = hi;
+/**
+ * Sets F64[0] to 2^n, for −1022 ≤ n ≤ 1023. k_rem_pio2's scalbn(z, n) is then z·F64[0], exact
+ * for the normal results it needs there (|n| stays below about 500).
+ */
+function pow2(n: number): void {
+  I32[HI] = (n + 0x3ff) << 20;
   I32[LO] = 0;
-  return F64[0]!;
 }
 
 /**
- * x·2^n, exact (fdlibm's scalbn where it is exact): valid for −1022 ≤ n ≤ 1023 and a normal,
- * finite result, which is all that k_rem_pio2 asks of it (there |n| stays below about 500).
+ * Arguments in, result out: [x] or [y, x] on the way in, the result in IO[0] on the way out
+ * (see the module's comment on allocation).
  */
-function scalbn(x: number, n: number): number {
-  return x * fromHighWord((n + 0x3ff) << 20);
-}
+const IO = new Float64Array(2);
 
 /**
  * The two doubles of a reduced argument y[0] + y[1] = x − n·π/2 (fdlibm's y[]), written by the
- * reductions, read by sin and cos.
+ * reductions, read by `trig`.
  */
 const Y = new Float64Array(2);
-
-// ---------------------------------------------------------------------------------------------
-// Kernels on [−π/4, π/4] (k_sin.c, k_cos.c)
-
-// k_sin.c: sin(x)/x − (1 + S1·x² + … + S6·x¹²) is within 2^−58 on [0, π/4].
-const S1 = -1.66666666666666324348e-1; // 0xBFC55555, 0x55555549
-const S2 = 8.33333333332248946124e-3; // 0x3F811111, 0x1110F8A6
-const S3 = -1.98412698298579493134e-4; // 0xBF2A01A0, 0x19C161D5
-const S4 = 2.75573137070700676789e-6; // 0x3EC71DE3, 0x57B1FE7D
-const S5 = -2.50507602534068634195e-8; // 0xBE5AE5E6, 0x8A2B9CEB
-const S6 = 1.58969099521155010221e-10; // 0x3DE5D93A, 0x5ACFD57C
-
-// k_cos.c: cos(x) − (1 − x²/2 + C1·x⁴ + … + C6·x¹⁴) is within 2^−58 on [0, π/4].
-const C1 = 4.16666666666666019037e-2; // 0x3FA55555, 0x5555554C
-const C2 = -1.38888888888741095749e-3; // 0xBF56C16C, 0x16C15177
-const C3 = 2.48015872894767294178e-5; // 0x3EFA01A0, 0x19CB1590
-const C4 = -2.75573143513906633035e-7; // 0xBE927E4F, 0x809C52AD
-const C5 = 2.0875723212981748279e-9; // 0x3E21EE9E, 0xBDB4B1C4
-const C6 = -1.13596475577881948265e-11; // 0xBDA8FAE9, 0xBE8838D4
-
-/**
- * fdlibm's __kernel_sin(x, y, iy): sin(x + y) for |x| ≲ π/4, y the tail of x (taken as 0 when
- * `iy` is 0); `ix` is the high word of |x|.
- */
-function kernelSin(x: number, y: number, iy: number, ix: number): number {
-  if (ix < 0x3e400000) return x; // |x| < 2^−27: sin x = x (keeps −0)
-  const z = x * x;
-  const v = z * x;
-  const r = S2 + z * (S3 + z * (S4 + z * (S5 + z * S6)));
-  if (iy === 0) return x + v * (S1 + z * r);
-  return x - (z * (0.5 * y - v * r) - y - v * S1);
-}
-
-/**
- * fdlibm's __kernel_cos(x, y): cos(x + y) for |x| ≲ π/4, y the tail of x; `ix` is the high word
- * of |x|. Above |x| = 0.3 it subtracts qx ≈ |x|/4 (exactly) from both parts for accuracy.
- */
-function kernelCos(x: number, y: number, ix: number): number {
-  if (ix < 0x3e400000) return 1; // |x| < 2^−27: cos x = 1
-  const z = x * x;
-  const r = z * (C1 + z * (C2 + z * (C3 + z * (C4 + z * (C5 + z * C6)))));
-  if (ix < 0x3fd33333) return 1 - (0.5 * z - (z * r - x * y)); // |x| < 0.3
-  // qx = |x|/4 with its low word cleared, or 0.28125 above |x| = 0.78125.
-  const qx = ix > 0x3fe90000 ? 0.28125 : fromHighWord(ix - 0x00200000);
-  const iz = 0.5 * z - qx;
-  const a = 1 - qx;
-  return a - (iz - (z * r - x * y));
-}
 
 // ---------------------------------------------------------------------------------------------
 // Argument reduction x − n·π/2 (e_rem_pio2.c)
@@ -143,11 +98,15 @@ const NPIO2_HW = Int32Array.of(
 );
 
 /**
- * fdlibm's __ieee754_rem_pio2 for π/4 < |x| < ∞ (the callers handle |x| ≤ π/4, Inf and NaN):
- * writes y[0] + y[1] = x − n·π/2 (|y| ≤ π/4 nearly) into `Y` and returns n (only n mod 4 is
- * meaningful above 2^19·π/2). `hx` is the high word of x, `ix` that of |x|.
+ * fdlibm's __ieee754_rem_pio2 for x = IO[0], π/4 < |x| < ∞ (the caller handles |x| ≤ π/4, Inf
+ * and NaN): writes y[0] + y[1] = x − n·π/2 (|y| ≤ π/4 nearly) into `Y` and returns n (only
+ * n mod 4 is meaningful above 2^19·π/2).
  */
-function remPio2(x: number, hx: number, ix: number): number {
+function remPio2(): number {
+  const x = IO[0]!;
+  F64[0] = x;
+  const hx = I32[HI]!; // the high word of x (fdlibm's GET_HIGH_WORD)
+  const ix = hx & 0x7fffffff;
   if (ix < 0x4002d97c) {
     // |x| < 3π/4: n = ±1, with 33 + 53 bits of π/2 (33 + 33 + 53 near π/2 itself).
     if (hx > 0) {
@@ -173,7 +132,7 @@ function remPio2(x: number, hx: number, ix: number): number {
     }
     return -1;
   }
-  if (ix > 0x413921fb) return remPio2Large(x, hx, ix); // |x| ≳ 2^19·π/2
+  if (ix > 0x413921fb) return remPio2Large(); // |x| ≳ 2^19·π/2
   // Medium size: n = nearest integer to |x|·2/π, then |x| − n·π/2 with 33 + 53 bits of π/2,
   // a second (118 bits) and third (151 bits) step when the first one cancels too much.
   const t = Math.abs(x);
@@ -187,7 +146,8 @@ function remPio2(x: number, hx: number, ix: number): number {
   } else {
     const j = ix >> 20;
     y0 = r - w;
-    let i = j - ((highWord(y0) >> 20) & 0x7ff);
+    F64[0] = y0;
+    let i = j - ((I32[HI]! >> 20) & 0x7ff);
     if (i > 16) {
       // 2nd iteration needed, good to 118 bits
       let tt = r;
@@ -195,7 +155,8 @@ function remPio2(x: number, hx: number, ix: number): number {
       r = tt - w;
       w = fn * PIO2_2T - (tt - r - w);
       y0 = r - w;
-      i = j - ((highWord(y0) >> 20) & 0x7ff);
+      F64[0] = y0;
+      i = j - ((I32[HI]! >> 20) & 0x7ff);
       if (i > 49) {
         // 3rd iteration, 151 bits: covers all possible cases
         tt = r;
@@ -258,12 +219,17 @@ const IQ = new Int32Array(20);
 const FQ = new Float64Array(20);
 
 /**
- * The large branch of __ieee754_rem_pio2: |x| split into three 24-bit pieces scaled by 2^−e0,
- * then __kernel_rem_pio2 with prec = 2 (jk = 4), as fdlibm calls it. Writes `Y`, returns n.
+ * The large branch of __ieee754_rem_pio2 for x = IO[0]: |x| split into three 24-bit pieces
+ * scaled by 2^−e0, then __kernel_rem_pio2 with prec = 2 (jk = 4), as fdlibm calls it. Writes
+ * `Y`, returns n.
  */
-function remPio2Large(x: number, hx: number, ix: number): number {
-  // z = scalbn(|x|, −e0), e0 = ilogb(x) − 23: keep x's low word, set the exponent to 2^23.
+function remPio2Large(): number {
+  const x = IO[0]!;
   F64[0] = x;
+  const hx = I32[HI]!; // the high word of x (fdlibm's GET_HIGH_WORD)
+  const ix = hx & 0x7fffffff;
+  // z = scalbn(|x|, −e0), e0 = ilogb(x) − 23: keep x's low word (still in F64), set the
+  // exponent to 2^23.
   const e0 = (ix >> 20) - 1046;
   I32[HI] = ix - (e0 << 20);
   let z = F64[0]!;
@@ -278,7 +244,7 @@ function remPio2Large(x: number, hx: number, ix: number): number {
   if (hx < 0) {
     Y[0] = -Y[0]!;
     Y[1] = -Y[1]!;
-    return -n;
+    return -n | 0; // | 0: −0 would be a heap number, not a small integer
   }
   return n;
 }
@@ -323,7 +289,8 @@ function kernelRemPio2(e0: number, nx: number): number {
     }
 
     // n = the integer part mod 8, z = the fraction.
-    z = scalbn(z, q0);
+    pow2(q0);
+    z *= F64[0]!; // z = scalbn(z, q0)
     z -= 8 * Math.floor(z * 0.125); // trim off the integer ≥ 8
     n = z | 0;
     z -= n;
@@ -359,7 +326,10 @@ function kernelRemPio2(e0: number, nx: number): number {
       else if (q0 === 2) IQ[jz - 1] = IQ[jz - 1]! & 0x3fffff;
       if (ih === 2) {
         z = 1 - z;
-        if (carry !== 0) z -= scalbn(1, q0);
+        if (carry !== 0) {
+          pow2(q0);
+          z -= F64[0]!; // scalbn(1, q0)
+        }
       }
     }
 
@@ -392,7 +362,8 @@ function kernelRemPio2(e0: number, nx: number): number {
       q0 -= 24;
     }
   } else {
-    z = scalbn(z, -q0);
+    pow2(-q0);
+    z *= F64[0]!; // z = scalbn(z, −q0)
     if (z >= TWO24) {
       const fw = (TWON24 * z) | 0;
       IQ[jz] = z - TWO24 * fw; // the store truncates, as C's conversion to int does
@@ -405,7 +376,8 @@ function kernelRemPio2(e0: number, nx: number): number {
   }
 
   // Integer chunks back to doubles.
-  let fw = scalbn(1, q0);
+  pow2(q0);
+  let fw = F64[0]!; // scalbn(1, q0)
   for (let i = jz; i >= 0; i--) {
     Q[i] = fw * IQ[i]!;
     fw *= TWON24;
@@ -429,7 +401,217 @@ function kernelRemPio2(e0: number, nx: number): number {
 }
 
 // ---------------------------------------------------------------------------------------------
-// sin, cos (s_sin.c, s_cos.c)
+// sin, cos (s_sin.c, s_cos.c with k_sin.c, k_cos.c)
+
+/**
+ * sin x (q = 0) or cos x (q = 1) of x = IO[0], into IO[0]. s_sin.c and s_cos.c share their
+ * structure: with n from the reduction (0 for |x| ≲ π/4), sin x is ±sin y or ±cos y of the
+ * reduced y by n mod 4 (0: sin y, 1: cos y, 2: −sin y, 3: −cos y), and cos x takes n + 1. The
+ * kernels k_sin.c and k_cos.c are written out here, so that no double crosses a call.
+ *
+ * fdlibm's coefficients are written in place, with their names and bit patterns in the
+ * comments, and the polynomials are evaluated in fdlibm's order, one Horner step a line.
+ */
+function trig(q: number): void {
+  let x = IO[0]!;
+  F64[0] = x;
+  let ix = I32[HI]! & 0x7fffffff; // the high word of |x|
+  let y = 0; // the tail of the reduced argument
+  let iy = 0; // k_sin.c's iy: whether there is a tail
+  let n = q;
+  if (ix > 0x3fe921fb) {
+    // |x| ≳ π/4: reduce (below, the kernels alone)
+    if (ix >= 0x7ff00000) {
+      IO[0] = x - x; // Inf or NaN: NaN
+      return;
+    }
+    n += remPio2();
+    x = Y[0]!;
+    y = Y[1]!;
+    iy = 1;
+    F64[0] = x;
+    ix = I32[HI]! & 0x7fffffff;
+  }
+  const z = x * x;
+  let r: number;
+  if ((n & 1) === 0) {
+    // __kernel_sin(x, y, iy): sin(x + y) for |x| ≲ π/4. sin(x)/x − (1 + S1·x² + … + S6·x¹²)
+    // is within 2^−58 on [0, π/4]; sin(x + y) ≈ sin x + (1 − x²/2)·y.
+    if (ix < 0x3e400000) {
+      r = x; // |x| < 2^−27: sin x = x (keeps −0)
+    } else {
+      const v = z * x;
+      let p = 1.58969099521155010221e-10; // S6: 0x3DE5D93A, 0x5ACFD57C
+      p = -2.50507602534068634195e-8 + z * p; // S5: 0xBE5AE5E6, 0x8A2B9CEB
+      p = 2.75573137070700676789e-6 + z * p; // S4: 0x3EC71DE3, 0x57B1FE7D
+      p = -1.98412698298579493134e-4 + z * p; // S3: 0xBF2A01A0, 0x19C161D5
+      p = 8.33333333332248946124e-3 + z * p; // S2: 0x3F811111, 0x1110F8A6
+      const s1 = -1.66666666666666324348e-1; // S1: 0xBFC55555, 0x55555549
+      r = iy === 0 ? x + v * (s1 + z * p) : x - (z * (0.5 * y - v * p) - y - v * s1);
+    }
+  } else if (ix < 0x3e400000) {
+    r = 1; // __kernel_cos, |x| < 2^−27: cos x = 1
+  } else {
+    // __kernel_cos(x, y): cos(x + y) for |x| ≲ π/4. cos(x) − (1 − x²/2 + C1·x⁴ + … + C6·x¹⁴)
+    // is within 2^−58 on [0, π/4]; cos(x + y) ≈ cos x − x·y.
+    let p = -1.13596475577881948265e-11; // C6: 0xBDA8FAE9, 0xBE8838D4
+    p = 2.0875723212981748279e-9 + z * p; // C5: 0x3E21EE9E, 0xBDB4B1C4
+    p = -2.75573143513906633035e-7 + z * p; // C4: 0xBE927E4F, 0x809C52AD
+    p = 2.48015872894767294178e-5 + z * p; // C3: 0x3EFA01A0, 0x19CB1590
+    p = -1.38888888888741095749e-3 + z * p; // C2: 0xBF56C16C, 0x16C15177
+    p = z * (4.16666666666666019037e-2 + z * p); // C1: 0x3FA55555, 0x5555554C
+    if (ix < 0x3fd33333) {
+      r = 1 - (0.5 * z - (z * p - x * y)); // |x| < 0.3
+    } else {
+      // Subtract qx ≈ |x|/4 (exactly) from both parts for accuracy: 0.28125 above
+      // |x| = 0.78125, else |x|/4 with the low word cleared (INSERT_WORDS(qx, ix − 0x00200000,
+      // 0)), which is |x|/4 truncated to 20 bits after its leading one: |x|/4 is in
+      // [0.075, 0.2], so that is a multiple of 2^−24 below 1/8 and of 2^−23 above. Computed
+      // exactly with a power-of-two scale and Math.floor instead of through the words, whose
+      // two 32-bit stores and 64-bit load stall the CPU's store forwarding.
+      let qx = 0.28125;
+      if (ix <= 0x3fe90000) {
+        const v = (x < 0 ? -x : x) * 0.25;
+        qx = v < 0.125 ? Math.floor(v * 16777216) / 16777216 : Math.floor(v * 8388608) / 8388608;
+      }
+      const iz = 0.5 * z - qx;
+      const a = 1 - qx;
+      r = a - (iz - (z * p - x * y));
+    }
+  }
+  IO[0] = n & 2 ? -r : r;
+}
+
+// ---------------------------------------------------------------------------------------------
+// atan, atan2 (s_atan.c, e_atan2.c)
+
+/** s_atan.c's atanhi[3] + atanlo[3] (which rounds to atanhi[3]): atan x for |x| ≥ 2^66. */
+const ATAN_INF = 1.570796326794896558 + 6.12323399573676603587e-17; // 0x3FF921FB, 0x54442D18
+
+/**
+ * fdlibm's s_atan.c for x = IO[0], into IO[0]. Its coefficients are written in place, with
+ * fdlibm's names and bit patterns in the comments (as in `trig`).
+ */
+function atanIO(): void {
+  const x = IO[0]!;
+  F64[0] = x;
+  const hx = I32[HI]!; // the high word of x (fdlibm's GET_HIGH_WORD)
+  const ix = hx & 0x7fffffff;
+  if (ix < 0x3e400000) return; // |x| < 2^−27: atan x = x, already in IO[0] (keeps −0)
+  let t = x; // the reduced argument
+  let hi = 0; // atan c = hi + lo for the c that x was reduced against (none: 0)
+  let lo = 0;
+  if (ix >= 0x3fdc0000) {
+    // |x| ≥ 7/16
+    const a = hx < 0 ? -x : x; // |x|
+    if (ix < 0x3fe60000) {
+      // 7/16 ≤ |x| < 11/16: c = 1/2
+      hi = 4.63647609000806093515e-1; // atanhi[0]: 0x3FDDAC67, 0x0561BB4F
+      lo = 2.26987774529616870924e-17; // atanlo[0]: 0x3C7A2B7F, 0x222F65E2
+      t = (2 * a - 1) / (2 + a);
+    } else if (ix < 0x3ff30000) {
+      // 11/16 ≤ |x| < 19/16: c = 1
+      hi = 7.85398163397448278999e-1; // atanhi[1]: 0x3FE921FB, 0x54442D18
+      lo = 3.06161699786838301793e-17; // atanlo[1]: 0x3C81A626, 0x33145C07
+      t = (a - 1) / (a + 1);
+    } else if (ix < 0x40038000) {
+      // 19/16 ≤ |x| < 39/16: c = 3/2
+      hi = 9.82793723247329054082e-1; // atanhi[2]: 0x3FEF730B, 0xD281F69B
+      lo = 1.39033110312309984516e-17; // atanlo[2]: 0x3C700788, 0x7AF0CBBD
+      t = (a - 1.5) / (1 + 1.5 * a);
+    } else if (ix < 0x44100000) {
+      // 39/16 ≤ |x| < 2^66: c = ∞
+      hi = 1.570796326794896558; // atanhi[3]: 0x3FF921FB, 0x54442D18
+      lo = 6.12323399573676603587e-17; // atanlo[3]: 0x3C91A626, 0x33145C07
+      t = -1 / a;
+    } else {
+      // |x| ≥ 2^66, ±Infinity or NaN
+      IO[0] = x !== x ? x + x : hx > 0 ? ATAN_INF : -ATAN_INF;
+      return;
+    }
+  }
+  // atan t = t − t·(s1 + s2): the sum of aT[i]·t^(2i+2), i = 0…10, split into odd and even
+  // polynomials in w = t⁴.
+  const z = t * t;
+  const w = z * z;
+  let s1 = 1.62858201153657823623e-2; // aT[10]: 0x3F90AD3A, 0xE322DA11
+  s1 = 4.97687799461593236017e-2 + w * s1; // aT[8]: 0x3FA97B4B, 0x24760DEB
+  s1 = 6.66107313738753120669e-2 + w * s1; // aT[6]: 0x3FB10D66, 0xA0D03D51
+  s1 = 9.09088713343650656196e-2 + w * s1; // aT[4]: 0x3FB745CD, 0xC54C206E
+  s1 = 1.42857142725034663711e-1 + w * s1; // aT[2]: 0x3FC24924, 0x920083FF
+  s1 = z * (3.33333333333329318027e-1 + w * s1); // aT[0]: 0x3FD55555, 0x5555550D
+  let s2 = -3.6531572744216915527e-2; // aT[9]: 0xBFA2B444, 0x2C6A6C2F
+  s2 = -5.83357013379057348645e-2 + w * s2; // aT[7]: 0xBFADDE2D, 0x52DEFD9A
+  s2 = -7.69187620504482999495e-2 + w * s2; // aT[5]: 0xBFB3B0F2, 0xAF749A6D
+  s2 = -1.1111110405462355788e-1 + w * s2; // aT[3]: 0xBFBC71C6, 0xFE231671
+  s2 = w * (-1.99999999998764832476e-1 + w * s2); // aT[1]: 0xBFC99999, 0x9998EBC4
+  if (hi === 0) {
+    IO[0] = t - t * (s1 + s2);
+  } else {
+    const r = hi - (t * (s1 + s2) - lo - t);
+    IO[0] = hx < 0 ? -r : r;
+  }
+}
+
+// e_atan2.c. fdlibm adds tiny = 1e-300 to the special values (π + tiny, π/2 + tiny, ...) to
+// raise the inexact flag; the sums round to the constants themselves, which are returned here.
+const PI_O_4 = 7.85398163397448279e-1; // 0x3FE921FB, 0x54442D18
+const PI_O_2 = 1.570796326794896558; // 0x3FF921FB, 0x54442D18
+const PI = 3.141592653589793116; // 0x400921FB, 0x54442D18
+// fdlibm writes pi_lo as 1.2246467991473531772E-16, which ESLint's no-loss-of-precision rejects
+// (it is not the double's own 20 digits); this is the same double, shortest form.
+const PI_LO = 1.2246467991473532e-16; // 0x3CA1A626, 0x33145C07
+
+/** fdlibm's e_atan2.c for y = IO[0], x = IO[1], into IO[0]. */
+function atan2IO(): void {
+  const y = IO[0]!;
+  const x = IO[1]!;
+  if (x !== x || y !== y) {
+    IO[0] = x + y; // x or y is NaN
+    return;
+  }
+  if (x === 1) {
+    atanIO(); // atan y: y is in IO[0]
+    return;
+  }
+  F64[0] = x;
+  const hx = I32[HI]!; // the high word of x (fdlibm's GET_HIGH_WORD)
+  F64[0] = y;
+  const hy = I32[HI]!;
+  const ix = hx & 0x7fffffff;
+  const iy = hy & 0x7fffffff;
+  const m = ((hy >> 31) & 1) | ((hx >> 30) & 2); // 2·sign(x) + sign(y)
+  let z: number; // the result for y > 0; its sign is y's
+  if (y === 0) {
+    z = m & 2 ? PI : 0; // ±0, or ±π when x < 0 or x = −0
+  } else if (x === 0) {
+    z = PI_O_2;
+  } else if (ix === 0x7ff00000) {
+    // x = ±∞: ±π/4 and ±3π/4 for y = ±∞, ±0 and ±π for finite y
+    if (iy === 0x7ff00000) z = m & 2 ? 3 * PI_O_4 : PI_O_4;
+    else z = m & 2 ? PI : 0;
+  } else if (iy === 0x7ff00000) {
+    z = PI_O_2; // y = ±∞
+  } else {
+    const k = (iy - ix) >> 20; // the difference of the exponents
+    if (k > 60) {
+      z = PI_O_2 + 0.5 * PI_LO; // |y/x| > 2^60
+    } else {
+      if (hx < 0 && k < -60) {
+        z = 0; // 0 > |y|/x > −2^−60
+      } else {
+        IO[0] = Math.abs(y / x); // safe to do y/x
+        atanIO();
+        z = IO[0]!;
+      }
+      if (m & 2) z = PI - (z - PI_LO); // x < 0; fdlibm's (z − pi_lo) − π for y < 0 is −this
+    }
+  }
+  IO[0] = m & 1 ? -z : z;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The exported functions
 
 /**
  * sin x, computed in plain IEEE 754 arithmetic so that it is the same in every engine and on
@@ -438,32 +620,16 @@ function kernelRemPio2(e0: number, nx: number): number {
  * fdlibm's s_sin.c with k_sin.c, k_cos.c, e_rem_pio2.c and k_rem_pio2.c (algorithm and
  * coefficients are fdlibm's): for |x| ≤ π/4 the degree-13 kernel polynomial alone; otherwise
  * x is reduced to y = x − n·π/2 (Cody–Waite with 33-bit pieces of π/2 up to 2^19·π/2,
- * Payne–Hanek with 2/π to 1188 bits beyond) and the kernel for n mod 4 applied. Error below
+ * Payne–Hanek with 1584 bits of 2/π beyond) and the kernel for n mod 4 applied. Error below
  * 1 ulp; bit-identical to V8's `Math.sin` (its port of the same code) on x86-64.
  *
  * Special cases as fdlibm: sin(±0) = ±0, sin(x) = x for |x| < 2^−27 (subnormals included),
  * sin(±Infinity) = NaN, sin(NaN) = NaN. Allocates nothing.
  */
 export function sin(x: number): number {
-  F64[0] = x;
-  const hx = I32[HI]!;
-  const ix = hx & 0x7fffffff;
-  if (ix <= 0x3fe921fb) return kernelSin(x, 0, 0, ix); // |x| ≲ π/4
-  if (ix >= 0x7ff00000) return x - x; // Inf or NaN: NaN
-  const n = remPio2(x, hx, ix);
-  const y0 = Y[0]!;
-  const y1 = Y[1]!;
-  const iy = highWord(y0) & 0x7fffffff;
-  switch (n & 3) {
-    case 0:
-      return kernelSin(y0, y1, 1, iy);
-    case 1:
-      return kernelCos(y0, y1, iy);
-    case 2:
-      return -kernelSin(y0, y1, 1, iy);
-    default:
-      return -kernelCos(y0, y1, iy);
-  }
+  IO[0] = x;
+  trig(0);
+  return IO[0]!;
 }
 
 /**
@@ -479,58 +645,10 @@ export function sin(x: number): number {
  * cos(NaN) = NaN. Allocates nothing.
  */
 export function cos(x: number): number {
-  F64[0] = x;
-  const hx = I32[HI]!;
-  const ix = hx & 0x7fffffff;
-  if (ix <= 0x3fe921fb) return kernelCos(x, 0, ix); // |x| ≲ π/4
-  if (ix >= 0x7ff00000) return x - x; // Inf or NaN: NaN
-  const n = remPio2(x, hx, ix);
-  const y0 = Y[0]!;
-  const y1 = Y[1]!;
-  const iy = highWord(y0) & 0x7fffffff;
-  switch (n & 3) {
-    case 0:
-      return kernelCos(y0, y1, iy);
-    case 1:
-      return -kernelSin(y0, y1, 1, iy);
-    case 2:
-      return -kernelCos(y0, y1, iy);
-    default:
-      return kernelSin(y0, y1, 1, iy);
-  }
+  IO[0] = x;
+  trig(1);
+  return IO[0]!;
 }
-
-// ---------------------------------------------------------------------------------------------
-// atan, atan2 (s_atan.c, e_atan2.c)
-
-// s_atan.c: atan(0.5), atan(1), atan(1.5), atan(∞) as hi + lo.
-const ATANHI = Float64Array.of(
-  4.63647609000806093515e-1, // 0x3FDDAC67, 0x0561BB4F
-  7.85398163397448278999e-1, // 0x3FE921FB, 0x54442D18
-  9.82793723247329054082e-1, // 0x3FEF730B, 0xD281F69B
-  1.570796326794896558, // 0x3FF921FB, 0x54442D18
-);
-const ATANLO = Float64Array.of(
-  2.26987774529616870924e-17, // 0x3C7A2B7F, 0x222F65E2
-  3.06161699786838301793e-17, // 0x3C81A626, 0x33145C07
-  1.39033110312309984516e-17, // 0x3C700788, 0x7AF0CBBD
-  6.12323399573676603587e-17, // 0x3C91A626, 0x33145C07
-);
-const PIO2_HI = 1.570796326794896558; // 0x3FF921FB, 0x54442D18: atanhi[3]
-const PIO2_LO = 6.12323399573676603587e-17; // 0x3C91A626, 0x33145C07: atanlo[3]
-
-// s_atan.c: atan(x) = x − x³·(aT0 + aT1·x² + … + aT10·x²⁰) on [0, 7/16].
-const AT0 = 3.33333333333329318027e-1; // 0x3FD55555, 0x5555550D
-const AT1 = -1.99999999998764832476e-1; // 0xBFC99999, 0x9998EBC4
-const AT2 = 1.42857142725034663711e-1; // 0x3FC24924, 0x920083FF
-const AT3 = -1.1111110405462355788e-1; // 0xBFBC71C6, 0xFE231671
-const AT4 = 9.09088713343650656196e-2; // 0x3FB745CD, 0xC54C206E
-const AT5 = -7.69187620504482999495e-2; // 0xBFB3B0F2, 0xAF749A6D
-const AT6 = 6.66107313738753120669e-2; // 0x3FB10D66, 0xA0D03D51
-const AT7 = -5.83357013379057348645e-2; // 0xBFADDE2D, 0x52DEFD9A
-const AT8 = 4.97687799461593236017e-2; // 0x3FA97B4B, 0x24760DEB
-const AT9 = -3.6531572744216915527e-2; // 0xBFA2B444, 0x2C6A6C2F
-const AT10 = 1.62858201153657823623e-2; // 0x3F90AD3A, 0xE322DA11
 
 /**
  * atan x (radians, in [−π/2, π/2]), computed in plain IEEE 754 arithmetic so that it is the
@@ -546,59 +664,10 @@ const AT10 = 1.62858201153657823623e-2; // 0x3F90AD3A, 0xE322DA11
  * atan(±Infinity) = ±π/2 (also for |x| ≥ 2^66), atan(NaN) = NaN. Allocates nothing.
  */
 export function atan(x: number): number {
-  F64[0] = x;
-  const hx = I32[HI]!;
-  const ix = hx & 0x7fffffff;
-  let t = x;
-  let id: number;
-  if (ix >= 0x44100000) {
-    // |x| ≥ 2^66, Inf or NaN
-    if (x !== x) return x + x; // NaN
-    return hx > 0 ? PIO2_HI + PIO2_LO : -PIO2_HI - PIO2_LO;
-  }
-  if (ix < 0x3fdc0000) {
-    // |x| < 7/16
-    if (ix < 0x3e400000) return x; // |x| < 2^−27: atan x = x (keeps −0)
-    id = -1;
-  } else {
-    t = Math.abs(x);
-    if (ix < 0x3ff30000) {
-      // |x| < 19/16
-      if (ix < 0x3fe60000) {
-        // 7/16 ≤ |x| < 11/16
-        id = 0;
-        t = (2 * t - 1) / (2 + t);
-      } else {
-        // 11/16 ≤ |x| < 19/16
-        id = 1;
-        t = (t - 1) / (t + 1);
-      }
-    } else if (ix < 0x40038000) {
-      // 19/16 ≤ |x| < 39/16
-      id = 2;
-      t = (t - 1.5) / (1 + 1.5 * t);
-    } else {
-      // 39/16 ≤ |x| < 2^66
-      id = 3;
-      t = -1 / t;
-    }
-  }
-  const z = t * t;
-  const w = z * z;
-  // The sum of aT[i]·z^(i+1) split into odd and even polynomials in w = z².
-  const s1 = z * (AT0 + w * (AT2 + w * (AT4 + w * (AT6 + w * (AT8 + w * AT10)))));
-  const s2 = w * (AT1 + w * (AT3 + w * (AT5 + w * (AT7 + w * AT9))));
-  if (id < 0) return t - t * (s1 + s2);
-  const r = ATANHI[id]! - (t * (s1 + s2) - ATANLO[id]! - t);
-  return hx < 0 ? -r : r;
+  IO[0] = x;
+  atanIO();
+  return IO[0]!;
 }
-
-// e_atan2.c
-const TINY = 1e-300; // makes the special values inexact in C; no effect on the result here
-const PI_O_4 = 7.85398163397448279e-1; // 0x3FE921FB, 0x54442D18
-const PI_O_2 = 1.570796326794896558; // 0x3FF921FB, 0x54442D18
-const PI = 3.141592653589793116; // 0x400921FB, 0x54442D18
-const PI_LO = 1.2246467991473532e-16; // 0x3CA1A626, 0x33145C07 (fdlibm: 1.2246467991473531772E-16)
 
 /**
  * atan2(y, x): the angle of the point (x, y) from the positive x axis, in [−π, π], computed in
@@ -607,8 +676,8 @@ const PI_LO = 1.2246467991473532e-16; // 0x3CA1A626, 0x33145C07 (fdlibm: 1.22464
  *
  * fdlibm's e_atan2.c (algorithm and constants are fdlibm's): atan(|y/x|) by {@link atan},
  * placed in its quadrant with π and π's tail (π − (z − π_lo)); |y/x| > 2^60 gives ±π/2 and
- * x < 0 with |y/x| < 2^−60 gives ±π directly. Error below 1 ulp (fdlibm's bound for atan
- * plus the quadrant's correction); bit-identical to V8's `Math.atan2` on x86-64.
+ * x < 0 with |y/x| < 2^−60 gives ±π directly. Error below 1 ulp, as fdlibm's;
+ * bit-identical to V8's `Math.atan2` (its port of the same code) on x86-64.
  *
  * Special cases, fdlibm's table (and ECMAScript's): NaN in either gives NaN; atan2(±0, +0 or
  * x > 0) = ±0; atan2(±0, −0 or x < 0) = ±π; atan2(y ≠ 0, ±0) = ±π/2; atan2(finite ±y, +∞) =
@@ -616,69 +685,8 @@ const PI_LO = 1.2246467991473532e-16; // 0x3CA1A626, 0x33145C07 (fdlibm: 1.22464
  * finite x) = ±π/2. Allocates nothing.
  */
 export function atan2(y: number, x: number): number {
-  if (x !== x || y !== y) return x + y; // x or y is NaN
-  if (x === 1) return atan(y);
-  F64[0] = x;
-  const hx = I32[HI]!;
-  F64[0] = y;
-  const hy = I32[HI]!;
-  const ix = hx & 0x7fffffff;
-  const iy = hy & 0x7fffffff;
-  let m = ((hy >> 31) & 1) | ((hx >> 30) & 2); // 2·sign(x) + sign(y)
-
-  if (y === 0) {
-    // y = ±0
-    if (m <= 1) return y; // atan2(±0, +anything) = ±0
-    return m === 2 ? PI + TINY : -PI - TINY; // atan2(±0, −anything) = ±π
-  }
-  if (x === 0) return hy < 0 ? -PI_O_2 - TINY : PI_O_2 + TINY;
-
-  if (ix === 0x7ff00000) {
-    // x = ±∞
-    if (iy === 0x7ff00000) {
-      switch (m) {
-        case 0:
-          return PI_O_4 + TINY; // atan2(+∞, +∞)
-        case 1:
-          return -PI_O_4 - TINY; // atan2(−∞, +∞)
-        case 2:
-          return 3 * PI_O_4 + TINY; // atan2(+∞, −∞)
-        default:
-          return -3 * PI_O_4 - TINY; // atan2(−∞, −∞)
-      }
-    }
-    switch (m) {
-      case 0:
-        return 0; // atan2(+finite, +∞)
-      case 1:
-        return -0; // atan2(−finite, +∞)
-      case 2:
-        return PI + TINY; // atan2(+finite, −∞)
-      default:
-        return -PI - TINY; // atan2(−finite, −∞)
-    }
-  }
-  if (iy === 0x7ff00000) return hy < 0 ? -PI_O_2 - TINY : PI_O_2 + TINY; // y = ±∞
-
-  // Compute y/x.
-  const k = (iy - ix) >> 20;
-  let z: number;
-  if (k > 60) {
-    z = PI_O_2 + 0.5 * PI_LO; // |y/x| > 2^60
-    m &= 1;
-  } else if (hx < 0 && k < -60) {
-    z = 0; // 0 > |y|/x > −2^−60
-  } else {
-    z = atan(Math.abs(y / x)); // safe to do y/x
-  }
-  switch (m) {
-    case 0:
-      return z; // atan(+, +)
-    case 1:
-      return -z; // atan(−, +)
-    case 2:
-      return PI - (z - PI_LO); // atan(+, −)
-    default:
-      return z - PI_LO - PI; // atan(−, −)
-  }
+  IO[0] = y;
+  IO[1] = x;
+  atan2IO();
+  return IO[0]!;
 }
