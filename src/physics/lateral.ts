@@ -32,7 +32,7 @@ export function stageLateral(s: CarState, cfg: CarConfig, x: StepContext): void 
   const relax = x.relax;
   const share = x.share;
   const { alphaF, alphaR, frontLat, rearLat } = x;
-  const { latK, latSecant, frictionN, latRelax } = x;
+  const { latK, latSecant, frictionN, latRelax, slideOn, slideRatio } = x;
   const loads = s.wheelLoadN;
   const demand = s.gripDemand;
   const longF = s.tyreForceLongN;
@@ -42,12 +42,15 @@ export function stageLateral(s: CarState, cfg: CarConfig, x: StepContext): void 
   for (let k = 0; k < WHEEL_COUNT; k++) {
     const front = k < RL;
     const ca = front ? p.tyres.corneringStiffnessFront : p.tyres.corneringStiffnessRear;
-    // K = C_a·W / max(1, |s|) on the lecture tyre (times the dynamic share); on the MF tyre,
-    // its combined-slip secant G_y.
+    // K = C_a·W / max(1, |s|) on the lecture tyre (times the dynamic share), or past its peak
+    // scaled by its blended lateral demand's share (x.slideRatio, slide.ts); on the
+    // MF tyre, its combined-slip secant G_y.
     const kk = dynamic
       ? mfTyre
         ? share * latSecant[k]!
-        : lateralStiffnessNPerRad(share * ca, loads[k]!, demand[k]!)
+        : slideOn[k] !== 0
+          ? lateralStiffnessNPerRad(share * ca, loads[k]!, demand[k]!) * slideRatio[k]!
+          : lateralStiffnessNPerRad(share * ca, loads[k]!, demand[k]!)
       : 0;
     latK[k] = kk;
     latF[k] = -kk * (front ? alphaF : alphaR);

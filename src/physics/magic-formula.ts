@@ -29,7 +29,11 @@
  * the implicit step uses (see `mfWheel`). Without the friction circle the two curves act
  * independently on σ and α (the lecture's independent model, with this tyre's curves).
  */
+import * as slide from './slide';
 import type { WheelSolve } from './tyre';
+
+// Imports bound once to module constants (see step.ts).
+const { slideWeight } = slide;
 
 /**
  * In/out record of `mfSecants` and `mfSlopeRatio` (numbers pass through it so that no call
@@ -244,6 +248,39 @@ export function mfSecants(lon: MfCurve, lat: MfCurve, circle: boolean): void {
 }
 
 /**
+ * Past the peak (ρ = MF_IO[5] > 1), turns the combined-slip force (G_x·σ, −G_y·α) towards the
+ * contact patch's sliding velocity (u, v_across) = (`slipMps`, `w.patchLatMps`) by the weight of
+ * slide.ts, keeping its magnitude, and writes the secants that give it into MF_IO[3], MF_IO[4]
+ * (README, "A sliding tyre"). A secant stays ≥ 0 (a slip whose sign differs from its sliding
+ * velocity's, as a relaxed slip can, keeps a force of its own sign, or none), so the tyre is a
+ * damper still; where a slip is ~0 its secant is left as it was.
+ */
+function slideSecants(w: WheelSolve, slipMps: number): void {
+  const io = MF_IO;
+  const sw = slideWeight(io[5]!);
+  const sigma = io[0]!;
+  const alpha = io[1]!;
+  const fx = io[3]! * sigma;
+  const fy = io[4]! * alpha;
+  const mag = Math.sqrt(fx * fx + fy * fy);
+  const sv = w.patchLatMps;
+  const sl = Math.sqrt(slipMps * slipMps + sv * sv);
+  if (!(mag > 0) || !(sl > 0)) return;
+  const dx = ((1 - sw) * fx) / mag + (sw * slipMps) / sl;
+  const dy = ((1 - sw) * fy) / mag + (sw * sv) / sl;
+  const dn = Math.sqrt(dx * dx + dy * dy);
+  if (!(dn > 0)) return;
+  if (sigma > 1e-12 || sigma < -1e-12) {
+    const gx = (mag * dx) / (dn * sigma);
+    io[3] = gx > 0 ? gx : 0;
+  }
+  if (alpha > 1e-12 || alpha < -1e-12) {
+    const gy = (mag * dy) / (dn * alpha);
+    io[4] = gy > 0 ? gy : 0;
+  }
+}
+
+/**
  * One wheel's spin update on the Magic Formula tyre, with the same inputs and outputs as the
  * lecture tyre's `solveWheelOmega` plus `w.slipAngleRad` and `w.frictionN` (D = μ(F_z)·F_z) in
  * and `w.latSecantNPerRad` (G_y) out.
@@ -304,6 +341,7 @@ export function mfWheel(w: WheelSolve, lon: MfCurve, lat: MfCurve): void {
   io[1] = w.slipAngleRad;
   io[2] = dN;
   mfSecants(lon, lat, w.circle);
+  if (w.slideBlend && io[5]! > 1) slideSecants(w, w0 * r - v);
   // F = fc + k·u: k N per m/s of slip velocity u = ω·r − v, fc N (the relaxed slip's memory).
   const k = sigma > 0 ? io[3]! * gain + w.dampNsPerM : io[3]! / dSlip;
   const fc = io[3]! * qc;

@@ -15,17 +15,19 @@ const { relaxAxle, relaxIn } = relaxation;
 
 /**
  * Contact-patch speed along each wheel's heading (front wheels turned by δ) into
- * x.groundSpeed, and the fastest patch's speed over the ground in any direction, squared
+ * x.groundSpeed and across it into x.patchLat, and the fastest patch's speed over the ground in any direction, squared
  * (the blend's measure of how fast the car is), into x.patchSq.
  */
 export function stagePatches(cfg: CarConfig, x: StepContext): void {
   const { vx, vy, yr, cosD, sinD } = x;
   const groundSpeed = x.groundSpeed;
+  const patchLat = x.patchLat;
   let patchSq = 0;
   for (let k = 0; k < WHEEL_COUNT; k++) {
     const cx = vx - yr * cfg.wheelYM[k]!;
     const cy = vy + yr * cfg.wheelXM[k]!;
     groundSpeed[k] = k < RL ? cx * cosD + cy * sinD : cx;
+    patchLat[k] = k < RL ? cy * cosD - cx * sinD : cy;
     const sq = cx * cx + cy * cy;
     if (sq > patchSq) patchSq = sq;
   }

@@ -79,6 +79,15 @@ export interface StepContext {
   // Per wheel (FL, FR, RL, RR).
   /** Contact-patch speed along the wheel's heading, m/s. */
   groundSpeed: Float64Array;
+  /** Contact-patch speed across the wheel's heading (its own, not the axle centre's), m/s. */
+  patchLat: Float64Array;
+  /**
+   * The lecture tyre past its peak (slide.ts slideDemands): 1 where the wheel's lateral demand
+   * is blended towards its sliding direction, and the blended demand over the axle's, ≥ 0, by
+   * which its lateral stiffness C_a·W/max(1, |s|) is scaled (stageLateral).
+   */
+  slideOn: Float64Array;
+  slideRatio: Float64Array;
   /** The lecture tyre's lateral demand s_y (fraction of μ·W). */
   lateralDemand: Float64Array;
   /** Drive and brake torque, N·m. */
@@ -202,6 +211,9 @@ export function createStepContext(): StepContext {
     dvy: 0,
     dyr: 0,
     groundSpeed: wheels(),
+    patchLat: wheels(),
+    slideOn: wheels(),
+    slideRatio: wheels(),
     lateralDemand: wheels(),
     driveNm: wheels(),
     brakeNm: wheels(),

@@ -69,6 +69,13 @@ export interface WheelSolve {
   /** Friction coefficient μ; friction circle on. */
   mu: number;
   circle: boolean;
+  /**
+   * The Magic Formula tyre past its peak turns its force towards the sliding velocity
+   * (slide.ts): the friction circle is on and the lateral model has tyre forces.
+   */
+  slideBlend: boolean;
+  /** The contact patch's velocity across the wheel (its own, not the axle centre's), m/s. */
+  patchLatMps: number;
   /** Time step, s. */
   dt: number;
   /** Out: the wheel's spin at the end of the step, rad/s. */

@@ -14,6 +14,7 @@ import type { WheelSolve } from './tyre';
 import * as differential from './differential';
 import * as clutch from './clutch';
 import * as centre from './centre-differential';
+import * as slideStage from './slide-demands';
 
 // Imports bound once to module constants (see step.ts).
 const { FL, FR, RL, RR, WHEEL_COUNT, copyWheels } = config;
@@ -23,6 +24,7 @@ const { carcassDamping, damping } = relaxation;
 const { solveAxle, AXLE_SLIPS } = differential;
 const { clutchBeforeWheels, clutchAfterWheels } = clutch;
 const { solveCentre } = centre;
+const { slideDemands } = slideStage;
 
 const wheel: WheelSolve = {
   omegaRadps: 0,
@@ -37,6 +39,8 @@ const wheel: WheelSolve = {
   slipGain: 1,
   mu: 1,
   circle: true,
+  slideBlend: false,
+  patchLatMps: 0,
   dt: 0.001,
   omegaOutRadps: 0,
   forceN: 0,
@@ -69,6 +73,11 @@ const wheel: WheelSolve = {
 export function stageWheels(s: CarState, cfg: CarConfig, x: StepContext): void {
   const p = cfg.params;
   x.centreHeld = false;
+  const slideOn = x.slideOn;
+  slideOn[0] = 0;
+  slideOn[1] = 0;
+  slideOn[2] = 0;
+  slideOn[3] = 0;
   if (p.model.wheels === 'slip') {
     // What every wheel's solve shares, set once a step.
     wheel.radiusM = p.wheels.radiusM;
@@ -77,6 +86,9 @@ export function stageWheels(s: CarState, cfg: CarConfig, x: StepContext): void {
     wheel.dt = x.dt;
     wheel.floorMps = p.tyres.slipSpeedFloorMps;
     wheel.relaxLengthM = x.sigma;
+    wheel.slideBlend = wheel.circle && x.dynamic;
+    // The lecture tyre past its peak: its lateral demands turned towards the sliding velocity.
+    if (wheel.slideBlend && !x.mfTyre) slideDemands(s, cfg, x);
     copyWheels(x.omega0, s.wheelOmegaRadps);
     // x.wheelInertia is I_w, or more for the driven wheels (torques.ts, clutch.ts). An engine with inertia (clutch.ts): the locked clutch's try merges it into the driven
     // wheels; if it asks more than the clutch holds, the wheels are solved again, slipping.
@@ -199,6 +211,7 @@ export function solveWheels(
     w.loadN = load;
     w.driveNm = x.driveNm[k]!;
     w.brakeNm = x.brakeNm[k]!;
+    w.patchLatMps = x.patchLat[k]!;
     if (mfTyre) {
       const mfLong = cfg.mfLong;
       const frictionN = x.frictionN[k]!;

@@ -11,6 +11,14 @@
  * at its contact patch, track term included. Its one non-dissipative consequence, the track
  * moment's work, is what the energy tests allow: tests/physics/helpers.ts, trackMomentWorkJ.)
  *
+ * Three digests were re-pinned on purpose by the sliding-tyre issue ("a sliding tyre pushes
+ * against its slide": README, "A sliding tyre"): the two "dynamic" drives on the Corvette and the
+ * hatchback's pass the tyres' peak (the handbrake slide at 5 s, the locked wheels of the
+ * braking at 6 s, the spin of the limit-physics issue), where a tyre's force now turns towards
+ * its sliding velocity; the lecture's own model of the peak and below is untouched, which the
+ * kinematic and rolling-wheel digests here and the below-the-peak digests of
+ * tests/physics/sliding.test.ts show. The d6b45e4 digests stand beside the new ones.
+ *
  * Only the columns named in BASELINE_CHANNELS are hashed, so that new channels may be added.
  * The "blend" lateral model is not pinned: the limit-physics issue changes it on purpose.
  */
@@ -91,7 +99,8 @@ const BASELINE_CASES: { name: string; scenario: unknown; digest: string }[] = [
       controls: drive,
       duration: 13,
     },
-    digest: 'b45cf75c761808c0ff7ee8e43edbe364932599279f128048281399eccf5d6117',
+    // d6b45e4: b45cf75c761808c0ff7ee8e43edbe364932599279f128048281399eccf5d6117 (see above).
+    digest: '34a9112f1c6aa10e69f7c67338b7c2b9a539ff1d8c246755a377f021d7ef35d4',
   },
   {
     name: 'corvette, kinematic lateral, mixed drive with reverse',
@@ -114,7 +123,8 @@ const BASELINE_CASES: { name: string; scenario: unknown; digest: string }[] = [
       controls: [{ t: 0, throttle: 1, steer: 0.6 }],
       duration: 5,
     },
-    digest: '814bb061ae810d23c07542cfd70eddf4ebe77d466d76d5a6fc0c912100935e56',
+    // d6b45e4: 814bb061ae810d23c07542cfd70eddf4ebe77d466d76d5a6fc0c912100935e56 (see above).
+    digest: '772bdc6b4ee2d1ecb678270cf4981509d5ee27e0f95b995a88d252267df4d028',
   },
   {
     name: 'corvette, dynamic, rolling wheels, no friction circle',
@@ -140,7 +150,8 @@ const BASELINE_CASES: { name: string; scenario: unknown; digest: string }[] = [
       controls: drive,
       duration: 12,
     },
-    digest: 'cb2ecf65d4e18815143dc591969ffc15db2fe763ef5614a036964fb434fd5334',
+    // d6b45e4: cb2ecf65d4e18815143dc591969ffc15db2fe763ef5614a036964fb434fd5334 (see above).
+    digest: '48c4757a49e92e515b32540e4b8934eb6605a0714d49abd76bbcb17803846d71',
   },
 ];
 
