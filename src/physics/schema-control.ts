@@ -144,14 +144,14 @@ export const CONTROL_GROUPS = {
       'lateral',
       ['blend', 'dynamic', 'kinematic'] as const,
       'blend',
-      'Kinematic turning (R = L/sin δ), slip angles and lateral forces, or a blend of the two.',
+      'Kinematic turning (R = L/sin δ: the car follows its steering with no tyre forces at all, so even locked wheels steer it), slip angles and lateral forces, or a blend of the two.',
     ),
     drag: bool('drag', true, 'Aerodynamic drag −C_drag·v·|v|.'),
     rollingResistance: bool('rolling resistance', true, 'Rolling resistance −C_rr·v.'),
     frictionCircle: bool(
       'friction circle',
       true,
-      'Combine longitudinal and lateral slip so a tyre never exceeds μ·W in any direction.',
+      'Combine longitudinal and lateral slip so a tyre never exceeds μ·W in any direction; past the peak the force turns towards the sliding velocity, so a locked wheel cannot steer.',
     ),
     tyre: choice(
       'tyre',
