@@ -2,6 +2,36 @@ import js from '@eslint/js';
 import globals from 'globals';
 import tseslint from 'typescript-eslint';
 
+/**
+ * The Math functions that ECMAScript does not round exactly (implementation-approximated): the
+ * physics may not call them. Exact ones stay allowed: abs, sqrt, floor, ceil, round, trunc,
+ * sign, min, max, fround, imul, clz32.
+ */
+const APPROXIMATED_MATH = [
+  'acos',
+  'acosh',
+  'asin',
+  'asinh',
+  'atan',
+  'atanh',
+  'atan2',
+  'cbrt',
+  'cos',
+  'cosh',
+  'exp',
+  'expm1',
+  'hypot',
+  'log',
+  'log1p',
+  'log10',
+  'log2',
+  'pow',
+  'sin',
+  'sinh',
+  'tan',
+  'tanh',
+];
+
 export default tseslint.config(
   { ignores: ['dist/', 'node_modules/', 'test-results/', 'coverage/'] },
   js.configs.recommended,
@@ -32,7 +62,8 @@ export default tseslint.config(
   },
   {
     // The physics is pure: no DOM, no clock, no randomness (README, Architecture: src/physics/).
-    files: ['src/physics/**/*.ts'],
+    // The sine with dwell's steering is a control the step reads, so it is held to the same rule.
+    files: ['src/physics/**/*.ts', 'src/sim/sine-with-dwell.ts'],
     languageOptions: { globals: {} },
     rules: {
       'no-restricted-properties': [
@@ -40,6 +71,21 @@ export default tseslint.config(
         { object: 'Math', property: 'random', message: 'The physics is deterministic.' },
         { object: 'Date', property: 'now', message: 'The physics has no clock.' },
         { object: 'performance', property: 'now', message: 'The physics has no clock.' },
+        // Bit-identical in every engine and on every CPU: ECMAScript leaves these functions
+        // implementation-approximated; det-math.ts has atan, atan2, sin and cos in plain
+        // arithmetic (README, Determinism).
+        ...APPROXIMATED_MATH.map((property) => ({
+          object: 'Math',
+          property,
+          message: `Math.${property} is approximated differently by each engine and CPU: use det-math.ts.`,
+        })),
+      ],
+      'no-restricted-syntax': [
+        'error',
+        {
+          selector: "BinaryExpression[operator='**'], AssignmentExpression[operator='**=']",
+          message: '** is approximated differently by each engine and CPU: multiply.',
+        },
       ],
     },
   },

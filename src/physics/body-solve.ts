@@ -8,8 +8,10 @@ import type { CarConfig } from './config';
 import * as rotations from './rotation';
 import type { CarState } from './state';
 import type { StepContext } from './step-context';
+import * as detMath from './det-math';
 
 // Imports bound once to module constants (see step.ts).
+const { DET_IO, cosIO: detCosIO, sinIO: detSinIO } = detMath;
 const { RL, WHEEL_COUNT } = config;
 const { trig, rotation } = rotations;
 
@@ -388,8 +390,13 @@ export function stageIntegrate(s: CarState, cfg: CarConfig, x: StepContext): voi
   s.vLatMps = vyNew;
   s.yawRateRadps = yrNew;
   s.headingRad += yrNew * dt;
-  const ch = Math.cos(s.headingRad);
-  const sh = Math.sin(s.headingRad);
+  const dio = DET_IO;
+  dio[0] = s.headingRad;
+  detCosIO();
+  const ch = dio[0]!;
+  dio[0] = s.headingRad;
+  detSinIO();
+  const sh = dio[0]!;
   s.xM += (vxNew * ch - vyNew * sh) * dt;
   s.yM += (vxNew * sh + vyNew * ch) * dt;
   s.accelLongMps2 = accelLong;

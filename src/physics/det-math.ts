@@ -690,3 +690,28 @@ export function atan2(y: number, x: number): number {
   atan2IO();
   return IO[0]!;
 }
+
+// ---------------------------------------------------------------------------------------------
+// The same functions through a record, for the physics step
+
+/**
+ * The in/out record of {@link sinIO}, {@link cosIO}, {@link atanIO} and {@link atan2IO}: the
+ * argument (or y, x for atan2) in [0] (and [1]), the result out in [0]. The step calls these
+ * rather than the functions above: a double passed to or returned from a call that V8 does not
+ * inline is boxed on the heap, and a stage's call sites can lose their inlining when the stage
+ * is reoptimised for another car (seen: 25 B a step in `npm run bench`), whereas a call that
+ * passes nothing allocates nothing, inlined or not.
+ */
+export const DET_IO = IO;
+
+/** DET_IO[0] = sin(DET_IO[0]) ({@link sin}). */
+export function sinIO(): void {
+  trig(0);
+}
+
+/** DET_IO[0] = cos(DET_IO[0]) ({@link cos}). */
+export function cosIO(): void {
+  trig(1);
+}
+
+export { atanIO, atan2IO };

@@ -31,8 +31,18 @@
  */
 import * as slide from './slide';
 import type { WheelSolve } from './tyre';
+import * as detMath from './det-math';
 
 // Imports bound once to module constants (see step.ts).
+const {
+  atan: detAtan,
+  sin: detSin,
+  cos: detCos,
+  DET_IO,
+  atanIO: detAtanIO,
+  sinIO: detSinIO,
+  cosIO: detCosIO,
+} = detMath;
 const { slideWeight } = slide;
 
 /**
@@ -56,9 +66,17 @@ export function mfSlopeRatio(curve: MfCurve): void {
   const b = curve.b;
   const e = curve.e;
   const bx = b * x;
-  const psi = bx - e * (bx - Math.atan(bx));
+  // det-math through its record: no double crosses a call in the step (det-math.ts DET_IO).
+  const dio = DET_IO;
+  dio[0] = bx;
+  detAtanIO();
+  const psi = bx - e * (bx - dio[0]!);
   const dpsi = b * (1 - e + e / (1 + bx * bx));
-  const r = (Math.cos(curve.c * Math.atan(psi)) * dpsi) / ((1 + psi * psi) * b);
+  dio[0] = psi;
+  detAtanIO();
+  dio[0] = curve.c * dio[0]!;
+  detCosIO();
+  const r = (dio[0]! * dpsi) / ((1 + psi * psi) * b);
   io[7] = r > 0 ? r : 0;
 }
 
@@ -98,10 +116,10 @@ function secantAndSlope(
 ): [number, number] {
   const x = rho * xp;
   const bx = b * x;
-  const psi = bx - e * (bx - Math.atan(bx));
-  const phi = c * Math.atan(psi);
-  const g = Math.sin(phi);
-  const dg = (c * Math.cos(phi) * b * (1 - e + e / (1 + bx * bx))) / (1 + psi * psi);
+  const psi = bx - e * (bx - detAtan(bx));
+  const phi = c * detAtan(psi);
+  const g = detSin(phi);
+  const dg = (c * detCos(phi) * b * (1 - e + e / (1 + bx * bx))) / (1 + psi * psi);
   return [g / x, ((dg * x - g) / (x * x)) * xp];
 }
 
@@ -141,13 +159,20 @@ function tableSecant(curve: MfCurve, inSlot: number, outSlot: number): void {
   }
   const x = rho * curve.peakSlip;
   const bx = curve.b * x;
-  io[outSlot] = Math.sin(curve.c * Math.atan(bx - curve.e * (bx - Math.atan(bx)))) / x;
+  const dio = DET_IO;
+  dio[0] = bx;
+  detAtanIO();
+  dio[0] = bx - curve.e * (bx - dio[0]!);
+  detAtanIO();
+  dio[0] = curve.c * dio[0]!;
+  detSinIO();
+  io[outSlot] = dio[0]! / x;
 }
 
 /** The normalised pure-slip curve g(x) = F(x)/D for any x (odd in x). Allocates nothing. */
 export function mfShape(b: number, c: number, e: number, x: number): number {
   const bx = b * x;
-  return Math.sin(c * Math.atan(bx - e * (bx - Math.atan(bx))));
+  return detSin(c * detAtan(bx - e * (bx - detAtan(bx))));
 }
 
 /**

@@ -8,8 +8,10 @@
 import * as config from './config';
 import * as magicFormula from './magic-formula';
 import type { MfCurve } from './magic-formula';
+import * as detMath from './det-math';
 
 // Imports bound once to module constants (see step.ts).
+const { DET_IO, atanIO: detAtanIO } = detMath;
 const { GRAVITY_MPS2 } = config;
 const { mfSlopeRatio, MF_IO } = magicFormula;
 
@@ -37,7 +39,9 @@ export function relaxAxle(curve: MfCurve, at: number, out: Float64Array): void {
   const sigma = relaxIn[2]!;
   const floor = relaxIn[3]!;
   const dt = relaxIn[4]!;
-  MF_IO[6] = Math.atan(q);
+  DET_IO[0] = q;
+  detAtanIO();
+  MF_IO[6] = DET_IO[0]!;
   mfSlopeRatio(curve);
   const se = (sigma * MF_IO[7]!) / (1 + q * q);
   const av = along < 0 ? -along : along;

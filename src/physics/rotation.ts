@@ -5,6 +5,10 @@
  * rotation: numbers go in and out through it, because a number passed to or returned from a
  * call that is not inlined is boxed on the heap.
  */
+import * as detMath from './det-math';
+
+// Imports bound once to module constants (see step.ts).
+const { DET_IO, cosIO: detCosIO, sinIO: detSinIO } = detMath;
 
 /** [δ, cos δ, sin δ, cos θ, sin θ, θ]. */
 export const trig = Float64Array.of(0, 1, 0, 1, 0, 0);
@@ -21,7 +25,12 @@ export function rotation(): void {
     trig[3] = 1 - t2 * (0.5 - t2 / 24);
     trig[4] = th * (1 - t2 * (1 / 6 - t2 / 120));
   } else {
-    trig[3] = Math.cos(th);
-    trig[4] = Math.sin(th);
+    const dio = DET_IO;
+    dio[0] = th;
+    detCosIO();
+    trig[3] = dio[0]!;
+    dio[0] = th;
+    detSinIO();
+    trig[4] = dio[0]!;
   }
 }

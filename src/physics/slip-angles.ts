@@ -8,8 +8,10 @@ import type { CarConfig } from './config';
 import * as relaxation from './relaxation';
 import type { CarState } from './state';
 import type { StepContext } from './step-context';
+import * as detMath from './det-math';
 
 // Imports bound once to module constants (see step.ts).
+const { DET_IO, atan2IO: detAtan2IO, atanIO: detAtanIO } = detMath;
 const { FL, FR, RL, RR, WHEEL_COUNT } = config;
 const { relaxAxle, relaxIn } = relaxation;
 
@@ -55,14 +57,21 @@ export function stageSlipAngles(s: CarState, cfg: CarConfig, x: StepContext): vo
   let denomR = floor;
   let share = 1;
   if (x.dynamic) {
+    const dio = DET_IO;
     const fy = vy + yr * b;
     const fwx = vx * cosD + fy * sinD;
     frontLat = -vx * sinD + fy * cosD;
     denomF = Math.abs(fwx) > floor ? Math.abs(fwx) : floor;
-    alphaF = Math.atan2(frontLat, denomF);
+    dio[0] = frontLat;
+    dio[1] = denomF;
+    detAtan2IO();
+    alphaF = dio[0]!;
     rearLat = vy - yr * c;
     denomR = Math.abs(vx) > floor ? Math.abs(vx) : floor;
-    alphaR = Math.atan2(rearLat, denomR);
+    dio[0] = rearLat;
+    dio[1] = denomR;
+    detAtan2IO();
+    alphaR = dio[0]!;
     if (x.relax) {
       // Transient slip angles: q = tan α' relaxes towards v_across/|v| over the length σ_e
       // (magic-formula.ts mfWheel explains the model); q' = q_c + g·v_across', per axle.
@@ -77,13 +86,17 @@ export function stageSlipAngles(s: CarState, cfg: CarConfig, x: StepContext): vo
       relaxIn[5] = frictionN[FL]! + frictionN[FR]!;
       relaxIn[6] = loads[FL]! + loads[FR]!;
       relaxAxle(cfg.mfLat, 0, latRelax);
-      alphaF = Math.atan(latRelax[0]! + latRelax[1]! * frontLat);
+      dio[0] = latRelax[0]! + latRelax[1]! * frontLat;
+      detAtanIO();
+      alphaF = dio[0]!;
       relaxIn[0] = s.relaxedSlipTan[1]!;
       relaxIn[1] = vx;
       relaxIn[5] = frictionN[RL]! + frictionN[RR]!;
       relaxIn[6] = loads[RL]! + loads[RR]!;
       relaxAxle(cfg.mfLat, 2, latRelax);
-      alphaR = Math.atan(latRelax[2]! + latRelax[3]! * rearLat);
+      dio[0] = latRelax[2]! + latRelax[3]! * rearLat;
+      detAtanIO();
+      alphaR = dio[0]!;
     }
     if (x.blend) {
       // Smoothstep from fully kinematic at rest to fully dynamic at blendSpeedMps, in the speed

@@ -208,14 +208,18 @@ export function copyState(dst: CarState, src: CarState): void {
 export function kineticEnergyJ(s: CarState, cfg: CarConfig): number {
   const p = cfg.params;
   const v2 = s.vLongMps * s.vLongMps + s.vLatMps * s.vLatMps;
-  let e = 0.5 * p.chassis.massKg * v2 + 0.5 * p.chassis.yawInertiaKgM2 * s.yawRateRadps ** 2;
+  let e =
+    0.5 * p.chassis.massKg * v2 +
+    0.5 * p.chassis.yawInertiaKgM2 * (s.yawRateRadps * s.yawRateRadps);
   if (p.model.wheels === 'slip') {
     for (let k = 0; k < WHEEL_COUNT; k++) {
-      e += 0.5 * cfg.wheelInertiaKgM2 * s.wheelOmegaRadps[k]! ** 2;
+      const w = s.wheelOmegaRadps[k]!;
+      e += 0.5 * cfg.wheelInertiaKgM2 * (w * w);
     }
     // The engine with inertia (clutch.ts): ½·I_e·ω_e².
     const ie = p.engine.inertiaKgM2;
-    if (ie > 0 && p.model.drive === 'engine') e += 0.5 * ie * s.engineOmegaRadps ** 2;
+    if (ie > 0 && p.model.drive === 'engine')
+      e += 0.5 * ie * (s.engineOmegaRadps * s.engineOmegaRadps);
   }
   return e;
 }

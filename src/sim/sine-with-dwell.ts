@@ -36,6 +36,8 @@
  *
  * Outside the physics: it allocates its records freely (once per run).
  */
+import { sin as detSin } from '../physics/det-math';
+
 import { type CarConfig, GRAVITY_MPS2 } from '../physics/config';
 import { RADPS_TO_RPM } from '../physics/engine';
 import { type CarState, type Controls, createState } from '../physics/state';
@@ -76,9 +78,9 @@ export function sineWithDwellSteer(t: number, amplitude: number, direction: 1 | 
   const peak2 = 3 / (4 * f);
   let v: number;
   if (t <= 0) v = 0;
-  else if (t <= peak2) v = Math.sin(2 * Math.PI * f * t);
+  else if (t <= peak2) v = detSin(2 * Math.PI * f * t);
   else if (t <= peak2 + SWD_DWELL_S) v = -1;
-  else if (t <= SWD_STEER_END_S) v = Math.sin(2 * Math.PI * f * (t - SWD_DWELL_S));
+  else if (t <= SWD_STEER_END_S) v = detSin(2 * Math.PI * f * (t - SWD_DWELL_S));
   else v = 0;
   return direction * amplitude * v;
 }
