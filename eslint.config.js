@@ -62,8 +62,9 @@ export default tseslint.config(
   },
   {
     // The physics is pure: no DOM, no clock, no randomness (README, Architecture: src/physics/).
-    // The sine with dwell's steering is a control the step reads, so it is held to the same rule.
-    files: ['src/physics/**/*.ts', 'src/sim/sine-with-dwell.ts'],
+    // The sine with dwell's steering is a control the step reads, so it is held to the same rule,
+    // and so are the determinism drives' scripts and hash, which every engine must compute alike.
+    files: ['src/physics/**/*.ts', 'src/sim/sine-with-dwell.ts', 'src/sim/determinism-drives.ts'],
     languageOptions: { globals: {} },
     rules: {
       'no-restricted-properties': [
