@@ -151,9 +151,10 @@ describe.skipIf(!available)('the replay', () => {
       return { scenario: h.run.scenario(), x: h.xM, y: h.yM, heading: h.headingRad };
     });
     const run = runScenario(parseScenario(JSON.parse(JSON.stringify(scenario))), 1, () => {});
-    expect(Math.abs(run.state.xM - x)).toBeLessThanOrEqual(1e-9);
-    expect(Math.abs(run.state.yM - y)).toBeLessThanOrEqual(1e-9);
-    expect(Math.abs(run.state.headingRad - heading)).toBeLessThanOrEqual(1e-9);
+    // Exactly: the step is bit-identical in Chromium and Node (README, Determinism).
+    expect(x).toBe(run.state.xM);
+    expect(y).toBe(run.state.yM);
+    expect(heading).toBe(run.state.headingRad);
     await page.keyboard.press('p');
     expect(errors).toEqual([]);
   }, 90_000);
@@ -189,11 +190,11 @@ describe.skipIf(!available)('the replay', () => {
     await until(page, 'h.replay.stepIndex === 3000');
     const run = runScenario(parseScenario(good), 1, () => {});
     const p = await pose(page);
-    // Chromium and Node may differ in the last bit (their engines' Math), so 1e-9 as in
-    // recording.test.ts; in Node the App replays it bit for bit (tests/unit/replay.test.ts).
-    expect(Math.abs(p.x - run.state.xM)).toBeLessThanOrEqual(1e-9);
-    expect(Math.abs(p.y - run.state.yM)).toBeLessThanOrEqual(1e-9);
-    expect(Math.abs(p.heading - run.state.headingRad)).toBeLessThanOrEqual(1e-9);
+    // Exactly, not to 1e-9: the step uses det-math.ts, not the engines' Math, so Chromium and
+    // Node agree to the bit (tests/determinism/, README, Determinism).
+    expect(p.x).toBe(run.state.xM);
+    expect(p.y).toBe(run.state.yM);
+    expect(p.heading).toBe(run.state.headingRad);
     expect(Math.hypot(p.x - good.initial.x, p.y - good.initial.y)).toBeGreaterThan(10);
     await page.screenshot({ path: resultPath('replay-desktop.png') });
 
