@@ -25,12 +25,21 @@ export function rotation(): void {
     trig[3] = 1 - t2 * (0.5 - t2 / 24);
     trig[4] = th * (1 - t2 * (1 / 6 - t2 / 120));
   } else {
-    const dio = DET_IO;
-    dio[0] = th;
-    detCosIO();
-    trig[3] = dio[0]!;
-    dio[0] = th;
-    detSinIO();
-    trig[4] = dio[0]!;
+    trigCosSin(5, 3);
   }
+}
+
+/**
+ * cos and sin of trig[from] into trig[to] and trig[to + 1], by det-math.ts through its record
+ * (deterministic in every engine; no double crosses a call).
+ */
+export function trigCosSin(from: number, to: number): void {
+  const dio = DET_IO;
+  const angle = trig[from]!;
+  dio[0] = angle;
+  detCosIO();
+  trig[to] = dio[0]!;
+  dio[0] = angle;
+  detSinIO();
+  trig[to + 1] = dio[0]!;
 }

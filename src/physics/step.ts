@@ -41,13 +41,11 @@ import type { CarState, Controls } from './state';
 import { createStepContext } from './step-context';
 import * as torques from './torques';
 import * as wheels from './wheels';
-import * as detMath from './det-math';
 
 // Imports bound once to module constants: where modules are compiled to CommonJS (tsx, the
-const { DET_IO, cosIO: detCosIO, sinIO: detSinIO } = detMath;
 // Vitest runner) every use of an imported name is a getter call, which would cost the hot
 // step about half its time. Bundled for the browser, these are plain constants either way.
-const { trig, rotation } = rotations;
+const { trig, rotation, trigCosSin } = rotations;
 const { copyWheels } = config;
 const { writeLoads, writeFrictionLimits } = loadsStage;
 const { stagePatches, stageSlipAngles } = slipAngles;
@@ -94,13 +92,7 @@ export function step(s: CarState, controls: Controls, cfg: CarConfig, dt: number
   // The steering often holds still between steps: keep its cosine and sine.
   if (delta !== trig[0]) {
     trig[0] = delta;
-    const dio = DET_IO;
-    dio[0] = delta;
-    detCosIO();
-    trig[1] = dio[0]!;
-    dio[0] = delta;
-    detSinIO();
-    trig[2] = dio[0]!;
+    trigCosSin(0, 1);
   }
   x.throttle = throttle;
   x.brake = brake;
