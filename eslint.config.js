@@ -90,4 +90,27 @@ export default tseslint.config(
       ],
     },
   },
+  {
+    // The lab's drivers write the controls the step reads, so they are held to the physics'
+    // determinism rule too (README, Determinism); its scenery only draws cones.
+    files: ['src/lab/**/*.ts'],
+    ignores: ['src/lab/lab-scenery.ts'],
+    rules: {
+      'no-restricted-properties': [
+        'error',
+        ...APPROXIMATED_MATH.map((property) => ({
+          object: 'Math',
+          property,
+          message: `Math.${property} is approximated differently by each engine and CPU: use det-math.ts.`,
+        })),
+      ],
+      'no-restricted-syntax': [
+        'error',
+        {
+          selector: "BinaryExpression[operator='**'], AssignmentExpression[operator='**=']",
+          message: '** is approximated differently by each engine and CPU: multiply.',
+        },
+      ],
+    },
+  },
 );

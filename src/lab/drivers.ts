@@ -6,6 +6,7 @@
 import type { CarConfig } from '../physics/config';
 import { RADPS_TO_RPM } from '../physics/engine';
 import type { CarState, Controls } from '../physics/state';
+import { atan2 as detAtan2, hypot } from '../physics/det-math';
 
 /**
  * The steering ratio assumed where a standard states steering-wheel rates or angles (ISO 7401,
@@ -55,7 +56,7 @@ export class CircleDriver {
 
   /** Distance outside the circle, m (negative inside). */
   radialErrorM(s: CarState): number {
-    return Math.hypot(s.xM - this.cx, s.yM - this.cy) - this.radiusM;
+    return hypot(s.xM - this.cx, s.yM - this.cy) - this.radiusM;
   }
 
   /**
@@ -63,14 +64,14 @@ export class CircleDriver {
    * sideslip), so that a car sliding on the circle is on course and steady on its radius.
    */
   headingErrorRad(s: CarState): number {
-    const tangent = Math.atan2(s.yM - this.cy, s.xM - this.cx) + Math.PI / 2;
-    return wrapAngle(s.headingRad + Math.atan2(s.vLatMps, s.vLongMps) - tangent);
+    const tangent = detAtan2(s.yM - this.cy, s.xM - this.cx) + Math.PI / 2;
+    return wrapAngle(s.headingRad + detAtan2(s.vLatMps, s.vLongMps) - tangent);
   }
 
   /** Updates the steering for the next step of `dt` s and writes it to `c.steer`. */
   drive(s: CarState, c: Controls, dt: number): void {
     const l = this.previewM;
-    const v = Math.max(1, Math.hypot(s.vLongMps, s.vLatMps));
+    const v = Math.max(1, hypot(s.vLongMps, s.vLatMps));
     const want =
       1 / this.radiusM +
       this.radialErrorM(s) / (l * l) -

@@ -34,7 +34,14 @@ export function polyFit(xs: readonly number[], ys: readonly number[], degree: nu
       for (let c = col; c <= n; c++) a[r]![c]! -= f * a[col]![c]!;
     }
   }
-  return Array.from({ length: n }, (_, k) => a[k]![n]! / a[k]![k]! / scale ** k);
+  // scale^k by repeated multiplication: ** is approximated differently by each engine.
+  const out: number[] = [];
+  let power = 1;
+  for (let k = 0; k < n; k++) {
+    out.push(a[k]![n]! / a[k]![k]! / power);
+    power *= scale;
+  }
+  return out;
 }
 
 /** Slope and intercept of the least-squares line y ≈ slope·x + intercept. */

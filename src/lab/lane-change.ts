@@ -47,6 +47,7 @@ import { cannotCorner } from './skidpad';
 import { understeerGradientRadPerMps2 } from './theory';
 import { type LabRunHooks, NO_HOOKS } from './run-hooks';
 import { LabError, type LabOutcome, type LabSetup } from './types';
+import { atan2 as detAtan2, cos as detCos, hypot, sin as detSin } from '../physics/det-math';
 
 /** A coned lane: from x0 to x1 along the track, between its right and left edges (+ left), m. */
 export interface Lane {
@@ -84,7 +85,7 @@ export function laneChangeTrack(widthM: number): Lane[] {
 /** Half-cosine from a at x0 to b at x1, evaluated at x. */
 function blend(a: number, b: number, x0: number, x1: number, x: number): number {
   const u = (x - x0) / (x1 - x0);
-  return a + ((b - a) * (1 - Math.cos(Math.PI * u))) / 2;
+  return a + ((b - a) * (1 - detCos(Math.PI * u))) / 2;
 }
 
 /** The driver's centre line through the lanes, y (m) at x (m). Allocates nothing. */
@@ -119,17 +120,17 @@ export class PreviewDriver {
   drive(s: CarState, c: Controls, dt: number): void {
     const p = this.cfg.params;
     const L = this.cfg.wheelbaseM;
-    const c0 = Math.cos(s.headingRad);
-    const s0 = Math.sin(s.headingRad);
+    const c0 = detCos(s.headingRad);
+    const s0 = detSin(s.headingRad);
     const xr = s.xM - p.chassis.cgToRearAxleM * c0;
     const yr = s.yM - p.chassis.cgToRearAxleM * s0;
     const v = Math.max(1, s.vLongMps);
     const ld = Math.max(3, v * this.previewS);
     const tx = xr + ld;
     const ty = laneCentreLine(this.lanes, tx);
-    const alpha = Math.atan2(ty - yr, tx - xr) - s.headingRad;
-    const dist = Math.hypot(ty - yr, tx - xr);
-    const kappa = (2 * Math.sin(alpha)) / dist;
+    const alpha = detAtan2(ty - yr, tx - xr) - s.headingRad;
+    const dist = hypot(ty - yr, tx - xr);
+    const kappa = (2 * detSin(alpha)) / dist;
     const max = p.steering.maxAngleRad;
     let want = (L + Math.max(0, this.k) * v * v) * kappa;
     if (want > max) want = max;
@@ -153,8 +154,8 @@ function outlineClear(cfg: CarConfig, s: CarState, lanes: readonly Lane[]): bool
   const half = p.chassis.widthM / 2;
   const front = p.chassis.cgToFrontAxleM + LANE_OVERHANG_M;
   const rear = -(p.chassis.cgToRearAxleM + LANE_OVERHANG_M);
-  const co = Math.cos(s.headingRad);
-  const si = Math.sin(s.headingRad);
+  const co = detCos(s.headingRad);
+  const si = detSin(s.headingRad);
   // The four corners: front left, front right, rear left, rear right.
   for (let k = 0; k < 4; k++) {
     const lx = k < 2 ? front : rear;
@@ -243,6 +244,8 @@ export function runLaneChange(
   if (why) throw new LabError(`laneChange: ${why}`);
   const dt = setup.dtS;
   const order = [...LANE_PREVIEW_S];
+  // The progress bar's plan only (the search itself never reads it).
+  // eslint-disable-next-line no-restricted-properties
   const planned = 3 + Math.ceil(Math.log2(LANE_MAX_KMH - LANE_MIN_KMH));
   let tried = 0;
   const tryAt = (kmh: number): boolean => {

@@ -37,6 +37,7 @@ import {
 } from './theory';
 import { type LabRunHooks, NO_HOOKS } from './run-hooks';
 import { LabError, type LabOutcome, type LabSetup } from './types';
+import { atan2 as detAtan2 } from '../physics/det-math';
 
 /** ISO 4138: the radius, m. */
 export const SKIDPAD_RADIUS_M = 40;
@@ -181,8 +182,8 @@ export function runSkidpad(
     // The Ackermann angle of the path flown: the steer that would turn the car as it turns
     // now with no slip angles, atan((v_y + b·r)/v_x) − atan((v_y − c·r)/v_x) (≈ L·r/v = L/R).
     const ack =
-      Math.atan2(s.vLatMps + b * s.yawRateRadps, s.vLongMps) -
-      Math.atan2(s.vLatMps - cRear * s.yawRateRadps, s.vLongMps);
+      detAtan2(s.vLatMps + b * s.yawRateRadps, s.vLongMps) -
+      detAtan2(s.vLatMps - cRear * s.yawRateRadps, s.vLongMps);
     if (t > SKIDPAD_SETTLE_S) {
       const k = levelAt(t);
       if (k >= 0) {
@@ -210,7 +211,7 @@ export function runSkidpad(
       endReason = `more than ${SKIDPAD_LOST_M} m off the radius`;
       break;
     }
-    if (Math.abs(Math.atan2(s.vLatMps, s.vLongMps)) > SKIDPAD_LOST_SIDESLIP_RAD) {
+    if (Math.abs(detAtan2(s.vLatMps, s.vLongMps)) > SKIDPAD_LOST_SIDESLIP_RAD) {
       endReason = 'sideslip beyond 15°';
       break;
     }

@@ -66,8 +66,11 @@ export function runTopSpeed(
           const change = Math.abs(v - perSecond[k - TOP_SPEED_WINDOW_S]!);
           if (k === TOP_SPEED_WINDOW_S)
             firstChangeKmh = Math.max(change, TOP_SPEED_SETTLED_KMH * 2);
+          // The progress bar's estimate only (the stopping rule below never reads it).
+          /* eslint-disable no-restricted-properties */
           const span = Math.log(firstChangeKmh / TOP_SPEED_SETTLED_KMH);
           const got = Math.log(firstChangeKmh / Math.max(change, TOP_SPEED_SETTLED_KMH));
+          /* eslint-enable no-restricted-properties */
           hooks.progress(0.05 + 0.95 * Math.max(0, Math.min(1, got / span)));
         }
       }

@@ -715,3 +715,31 @@ export function cosIO(): void {
 }
 
 export { atanIO, atan2IO };
+
+/** 2^600 and 2^−600, exactly (a decimal literal parses to the nearest double, which is it). */
+const TWO_600 = 4.149515568880993e180;
+const TWO_M600 = 2.409919865102884e-181;
+
+/**
+ * The length √(x² + y²) of the vector (x, y), from + × and `Math.sqrt` alone, so that it is the
+ * same in every engine (`Math.hypot` is implementation-approximated, and engines differ in how
+ * they avoid overflow). Scaled by the larger magnitude's power of two when x² + y² would
+ * overflow or lose precision to underflow; exact scaling by a power of two keeps the result
+ * within 1 ulp of the true length (the rounding of two products, a sum and the root).
+ * ±Infinity in either gives +Infinity, else NaN in either gives NaN (as `Math.hypot`).
+ */
+export function hypot(x: number, y: number): number {
+  const ax = x < 0 ? -x : x;
+  const ay = y < 0 ? -y : y;
+  if (ax === Infinity || ay === Infinity) return Infinity;
+  if (ax !== ax || ay !== ay) return NaN;
+  const big = ax > ay ? ax : ay;
+  if (big > 1e150 || (big < 1e-150 && big > 0)) {
+    // A power of two near the larger magnitude: dividing and multiplying by it is exact.
+    const scale = big > 1e150 ? TWO_600 : TWO_M600;
+    const sx = ax / scale;
+    const sy = ay / scale;
+    return Math.sqrt(sx * sx + sy * sy) * scale;
+  }
+  return Math.sqrt(ax * ax + ay * ay);
+}

@@ -14,7 +14,7 @@
 import { createHash } from 'node:crypto';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { atan, atan2, cos, sin } from '../../src/physics/det-math';
+import { atan, atan2, cos, hypot, sin } from '../../src/physics/det-math';
 
 const X64 = process.arch === 'x64';
 const V8_MAJOR = Number(process.versions.v8.split('.')[0]);
@@ -472,5 +472,41 @@ describe('det-math edge cases', () => {
         expect(agrees('atan2', atan2(y, x), Math.atan2(y, x)), `atan2(${y}, ${x})`).toBe(true);
       }
     }
+  });
+});
+
+describe('hypot', () => {
+  it('is √(x² + y²) rounded within 1 ulp, and exact where the closed form is', () => {
+    // Pythagorean triples are exact: the products, the sum and the root are all representable.
+    for (const [a, b, c] of [
+      [3, 4, 5],
+      [5, 12, 13],
+      [8, 15, 17],
+      [20, 21, 29],
+    ] as const) {
+      expect(hypot(a, b)).toBe(c);
+      // Scaled by powers of two (exact), near the ends of the range.
+      expect(hypot(-a * 2 ** 1000, b * 2 ** 1000)).toBe(c * 2 ** 1000);
+      expect(hypot(a * 2 ** -1060, -b * 2 ** -1060)).toBe(c * 2 ** -1060);
+    }
+    // Against Math.hypot (correctly rounded or nearly so in V8) over magnitudes 1e-300…1e300.
+    let seed = 7;
+    const rnd = () => (seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) / 2 ** 32;
+    for (let i = 0; i < 200_000; i++) {
+      const x = (rnd() - 0.5) * 10 ** (rnd() * 600 - 300);
+      const y = (rnd() - 0.5) * 10 ** (rnd() * 600 - 300);
+      const h = hypot(x, y);
+      const ref = Math.hypot(x, y);
+      expect(Math.abs(h - ref)).toBeLessThanOrEqual(2 * Number.EPSILON * ref);
+    }
+  });
+
+  it('has the special cases of Math.hypot', () => {
+    expect(hypot(Infinity, NaN)).toBe(Infinity);
+    expect(hypot(NaN, -Infinity)).toBe(Infinity);
+    expect(hypot(NaN, 1)).toBeNaN();
+    expect(hypot(0, -0)).toBe(0);
+    expect(hypot(-Number.MIN_VALUE, 0)).toBe(Number.MIN_VALUE);
+    expect(hypot(1e308, 1e308)).toBe(Math.hypot(1e308, 1e308));
   });
 });
