@@ -32,7 +32,7 @@ import { parseScenario } from '../src/sim/scenario';
 import { shadowBench } from './shadow-bench';
 import { replayBench } from './replay-bench';
 import { againstCommit } from './against';
-import { featureCosts } from './feature-cost';
+import { detMathCost, featureCosts } from './feature-cost';
 import { execFileSync } from 'node:child_process';
 
 const quick = process.argv.includes('--quick');
@@ -259,6 +259,7 @@ async function main(): Promise<void> {
           quick ? 7 : 11,
         ));
   const features = await featureCosts(mixedDrive, DT, quick ? 100_000 : 300_000, quick ? 5 : 9);
+  const detMath = await detMathCost(mixedDrive, DT, quick ? 100_000 : 300_000, quick ? 5 : 9);
   const mixed = stepsPerSecond(mixedDrive, n, 'lecture');
   const worst = stepsPerSecond(drift, n, 'lecture');
   const mfMixed = stepsPerSecond(mixedDrive, n, 'magicFormula');
@@ -338,6 +339,11 @@ async function main(): Promise<void> {
       `${f.ratio.toFixed(3)} × the step without its code (${f.nsFull.toFixed(0)} / ${f.nsStripped.toFixed(0)} ns)`,
       '≤ 1.02 ×',
     ]),
+    ...detMath.map((d): [string, string, string] => [
+      `det-math (deterministic trig), ${d.car}`,
+      `${d.ratio.toFixed(3)} × the step on the engine's Math (${d.nsDet.toFixed(0)} / ${d.nsMath.toFixed(0)} ns)`,
+      '(a few per cent)',
+    ]),
     ...against.map((a): [string, string, string] => [
       `default car vs ${againstRev}, ${a.drive}`,
       `${a.ratio.toFixed(3)} × (${a.nsHere.toFixed(0)} ns here, ${a.nsThere.toFixed(0)} ns there; alternating rounds)`,
@@ -371,6 +377,7 @@ async function main(): Promise<void> {
       cliWithCsv60sMs: +(cli.withCsvS * 1000).toFixed(1),
       labAllDefaultCarS: +lab.toFixed(3),
       switchedOffCost: Object.fromEntries(features.map((f) => [f.feature, +f.ratio.toFixed(4)])),
+      detMathCost: Object.fromEntries(detMath.map((d) => [d.car, +d.ratio.toFixed(4)])),
       ...(againstRev === undefined
         ? {}
         : {

@@ -10,6 +10,9 @@
  * rounds (bench/physics-tree.ts). The ratio full / stripped is the feature's cost while off
  * (1.00: nothing; the target is ≤ 1.02). Code of a feature outside its flags' branches is in
  * both trees and is not counted here.
+ *
+ * `detMathCost` times the step against a copy whose det-math.ts (the deterministic atan, atan2,
+ * sin, cos and hypot) is the engine's own `Math`: what determinism costs the step.
  */
 import { cpSync, mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -108,4 +111,74 @@ export async function featureCosts(
     }
   }
   return rows;
+}
+
+/** det-math.ts's interface backed by the engine's `Math` (for `detMathCost` only). */
+const MATH_DET = `
+const IO = new Float64Array(2);
+export const DET_IO = IO;
+export function sinIO() { IO[0] = Math.sin(IO[0]); }
+export function cosIO() { IO[0] = Math.cos(IO[0]); }
+export function atanIO() { IO[0] = Math.atan(IO[0]); }
+export function atan2IO() { IO[0] = Math.atan2(IO[0], IO[1]); }
+export const sin = Math.sin;
+export const cos = Math.cos;
+export const atan = Math.atan;
+export const atan2 = Math.atan2;
+export const hypot = Math.hypot;
+`;
+
+/** One row of `detMathCost`: the car, ns per step with det-math and with `Math`, their ratio. */
+export interface DetMathRow {
+  car: string;
+  nsDet: number;
+  nsMath: number;
+  ratio: number;
+}
+
+/**
+ * The step with det-math.ts against the same step on the engine's `Math`, on `script`, for the
+ * default car and for the Magic Formula tyre with a relaxation length (the most trig per step).
+ */
+export async function detMathCost(
+  script: (i: number, c: TreeControls) => void,
+  dtS: number,
+  stepsPerRound: number,
+  rounds: number,
+): Promise<DetMathRow[]> {
+  const repo = resolve(import.meta.dirname, '..');
+  const dir = mkdtempSync(join(tmpdir(), 'bench-det-math-'));
+  try {
+    cpSync(join(repo, 'src', 'physics'), join(dir, 'src', 'physics'), { recursive: true });
+    cpSync(join(repo, 'package.json'), join(dir, 'package.json'));
+    writeFileSync(join(dir, 'src', 'physics', 'det-math.ts'), MATH_DET);
+    const det = await loadPhysicsTree(repo);
+    const math = await loadPhysicsTree(dir);
+    const controls = controlTable(script, 20_000);
+    const cars: { car: string; patch?: (p: Record<string, Record<string, unknown>>) => void }[] = [
+      { car: 'default car' },
+      {
+        car: 'Magic Formula tyre, relaxation 0.3 m',
+        patch: (p) => {
+          p.model!.tyre = 'magicFormula';
+          p.tyres!.relaxationLengthM = 0.3;
+        },
+      },
+    ];
+    return cars.map(({ car, patch }) => {
+      const [nsDet, nsMath] = alternatingNsPerStep(
+        [
+          { label: 'det-math', car: det.car('corvette', patch) },
+          { label: 'Math', car: math.car('corvette', patch) },
+        ],
+        controls,
+        dtS,
+        stepsPerRound,
+        rounds,
+      );
+      return { car, nsDet: nsDet!, nsMath: nsMath!, ratio: nsDet! / nsMath! };
+    });
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
 }
