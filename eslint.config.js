@@ -32,6 +32,19 @@ const APPROXIMATED_MATH = [
   'tanh',
 ];
 
+/** `no-restricted-properties` entries for APPROXIMATED_MATH. */
+const NO_APPROXIMATED_MATH = APPROXIMATED_MATH.map((property) => ({
+  object: 'Math',
+  property,
+  message: `Math.${property} is approximated differently by each engine and CPU: use det-math.ts.`,
+}));
+
+/** `no-restricted-syntax` entry for `**` and `**=`. */
+const NO_POWER = {
+  selector: "BinaryExpression[operator='**'], AssignmentExpression[operator='**=']",
+  message: '** is approximated differently by each engine and CPU: multiply.',
+};
+
 export default tseslint.config(
   { ignores: ['dist/', 'node_modules/', 'test-results/', 'coverage/'] },
   js.configs.recommended,
@@ -75,19 +88,9 @@ export default tseslint.config(
         // Bit-identical in every engine and on every CPU: ECMAScript leaves these functions
         // implementation-approximated; det-math.ts has atan, atan2, sin and cos in plain
         // arithmetic (README, Determinism).
-        ...APPROXIMATED_MATH.map((property) => ({
-          object: 'Math',
-          property,
-          message: `Math.${property} is approximated differently by each engine and CPU: use det-math.ts.`,
-        })),
+        ...NO_APPROXIMATED_MATH,
       ],
-      'no-restricted-syntax': [
-        'error',
-        {
-          selector: "BinaryExpression[operator='**'], AssignmentExpression[operator='**=']",
-          message: '** is approximated differently by each engine and CPU: multiply.',
-        },
-      ],
+      'no-restricted-syntax': ['error', NO_POWER],
     },
   },
   {
@@ -96,21 +99,8 @@ export default tseslint.config(
     files: ['src/lab/**/*.ts'],
     ignores: ['src/lab/lab-scenery.ts'],
     rules: {
-      'no-restricted-properties': [
-        'error',
-        ...APPROXIMATED_MATH.map((property) => ({
-          object: 'Math',
-          property,
-          message: `Math.${property} is approximated differently by each engine and CPU: use det-math.ts.`,
-        })),
-      ],
-      'no-restricted-syntax': [
-        'error',
-        {
-          selector: "BinaryExpression[operator='**'], AssignmentExpression[operator='**=']",
-          message: '** is approximated differently by each engine and CPU: multiply.',
-        },
-      ],
+      'no-restricted-properties': ['error', ...NO_APPROXIMATED_MATH],
+      'no-restricted-syntax': ['error', NO_POWER],
     },
   },
 );
