@@ -2,7 +2,7 @@
  * A drive on the page is a scenario the simulator reproduces bit for bit: drive with the keys
  * in headless Chromium (throttle, steering both ways, a shift, braking), pause, take the
  * recording from the hook (`run.scenario()`), run it through the runner the CLI uses, and get
- * the page's final position and heading to 1e-9 (in fact exactly).
+ * the page's final position and heading exactly (the same bits: README, Determinism).
  */
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -61,9 +61,9 @@ describe.skipIf(!available)('a recorded drive', () => {
     expect(Math.hypot(x - scenario.initial.x, y - scenario.initial.y)).toBeGreaterThan(5);
     const run = runScenario(parseScenario(JSON.parse(JSON.stringify(scenario))), 1, () => {});
     expect(run.state.timeS).toBeCloseTo(t, 6);
-    expect(Math.abs(run.state.xM - x)).toBeLessThanOrEqual(1e-9);
-    expect(Math.abs(run.state.yM - y)).toBeLessThanOrEqual(1e-9);
-    expect(Math.abs(run.state.headingRad - heading)).toBeLessThanOrEqual(1e-9);
+    expect(run.state.xM).toBe(x);
+    expect(run.state.yM).toBe(y);
+    expect(run.state.headingRad).toBe(heading);
     await page.keyboard.press('p');
     expect(errors).toEqual([]);
   }, 60_000);
