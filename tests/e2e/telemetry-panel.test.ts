@@ -55,6 +55,26 @@ function legend(page: Page, chart: string): Promise<Record<string, string>> {
   }, chart);
 }
 
+/**
+ * Waits until a chart's legend shows `want` beside `label`. A legend follows the data a redraw
+ * later, and on a busy machine the quality ladder halves or quarters the charts' rate, so a
+ * fixed wait can read the value before (seen once: the gear still 1 after a shift).
+ */
+async function legendShows(page: Page, chart: string, label: string, want: string): Promise<void> {
+  await page.waitForFunction(
+    ([id, lb, w]) =>
+      Array.from(
+        document.querySelectorAll(`.tm-chart[data-chart="${id}"] .u-legend .u-series`),
+      ).some(
+        (r) =>
+          r.querySelector('.u-label')?.textContent === lb &&
+          r.querySelector('.u-value')?.textContent === w,
+      ),
+    [chart, label, want] as const,
+    { timeout: 5000, polling: 20 },
+  );
+}
+
 /** The panel's status lines, in order. */
 function statusLines(page: Page): Promise<string[]> {
   return page.evaluate(() =>
@@ -220,7 +240,7 @@ describe.skipIf(!available)('telemetry and parameter panel in headless Chromium'
     // A shift: the recorder and the engine chart's step line follow.
     await page.keyboard.press('e');
     await until(page, 'h.telemetry.latest("gear") === 2');
-    await wait(300);
+    await legendShows(page, 'engine', 'gear', '2');
     expect((await legend(page, 'engine')).gear).toBe('2');
     await page.keyboard.up('ArrowUp');
   });
