@@ -13,7 +13,7 @@
  *    step is bit for bit the one without the aids.
  */
 import fc from 'fast-check';
-import { describe, expect, it } from 'vitest';
+import { beforeAll, describe, expect, it } from 'vitest';
 import type { CarConfig } from '../../src/physics/config';
 import { loadSensitiveMu } from '../../src/physics/magic-formula';
 import type { ParamPatch } from '../../src/physics/schema';
@@ -274,8 +274,12 @@ describe('traction control', () => {
 describe('stability control, FMVSS 126 sine with dwell', () => {
   const plain = car('corvette');
   const withEsc = car('corvette', { aids: { esc: true } });
-  // A is the vehicle's, from the slowly increasing steer without ESC (S7.6).
-  const a = slowlyIncreasingSteerA(plain);
+  // A is the vehicle's, from the slowly increasing steer without ESC (S7.6). Found in beforeAll,
+  // not while the tests are collected (issue 26): a filtered or listing run does not drive it.
+  let a = Number.NaN;
+  beforeAll(() => {
+    a = slowlyIncreasingSteerA(plain);
+  });
 
   it('finds A, the wheel angle of 0.3 g at 80 km/h, near the linear model’s', () => {
     // Linear bicycle model: a_y = v·r, r = v·δ/(L + K·v²), K = (1/C_a,f − 1/C_a,r)/g.
