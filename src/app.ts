@@ -32,7 +32,6 @@ import { DriverInput } from './input/driver';
 import { GamepadInput } from './input/gamepad';
 import { KeyboardInput } from './input/keyboard';
 import { steerRefSpeedMps } from './input/shaping';
-import { attachWheelZoom } from './input/wheel-zoom';
 import type { TouchInput } from './input/touch';
 import { type CarConfig, compileConfig } from './physics/config';
 import { LIMITER_BAND_RPM } from './physics/engine';
@@ -49,7 +48,6 @@ import {
 } from './physics/state';
 import { DEFAULT_DT_S, step } from './physics/step';
 import { DEFAULT_PX_PER_M } from './render/camera';
-import { fitCanvas } from './render/canvas-fit';
 import { FrameBusyProbe } from './render/frame-busy';
 import { FrameView } from './render/frame-view';
 import { AdaptiveRenderScale } from './render/render-scale';
@@ -67,6 +65,7 @@ import { quantizeControls } from './sim/control-stream';
 import { type SetupFile, setupToObject } from './ui/setup-codec';
 import { setupOf } from './ui/setup-core';
 import type { AppElements, AppEnv, AppOptions, FrameInfo, FrameListener } from './app-types';
+import { attachPageEvents } from './app-page-events';
 import type { LoopEvent, StepListener } from './app-types';
 import { ordinal, subscribe } from './app-util';
 
@@ -571,36 +570,17 @@ export class App {
   private readonly onAction = (action: InputAction): void => ACTIONS[action](this);
 
   private attachDom(): void {
-    const win = this.win;
-    const doc = win.document;
-    const canvas = this.elements.canvas;
-    const onVisibility = (): void => {
-      this.sound.setHidden(doc.hidden);
-      // The clock stood still for the simulation while the tab was away: no catch-up.
-      this.loop.resync();
-      this.stats.resync();
-      this.wholeFrameStats.resync();
-    };
-    doc.addEventListener('visibilitychange', onVisibility);
-    const onBlur = (): void => {
-      this.gamepad?.releaseAll();
-      this.touch?.releaseAll();
-    };
-    win.addEventListener('blur', onBlur);
-    const pad = this.gamepad;
-    if (pad) {
-      pad.awake = false;
-      const onPad = (): void => {
-        pad.awake = true;
-      };
-      win.addEventListener('gamepadconnected', onPad);
-      this.cleanups.push(() => win.removeEventListener('gamepadconnected', onPad));
-    }
     this.cleanups.push(
-      attachWheelZoom(canvas, this.renderer.camera),
-      () => doc.removeEventListener('visibilitychange', onVisibility),
-      () => win.removeEventListener('blur', onBlur),
-      fitCanvas(win, canvas, this.renderer),
+      ...attachPageEvents({
+        win: this.win,
+        canvas: this.elements.canvas,
+        sound: this.sound,
+        loop: this.loop,
+        stats: [this.stats, this.wholeFrameStats],
+        gamepad: this.gamepad,
+        touch: this.touch,
+        renderer: this.renderer,
+      }),
     );
   }
 }
