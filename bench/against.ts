@@ -9,12 +9,7 @@ import { execFileSync } from 'node:child_process';
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
-import {
-  alternatingNsPerStep,
-  controlTable,
-  loadPhysicsTree,
-  type TreeControls,
-} from './physics-tree';
+import { compareTrees, controlTable, loadPhysicsTree, type TreeControls } from './physics-tree';
 
 /** One comparison row: the drive, ns per step here and at REV, and here / REV. */
 export interface AgainstRow {
@@ -58,17 +53,17 @@ export async function againstCommit(
     const there = await loadPhysicsTree(wt.dir);
     return drives.map(({ name, script }) => {
       const controls = controlTable(script, 20_000);
-      const [nsHere, nsThere] = alternatingNsPerStep(
-        [
-          { label: 'here', car: here.car(presetId) },
-          { label: rev, car: there.car(presetId) },
-        ],
+      const t = compareTrees(
+        here,
+        there,
+        presetId,
+        undefined,
         controls,
         dtS,
         stepsPerRound,
         rounds,
       );
-      return { drive: name, nsHere: nsHere!, nsThere: nsThere!, ratio: nsHere! / nsThere! };
+      return { drive: name, nsHere: t.nsA, nsThere: t.nsB, ratio: t.ratio };
     });
   } finally {
     wt.remove();

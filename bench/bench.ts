@@ -33,6 +33,7 @@ import { shadowBench } from './shadow-bench';
 import { replayBench } from './replay-bench';
 import { againstCommit } from './against';
 import { detMathCost, featureCosts } from './feature-cost';
+import { controlTable } from './physics-tree';
 import { execFileSync } from 'node:child_process';
 
 const quick = process.argv.includes('--quick');
@@ -59,18 +60,6 @@ function drift(i: number, c: Controls): void {
   c.brake = 0;
   c.steer = (i & 4095) < 2048 ? 0.2 : -0.2;
   c.handbrake = 0;
-}
-
-/** The script's controls for one cycle of `period` steps, as a table (so that timing the
- * step does not time the script's own arithmetic). */
-function table(script: (i: number, c: Controls) => void, period: number): Controls[] {
-  const out: Controls[] = [];
-  for (let i = 0; i < period; i++) {
-    const c: Controls = { throttle: 0, brake: 0, steer: 0, handbrake: 0 };
-    script(i, c);
-    out.push(c);
-  }
-  return out;
 }
 
 type Tyre = ModelParams['tyre'];
@@ -115,7 +104,7 @@ function stepsPerSecond(script: (i: number, c: Controls) => void, n: number, tyr
   const cfg = carOn(tyre);
   const s = createState(cfg);
   const period = 20_000;
-  const controls = table(script, period);
+  const controls = controlTable(script, period);
   for (let i = 0; i < 200_000; i++) step(s, controls[i % period]!, cfg, DT);
   // The best of five rounds: other work on a shared machine only ever slows a round down.
   let best = 0;
@@ -140,7 +129,7 @@ function pairedStepsPerSecond(
   b: Car,
 ): [number, number] {
   const period = 20_000;
-  const controls = table(script, period);
+  const controls = controlTable(script, period);
   const runs = [a, b].map((tyre) => {
     const cfg = carOn(tyre);
     const s = createState(cfg);

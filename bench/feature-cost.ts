@@ -17,12 +17,7 @@
 import { cpSync, mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
-import {
-  alternatingNsPerStep,
-  controlTable,
-  loadPhysicsTree,
-  type TreeControls,
-} from './physics-tree';
+import { compareTrees, controlTable, loadPhysicsTree, type TreeControls } from './physics-tree';
 
 /** Each feature and the working record's flags that gate its code. */
 export const FEATURE_FLAGS: readonly { feature: string; flags: readonly string[] }[] = [
@@ -90,22 +85,17 @@ export async function featureCosts(
         if (!seen.has(flag)) throw new Error(`feature cost: no x.${flag} in src/physics`);
       }
       const stripped = await loadPhysicsTree(dir);
-      const [nsFull, nsStripped] = alternatingNsPerStep(
-        [
-          { label: 'full', car: full.car(presetId) },
-          { label: feature, car: stripped.car(presetId) },
-        ],
+      const t = compareTrees(
+        full,
+        stripped,
+        presetId,
+        undefined,
         controls,
         dtS,
         stepsPerRound,
         rounds,
       );
-      rows.push({
-        feature,
-        nsFull: nsFull!,
-        nsStripped: nsStripped!,
-        ratio: nsFull! / nsStripped!,
-      });
+      rows.push({ feature, nsFull: t.nsA, nsStripped: t.nsB, ratio: t.ratio });
     } finally {
       rmSync(dir, { recursive: true, force: true });
     }
@@ -166,17 +156,8 @@ export async function detMathCost(
       },
     ];
     return cars.map(({ car, patch }) => {
-      const [nsDet, nsMath] = alternatingNsPerStep(
-        [
-          { label: 'det-math', car: det.car('corvette', patch) },
-          { label: 'Math', car: math.car('corvette', patch) },
-        ],
-        controls,
-        dtS,
-        stepsPerRound,
-        rounds,
-      );
-      return { car, nsDet: nsDet!, nsMath: nsMath!, ratio: nsDet! / nsMath! };
+      const t = compareTrees(det, math, 'corvette', patch, controls, dtS, stepsPerRound, rounds);
+      return { car, nsDet: t.nsA, nsMath: t.nsB, ratio: t.ratio };
     });
   } finally {
     rmSync(dir, { recursive: true, force: true });

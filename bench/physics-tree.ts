@@ -120,3 +120,38 @@ export function alternatingNsPerStep(
   });
   return best;
 }
+
+/** ns per step of one car on two trees, and the first's over the second's. */
+export interface TreePair {
+  nsA: number;
+  nsB: number;
+  ratio: number;
+}
+
+/**
+ * The same car (preset `presetId`, `patch` applied) on trees `a` and `b`, on the same controls
+ * in alternating rounds (`alternatingNsPerStep`): what every tree-against-tree row of the bench
+ * measures.
+ */
+export function compareTrees(
+  a: PhysicsTree,
+  b: PhysicsTree,
+  presetId: string,
+  patch: ((params: Record<string, Record<string, unknown>>) => void) | undefined,
+  controls: readonly TreeControls[],
+  dtS: number,
+  stepsPerRound: number,
+  rounds: number,
+): TreePair {
+  const [nsA, nsB] = alternatingNsPerStep(
+    [
+      { label: a.root, car: a.car(presetId, patch) },
+      { label: b.root, car: b.car(presetId, patch) },
+    ],
+    controls,
+    dtS,
+    stepsPerRound,
+    rounds,
+  );
+  return { nsA: nsA!, nsB: nsB!, ratio: nsA! / nsB! };
+}
