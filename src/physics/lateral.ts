@@ -48,9 +48,8 @@ export function stageLateral(s: CarState, cfg: CarConfig, x: StepContext): void 
     const kk = dynamic
       ? mfTyre
         ? share * latSecant[k]!
-        : slideOn[k] !== 0
-          ? lateralStiffnessNPerRad(share * ca, loads[k]!, demand[k]!) * slideRatio[k]!
-          : lateralStiffnessNPerRad(share * ca, loads[k]!, demand[k]!)
+        : lateralStiffnessNPerRad(share * ca, loads[k]!, demand[k]!) *
+          (slideOn[k] !== 0 ? slideRatio[k]! : 1)
       : 0;
     latK[k] = kk;
     latF[k] = -kk * (front ? alphaF : alphaR);
