@@ -179,7 +179,15 @@ export function decodeFragment(fragment: unknown, source = 'link'): DecodedSetup
       }
       const value = eq < 0 ? undefined : safeDecode(piece.slice(eq + 1));
       if (name === undefined || (eq >= 0 && value === undefined)) {
-        c.ignore(shownName, `${shownName}: malformed percent-encoding in "${clip(piece)}"`);
+        // Reported under the parameter's own path where the name is one, as every other report
+        // about a parameter is (the panel and the damaged-link property look there).
+        const dot = name === undefined ? -1 : name.indexOf('.');
+        const known =
+          name !== undefined && dot > 0 && specOf(name.slice(0, dot), name.slice(dot + 1));
+        c.ignore(
+          known ? `params.${name}` : shownName,
+          `${shownName}: malformed percent-encoding in "${clip(piece)}"`,
+        );
         continue;
       }
       if (value === undefined) {
