@@ -101,8 +101,8 @@ export function stageLateral(s: CarState, cfg: CarConfig, x: StepContext): void 
       : 1 / x.denomR;
   x.daF = daF;
   x.daR = daR;
-  x.kf = relax ? kFront * daF + latRelax[4]! : kFront * daF;
-  x.kr = relax ? kRear * daR + latRelax[5]! : kRear * daR;
+  x.kf = relax && dynamic ? kFront * daF + latRelax[4]! : kFront * daF;
+  x.kr = relax && dynamic ? kRear * daR + latRelax[5]! : kRear * daR;
 }
 
 /** Drag −C_drag·v·|v| on the velocity vector; rolling resistance −C_rr·v along the body. */
