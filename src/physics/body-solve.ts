@@ -12,7 +12,7 @@ import * as detMath from './det-math';
 
 // Imports bound once to module constants (see step.ts).
 const { DET_IO, cosIO: detCosIO, sinIO: detSinIO } = detMath;
-const { RL, WHEEL_COUNT } = config;
+const { RL, WHEEL_COUNT, copyWheels } = config;
 const { trig, rotation } = rotations;
 
 /**
@@ -271,6 +271,8 @@ export function stageEndForces(s: CarState, cfg: CarConfig, x: StepContext): voi
   const { cosD, sinD, dvx, dvy, dyr } = x;
   const { ex2, longC, wheelResp, groundSpeed, relaxQc, relaxGain, dvWheel, pairOn, pairDen } = x;
   const longF = s.tyreForceLongN;
+  copyWheels(x.omegaSolve, s.wheelOmegaRadps);
+  copyWheels(x.forceSolve, longF);
   for (let k = 0; k < WHEEL_COUNT; k++) {
     const front = k < RL;
     dvWheel[k] = (front ? cosD * dvx + sinD * dvy : dvx) + ex2[k]! * dyr;

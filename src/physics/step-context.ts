@@ -6,6 +6,7 @@
  * boxed on the heap where a call is not inlined.
  */
 import { WHEEL_COUNT } from './config';
+import { type EngineEval, createEngineEval } from './engine';
 import { NO_GEAR_REQUEST } from './gearbox';
 
 export interface StepContext {
@@ -54,6 +55,12 @@ export interface StepContext {
   denomR: number;
   /** The blend's dynamic share, 0…1 (1 outside the blend). */
   share: number;
+  /**
+   * The lecture's drive (torques.ts): the engine's torque at the rpm the driven wheels impose,
+   * its in/out record (crank rpm, the rpm looked up on the curve, the curve's torque there and
+   * the crankshaft torque). Not written with a spinning engine (clutch.ts has its own).
+   */
+  engine: EngineEval;
   /** Drive torque at the driven wheels in total, N·m; a body brake force, N. */
   wheelTorque: number;
   bodyBrakeN: number;
@@ -147,6 +154,13 @@ export interface StepContext {
   /** Each wheel's change of ground speed over the step (the body solve's), m/s. */
   dvWheel: Float64Array;
   /**
+   * Each wheel's spin (rad/s) and longitudinal tyre force (N) as the wheel solve and the body
+   * solve left them, before the end-of-step response (stageEndForces): what the equation
+   * inspector shows the end values to be computed from.
+   */
+  omegaSolve: Float64Array;
+  forceSolve: Float64Array;
+  /**
    * Each wheel's spin inertia in this step's wheel solve, kg·m²: I_w, plus its share of the
    * engine's reflected inertia while the clutch holds (clutch.ts); the wheels' start spins in
    * x.omega0 then include the engine's momentum.
@@ -194,6 +208,7 @@ export function createStepContext(): StepContext {
     denomF: 1,
     denomR: 1,
     share: 1,
+    engine: createEngineEval(),
     wheelTorque: 0,
     bodyBrakeN: 0,
     kf: 0,
@@ -243,6 +258,8 @@ export function createStepContext(): StepContext {
     centreP: wheels(),
     centreGain: 0,
     dvWheel: wheels(),
+    omegaSolve: wheels(),
+    forceSolve: wheels(),
     wheelInertia: wheels(),
     clutchOn: false,
   };

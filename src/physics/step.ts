@@ -38,7 +38,7 @@ import * as loadsStage from './loads';
 import * as rotations from './rotation';
 import * as slipAngles from './slip-angles';
 import type { CarState, Controls } from './state';
-import { createStepContext } from './step-context';
+import { type StepContext, createStepContext } from './step-context';
 import * as torques from './torques';
 import * as wheels from './wheels';
 
@@ -67,6 +67,16 @@ export const MAX_DT_S = 1 / 30;
 
 /** The working record of the step, reused for every step and every car. */
 const ctx = createStepContext();
+
+/**
+ * The working record as the last call of `step` left it, read-only: the numbers one stage
+ * handed to the next (the equation inspector, src/inspect, shows a moment from them right
+ * after stepping a copy of the car). Every car shares the record: read it before any car is
+ * stepped again.
+ */
+export function lastStepContext(): Readonly<StepContext> {
+  return ctx;
+}
 
 /**
  * Advances `s` by `dt` seconds under `controls`. `dt` must be in (0, 1/30]; controls are

@@ -13,8 +13,6 @@ const { FL, FR, RL, RR, WHEEL_COUNT } = config;
 const { RADPS_TO_RPM, evalEngineTorque } = engine;
 const { stageEngineDrive } = clutch;
 
-const engineIo: engine.EngineEval = engine.createEngineEval();
-
 /**
  * Drive torque on each wheel, x.driveNm (the total in x.wheelTorque): the engine's torque curve
  * at the rpm the driven wheels impose, through gearbox, differential and efficiency
@@ -50,6 +48,7 @@ function stageLectureDrive(s: CarState, cfg: CarConfig, x: StepContext): void {
   if (p.model.drive === 'engine') {
     // τ_drive = τ_engine · x_g · x_d · n (lecture, engine force)
     if (ratio !== 0) {
+      const engineIo = x.engine;
       engineIo.coupledRpm = coupledRpm;
       engineIo.throttle = throttle;
       evalEngineTorque(cfg, engineIo);
