@@ -11,7 +11,7 @@ import type { StepContext } from './step-context';
 import * as detMath from './det-math';
 
 // Imports bound once to module constants (see step.ts).
-const { DET_IO, cosIO: detCosIO, sinIO: detSinIO } = detMath;
+const { DET_IO, sinCosIO: detSinCosIO } = detMath;
 const { RL, WHEEL_COUNT, copyWheels } = config;
 const { trig, rotation } = rotations;
 
@@ -394,11 +394,9 @@ export function stageIntegrate(s: CarState, cfg: CarConfig, x: StepContext): voi
   s.headingRad += yrNew * dt;
   const dio = DET_IO;
   dio[0] = s.headingRad;
-  detCosIO();
-  const ch = dio[0]!;
-  dio[0] = s.headingRad;
-  detSinIO();
+  detSinCosIO();
   const sh = dio[0]!;
+  const ch = dio[1]!;
   s.xM += (vxNew * ch - vyNew * sh) * dt;
   s.yM += (vxNew * sh + vyNew * ch) * dt;
   s.accelLongMps2 = accelLong;

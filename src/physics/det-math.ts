@@ -53,10 +53,12 @@ const { remPio2 } = reduce;
 // sin, cos (s_sin.c, s_cos.c with k_sin.c, k_cos.c)
 
 /**
- * sin x (q = 0) or cos x (q = 1) of x = IO[0], into IO[0]. s_sin.c and s_cos.c share their
- * structure: with n from the reduction (0 for |x| ≲ π/4), sin x is ±sin y or ±cos y of the
- * reduced y by n mod 4 (0: sin y, 1: cos y, 2: −sin y, 3: −cos y), and cos x takes n + 1. The
- * kernels k_sin.c and k_cos.c are written out here, so that no double crosses a call.
+ * sin x (q = 0) or cos x (q = 1) of x = IO[0], into IO[0]; or both (q = 2): sin x into IO[0]
+ * and cos x into IO[1], from one argument reduction (each bit for bit what q = 0 and q = 1
+ * give). s_sin.c and s_cos.c share their structure: with n from the reduction (0 for
+ * |x| ≲ π/4), sin x is ±sin y or ±cos y of the reduced y by n mod 4 (0: sin y, 1: cos y,
+ * 2: −sin y, 3: −cos y), and cos x takes n + 1. The kernels k_sin.c and k_cos.c are written out
+ * here, so that no double crosses a call.
  *
  * fdlibm's coefficients are written in place, with their names and bit patterns in the
  * comments, and the polynomials are evaluated in fdlibm's order, one Horner step a line.
@@ -67,14 +69,15 @@ function trig(q: number): void {
   let ix = I32[HI]! & 0x7fffffff; // the high word of |x|
   let y = 0; // the tail of the reduced argument
   let iy = 0; // k_sin.c's iy: whether there is a tail
-  let n = q;
+  let n = 0;
   if (ix > 0x3fe921fb) {
     // |x| ≳ π/4: reduce (below, the kernels alone)
     if (ix >= 0x7ff00000) {
       IO[0] = x - x; // Inf or NaN: NaN
+      IO[1] = x - x;
       return;
     }
-    n += remPio2();
+    n = remPio2();
     x = Y[0]!;
     y = Y[1]!;
     iy = 1;
@@ -82,12 +85,15 @@ function trig(q: number): void {
     ix = I32[HI]! & 0x7fffffff;
   }
   const z = x * x;
-  let r: number;
-  if ((n & 1) === 0) {
+  // Which kernels: sin y where n + q is even, cos y where it is odd; both for q = 2.
+  const odd = (n + q) & 1;
+  let ks = 0;
+  let kc = 0;
+  if (q === 2 || odd === 0) {
     // __kernel_sin(x, y, iy): sin(x + y) for |x| ≲ π/4. sin(x)/x − (1 + S1·x² + … + S6·x¹²)
     // is within 2^−58 on [0, π/4]; sin(x + y) ≈ sin x + (1 − x²/2)·y.
     if (ix < 0x3e400000) {
-      r = x; // |x| < 2^−27: sin x = x (keeps −0)
+      ks = x; // |x| < 2^−27: sin x = x (keeps −0)
     } else {
       const v = z * x;
       let p = 1.58969099521155010221e-10; // S6: 0x3DE5D93A, 0x5ACFD57C
@@ -96,39 +102,50 @@ function trig(q: number): void {
       p = -1.98412698298579493134e-4 + z * p; // S3: 0xBF2A01A0, 0x19C161D5
       p = 8.33333333332248946124e-3 + z * p; // S2: 0x3F811111, 0x1110F8A6
       const s1 = -1.66666666666666324348e-1; // S1: 0xBFC55555, 0x55555549
-      r = iy === 0 ? x + v * (s1 + z * p) : x - (z * (0.5 * y - v * p) - y - v * s1);
-    }
-  } else if (ix < 0x3e400000) {
-    r = 1; // __kernel_cos, |x| < 2^−27: cos x = 1
-  } else {
-    // __kernel_cos(x, y): cos(x + y) for |x| ≲ π/4. cos(x) − (1 − x²/2 + C1·x⁴ + … + C6·x¹⁴)
-    // is within 2^−58 on [0, π/4]; cos(x + y) ≈ cos x − x·y.
-    let p = -1.13596475577881948265e-11; // C6: 0xBDA8FAE9, 0xBE8838D4
-    p = 2.0875723212981748279e-9 + z * p; // C5: 0x3E21EE9E, 0xBDB4B1C4
-    p = -2.75573143513906633035e-7 + z * p; // C4: 0xBE927E4F, 0x809C52AD
-    p = 2.48015872894767294178e-5 + z * p; // C3: 0x3EFA01A0, 0x19CB1590
-    p = -1.38888888888741095749e-3 + z * p; // C2: 0xBF56C16C, 0x16C15177
-    p = z * (4.16666666666666019037e-2 + z * p); // C1: 0x3FA55555, 0x5555554C
-    if (ix < 0x3fd33333) {
-      r = 1 - (0.5 * z - (z * p - x * y)); // |x| < 0.3
-    } else {
-      // Subtract qx ≈ |x|/4 (exactly) from both parts for accuracy: 0.28125 above
-      // |x| = 0.78125, else |x|/4 with the low word cleared (INSERT_WORDS(qx, ix − 0x00200000,
-      // 0)), which is |x|/4 truncated to 20 bits after its leading one: |x|/4 is in
-      // [0.075, 0.2], so that is a multiple of 2^−24 below 1/8 and of 2^−23 above. Computed
-      // exactly with a power-of-two scale and Math.floor instead of through the words, whose
-      // two 32-bit stores and 64-bit load stall the CPU's store forwarding.
-      let qx = 0.28125;
-      if (ix <= 0x3fe90000) {
-        const v = (x < 0 ? -x : x) * 0.25;
-        qx = v < 0.125 ? Math.floor(v * 16777216) / 16777216 : Math.floor(v * 8388608) / 8388608;
-      }
-      const iz = 0.5 * z - qx;
-      const a = 1 - qx;
-      r = a - (iz - (z * p - x * y));
+      ks = iy === 0 ? x + v * (s1 + z * p) : x - (z * (0.5 * y - v * p) - y - v * s1);
     }
   }
-  IO[0] = n & 2 ? -r : r;
+  if (q === 2 || odd === 1) {
+    if (ix < 0x3e400000) {
+      kc = 1; // __kernel_cos, |x| < 2^−27: cos x = 1
+    } else {
+      // __kernel_cos(x, y): cos(x + y) for |x| ≲ π/4. cos(x) − (1 − x²/2 + C1·x⁴ + … + C6·x¹⁴)
+      // is within 2^−58 on [0, π/4]; cos(x + y) ≈ cos x − x·y.
+      let p = -1.13596475577881948265e-11; // C6: 0xBDA8FAE9, 0xBE8838D4
+      p = 2.0875723212981748279e-9 + z * p; // C5: 0x3E21EE9E, 0xBDB4B1C4
+      p = -2.75573143513906633035e-7 + z * p; // C4: 0xBE927E4F, 0x809C52AD
+      p = 2.48015872894767294178e-5 + z * p; // C3: 0x3EFA01A0, 0x19CB1590
+      p = -1.38888888888741095749e-3 + z * p; // C2: 0xBF56C16C, 0x16C15177
+      p = z * (4.16666666666666019037e-2 + z * p); // C1: 0x3FA55555, 0x5555554C
+      if (ix < 0x3fd33333) {
+        kc = 1 - (0.5 * z - (z * p - x * y)); // |x| < 0.3
+      } else {
+        // Subtract qx ≈ |x|/4 (exactly) from both parts for accuracy: 0.28125 above
+        // |x| = 0.78125, else |x|/4 with the low word cleared (INSERT_WORDS(qx, ix − 0x00200000,
+        // 0)), which is |x|/4 truncated to 20 bits after its leading one: |x|/4 is in
+        // [0.075, 0.2], so that is a multiple of 2^−24 below 1/8 and of 2^−23 above. Computed
+        // exactly with a power-of-two scale and Math.floor instead of through the words, whose
+        // two 32-bit stores and 64-bit load stall the CPU's store forwarding.
+        let qx = 0.28125;
+        if (ix <= 0x3fe90000) {
+          const v = (x < 0 ? -x : x) * 0.25;
+          qx = v < 0.125 ? Math.floor(v * 16777216) / 16777216 : Math.floor(v * 8388608) / 8388608;
+        }
+        const iz = 0.5 * z - qx;
+        const a = 1 - qx;
+        kc = a - (iz - (z * p - x * y));
+      }
+    }
+  }
+  if (q === 2) {
+    IO[0] = n & 2 ? -((n & 1) === 0 ? ks : kc) : (n & 1) === 0 ? ks : kc;
+    const m = n + 1;
+    IO[1] = m & 2 ? -((m & 1) === 0 ? ks : kc) : (m & 1) === 0 ? ks : kc;
+  } else {
+    const m = n + q;
+    const r = odd === 0 ? ks : kc;
+    IO[0] = m & 2 ? -r : r;
+  }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -361,6 +378,14 @@ export function sinIO(): void {
 /** DET_IO[0] = cos(DET_IO[0]) ({@link cos}). */
 export function cosIO(): void {
   trig(1);
+}
+
+/**
+ * DET_IO[0] = sin x and DET_IO[1] = cos x of x = DET_IO[0], from one argument reduction: bit
+ * for bit what {@link sinIO} and {@link cosIO} give, for about the cost of one of them.
+ */
+export function sinCosIO(): void {
+  trig(2);
 }
 
 export { atanIO, atan2IO };

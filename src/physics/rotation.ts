@@ -8,7 +8,7 @@
 import * as detMath from './det-math';
 
 // Imports bound once to module constants (see step.ts).
-const { DET_IO, cosIO: detCosIO, sinIO: detSinIO } = detMath;
+const { DET_IO, sinCosIO: detSinCosIO } = detMath;
 
 /** [δ, cos δ, sin δ, cos θ, sin θ, θ]. */
 export const trig = Float64Array.of(0, 1, 0, 1, 0, 0);
@@ -35,11 +35,8 @@ export function rotation(): void {
  */
 export function trigCosSin(from: number, to: number): void {
   const dio = DET_IO;
-  const angle = trig[from]!;
-  dio[0] = angle;
-  detCosIO();
-  trig[to] = dio[0]!;
-  dio[0] = angle;
-  detSinIO();
+  dio[0] = trig[from]!;
+  detSinCosIO();
+  trig[to] = dio[1]!;
   trig[to + 1] = dio[0]!;
 }

@@ -22,7 +22,7 @@ const numbers = (m: InspectMoment): number[] =>
 describe('a recorded moment', () => {
   it('re-simulated from the keyframes, equals the live car’s moment at that step', () => {
     const cfg = compileConfig(presetParams('corvette'));
-    const initial = { speedMps: 3, gear: 1 };
+    const initial = { speedMps: 3, gear: 1, xM: 0, yM: 0, headingRad: 0 };
     const s = createState(cfg, initial);
     const rec = new DriveRecording();
     rec.start('corvette', {}, initial, 0.001);

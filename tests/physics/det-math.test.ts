@@ -14,7 +14,7 @@
 import { createHash } from 'node:crypto';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { atan, atan2, cos, hypot, sin } from '../../src/physics/det-math';
+import { DET_IO, atan, atan2, cos, hypot, sin, sinCosIO } from '../../src/physics/det-math';
 
 const X64 = process.arch === 'x64';
 const V8_MAJOR = Number(process.versions.v8.split('.')[0]);
@@ -281,6 +281,28 @@ describe('det-math properties (fast-check)', () => {
       fc.property(fc.double(), fc.double(), (y, x) => {
         expect(agrees('atan2', atan2(y, x), Math.atan2(y, x)), `atan2(${y}, ${x})`).toBe(true);
       }),
+      { numRuns },
+    );
+  });
+
+  it('sinCosIO gives sin and cos bit for bit, from one reduction', () => {
+    const check = (x: number): void => {
+      DET_IO[0] = x;
+      sinCosIO();
+      expect(Object.is(DET_IO[0], sin(x)), `sin(${x})`).toBe(true);
+      expect(Object.is(DET_IO[1], cos(x)), `cos(${x})`).toBe(true);
+    };
+    for (const x of [0, -0, 1e-30, Math.PI / 4, 0.785398, 3 * Math.PI, 1e22, -1e300, Infinity, NaN])
+      check(x);
+    // Every quadrant of the reduction, and the headings a car reaches (hundreds of turns).
+    for (let k = -8; k <= 8; k++)
+      for (const d of [-1e-9, 0, 1e-9, 0.3]) check((k * Math.PI) / 2 + d);
+    fc.assert(
+      fc.property(fc.double(), (x) => check(x)),
+      { numRuns },
+    );
+    fc.assert(
+      fc.property(fc.double({ min: -5000, max: 5000, noNaN: true }), (x) => check(x)),
       { numRuns },
     );
   });
