@@ -1,6 +1,7 @@
 /**
  * The headless simulator: `npm run sim -- scenario.json [--format csv|json] [--out FILE] [--every N]`,
- * and the test-track lab: `npm run sim -- --test NAME|all [SETUP.json] [--format json|csv]`.
+ * the test-track lab: `npm run sim -- --test NAME|all [SETUP.json] [--format json|csv]`, and a
+ * lesson's demonstration: `npm run sim -- --lesson ID [SETUP.json]`.
  *
  * Runs a scenario file on the same physics as the page and writes telemetry, or flies the
  * lab's standard manoeuvres (src/lab/) on a setup and writes their results beside theory. Bad
@@ -10,6 +11,8 @@
  */
 import { closeSync, openSync, readFileSync, renameSync, rmSync, writeSync } from 'node:fs';
 import { LAB_TESTS, LabError, type LabReport, labCsv, runAll, runTest } from '../lab/lab';
+import { LESSONS } from '../lessons/catalogue';
+import { runLesson } from '../lessons/run';
 import { CHANNELS } from '../physics/channels';
 import { DEFAULT_PRESET, PRESETS, presetParams } from '../physics/presets';
 import { type ParamSpec, listParams } from '../physics/schema';
@@ -21,7 +24,8 @@ import { type Scenario, parseScenario } from '../sim/scenario';
 
 const USAGE = `usage: npm run sim -- SCENARIO.json [--format csv|json] [--out FILE] [--every N]
        npm run sim -- --test NAME|all [SETUP.json] [--format json|csv] [--out FILE]
-       npm run sim -- --list-params | --list-channels | --list-presets | --list-tests
+       npm run sim -- --lesson ID|all [SETUP.json] [--out FILE]
+       npm run sim -- --list-params | --list-channels | --list-presets | --list-tests | --list-lessons
 
 Runs a scenario file on the car model and writes its telemetry (CSV to stdout by default).
   --format csv|json   output format (default: csv, or json when --out ends in .json;
@@ -31,10 +35,14 @@ Runs a scenario file on the car model and writes its telemetry (CSV to stdout by
   --test NAME|all     fly a test-track manoeuvre (or all of them) on the scenario's preset,
                       params and dt (the default car at 1 ms without a file); writes results,
                       theory and series
+  --lesson ID|all     play a lesson's demonstration on the scenario's preset and params (the
+                      default car without a file): its prediction, its measurement and
+                      whether they agree within its tolerance, as JSON
   --list-params       print every parameter: group.key, unit, default, range, description
   --list-channels     print every telemetry channel with its unit
   --list-presets      print the presets
   --list-tests        print the test-track manoeuvres
+  --list-lessons      print the lessons
   --help              print this text`;
 
 /** A problem with the command line or the scenario: exit code 2, no stack trace. */
@@ -46,7 +54,8 @@ interface Options {
   out?: string;
   every?: number;
   test?: string;
-  list?: 'params' | 'channels' | 'presets' | 'tests';
+  lesson?: string;
+  list?: 'params' | 'channels' | 'presets' | 'tests' | 'lessons';
   help: boolean;
 }
 
@@ -85,6 +94,12 @@ function parseArgs(argv: string[]): Options {
         break;
       case '--list-tests':
         o.list = 'tests';
+        break;
+      case '--lesson':
+        o.lesson = value(i++, a);
+        break;
+      case '--list-lessons':
+        o.list = 'lessons';
         break;
       case '--list-params':
         o.list = 'params';
@@ -144,7 +159,13 @@ function table(rows: string[][]): string {
     .join('\n');
 }
 
-function listText(what: 'params' | 'channels' | 'presets' | 'tests'): string {
+function listText(what: 'params' | 'channels' | 'presets' | 'tests' | 'lessons'): string {
+  if (what === 'lessons') {
+    return table([
+      ['lesson', 'chapter', 'title'],
+      ...LESSONS.map((l) => [l.id, l.chapter, l.title]),
+    ]);
+  }
   if (what === 'tests') {
     return table([['test', 'description'], ...LAB_TESTS.map((t) => [t.name, t.description])]);
   }
@@ -207,7 +228,10 @@ function main(argv: string[]): number {
     writeAll(1, `${listText(o.list)}\n`);
     return 0;
   }
+  if (o.test !== undefined && o.lesson !== undefined)
+    throw new UsageError('--test and --lesson cannot be given together');
   if (o.test !== undefined) return labMain(o);
+  if (o.lesson !== undefined) return lessonMain(o);
   if (o.scenarioPath === undefined) throw new UsageError('no scenario file given');
   const scenario = loadScenario(o.scenarioPath);
   const format: TelemetryFormat = o.format ?? (o.out?.endsWith('.json') ? 'json' : 'csv');
@@ -291,6 +315,35 @@ function labMain(o: Options): number {
       ? labCsv(reports)
       : `${JSON.stringify(name === 'all' ? reports : reports[0])}\n`;
   writeOutput(o.out, (fd) => writeAll(fd, text));
+  return 0;
+}
+
+/** `--lesson ID|all`: the demonstration's prediction and measurement, as JSON. */
+function lessonMain(o: Options): number {
+  const id = o.lesson!;
+  const lessons = id === 'all' ? LESSONS : LESSONS.filter((l) => l.id === id);
+  if (lessons.length === 0) {
+    throw new UsageError(
+      `--lesson: unknown lesson "${id}"; expected one of ${LESSONS.map((l) => l.id).join(', ')} or all`,
+    );
+  }
+  if (o.every !== undefined)
+    throw new UsageError('--every applies to scenario runs, not to --lesson');
+  if (o.format !== undefined && o.format !== 'json')
+    throw new UsageError(`--format: a lesson's result is JSON; "${o.format}" is not allowed`);
+  const scenario = o.scenarioPath === undefined ? undefined : loadScenario(o.scenarioPath);
+  const preset = scenario?.presetId ?? DEFAULT_PRESET;
+  const results = lessons.map((lesson) => ({
+    preset,
+    ...runLesson(
+      lesson,
+      preset,
+      scenario?.params ?? presetParams(DEFAULT_PRESET),
+      scenario?.dtS ?? DEFAULT_DT_S,
+    ),
+  }));
+  const text = JSON.stringify(id === 'all' ? results : results[0]);
+  writeOutput(o.out, (fd) => writeAll(fd, `${text}\n`));
   return 0;
 }
 
