@@ -20,6 +20,8 @@
  *    recording (a keyframe index, src/sim/keyframes.ts); a listener that follows the recording
  *    (a shadow car) restores its own state at that index, then follows the steps re-simulated
  *    from there through `onStep` like any other steps.
+ *  - `onInputAction(fn)`: after the App ran a one-shot key, gamepad or touch action (the
+ *    equation inspector's key, which the App leaves to its panel).
  * Replay (`app.replay`, src/sim/replay.ts): in its "replay" mode the steps take their controls
  * from the recording instead of the input and the recording is not extended; play and pause
  * are the loop's `resume()` and `pause()`, `stepFrame()` steps it one frame forward.
@@ -127,6 +129,7 @@ export class App {
   private readonly loopListeners: ((e: LoopEvent) => void)[] = [];
   private readonly recordingListeners: ((from: Readonly<InitialState>) => void)[] = [];
   private readonly seekListeners: ((stepIndex: number) => void)[] = [];
+  private readonly actionListeners: ((action: InputAction) => void)[] = [];
   private readonly view: FrameView;
   private readonly frameInfo: FrameInfo = {
     nowMs: 0,
@@ -415,6 +418,10 @@ export class App {
   onSeek(fn: (stepIndex: number) => void): () => void {
     return subscribe(this.seekListeners, fn);
   }
+  /** Subscribes to the one-shot actions, after the App ran them; returns the unsubscribe function. */
+  onInputAction(fn: (action: InputAction) => void): () => void {
+    return subscribe(this.actionListeners, fn);
+  }
   /** Subscribes to the loop's pause, resume and single steps; returns the unsubscribe function. */
   onLoop(fn: (e: LoopEvent) => void): () => void {
     return subscribe(this.loopListeners, fn);
@@ -567,7 +574,10 @@ export class App {
   }
 
   /** Handles a one-shot key, gamepad or on-screen button (the table in ./ui/actions). */
-  private readonly onAction = (action: InputAction): void => ACTIONS[action](this);
+  private readonly onAction = (action: InputAction): void => {
+    ACTIONS[action](this);
+    for (const fn of this.actionListeners) fn(action);
+  };
 
   private attachDom(): void {
     this.cleanups.push(

@@ -12,6 +12,7 @@ import { type PageHook, createPageHook } from './page-hook';
 import './style.css';
 import { LiveTelemetry } from './telemetry/live';
 import { LivePanel } from './ui/live-panel';
+import { mountInspector } from './ui/inspector';
 import { mountReplayBar } from './ui/replay-bar';
 import { mountLapPanel } from './ui/lap-panel';
 import { LapSession, createLapsHook } from './ui/lap-session';
@@ -98,7 +99,14 @@ persistence.onShadowLinkChange((tokens, notes) => {
 });
 // The replay's transport bar on the view; a seek re-simulates the telemetry's window.
 app.replay.windowSteps = Math.round(telemetry.recorder.windowS / app.loop.options.dtS);
-mountReplayBar(byId('replay', HTMLElement), byId('view', HTMLElement), app);
+const replayBar = mountReplayBar(byId('replay', HTMLElement), byId('view', HTMLElement), app);
+// The equation inspector: its Inspect buttons in the bar, X; its panel and KaTeX load on opening.
+const inspector = mountInspector({
+  view: byId('view', HTMLElement),
+  toolbar: replayBar,
+  session: app,
+  charts: () => telemetry.charts,
+});
 window.__sandbox = createPageHook(
   app,
   canvas,
@@ -107,6 +115,7 @@ window.__sandbox = createPageHook(
   persistence,
   createLapsHook(laps, () => lapPanel.map.draws),
   shadows,
+  inspector,
 );
 app.start();
 // The comparison charts (uPlot) after the first frame, as the telemetry's.

@@ -10,6 +10,7 @@
  * they are aliases of channels in one table here, and names are added, never renamed.
  */
 import type { App } from './app';
+import type { InspectMoment } from './inspect/types';
 import { CHANNELS, channelIndex, writeSample } from './physics/channels';
 import type { CarParams } from './physics/schema';
 import type { RecordedScenario } from './sim/drive-recording';
@@ -364,6 +365,13 @@ export interface PageHook extends SandboxHook {
   readonly laps: LapsHook | null;
   /** The shadow cars now, in order (empty with none). */
   readonly shadows: readonly ShadowHookEntry[];
+  /**
+   * The equation inspector's open moment (README, "The equation inspector") as a plain object,
+   * `{ timeS, dtS, stages: [{ id, chapter, chapterNumber, title, active, note?, formulas:
+   * [{ tex, expr, result, terms, note? }] }] }` with `result` and `terms` `{ symbol, tex, key,
+   * value, unit, label }`; null when the inspector is closed (or loading) or has no step.
+   */
+  inspect(): InspectMoment | null;
 }
 
 /** Builds the page's hook (frozen; every member reads, none writes the simulation). */
@@ -375,6 +383,7 @@ export function createPageHook(
   persistence: SetupPersistence,
   laps: LapsHook | null = null,
   shadows: { info(): ShadowHookEntry[] } | null = null,
+  inspector: { inspect(): InspectMoment | null } | null = null,
 ): PageHook {
   const rec = telemetry.recorder;
   const tm: TelemetryHook = Object.freeze({
@@ -489,6 +498,7 @@ export function createPageHook(
       replay: { value: replay, enumerable: true },
       laps: { value: laps, enumerable: true },
       shadows: { get: () => shadows?.info() ?? [], enumerable: true },
+      inspect: { value: () => inspector?.inspect() ?? null, enumerable: true },
     }) as PageHook,
   );
 }

@@ -22,6 +22,7 @@ export type InputAction =
   | 'zoomOut'
   | 'units'
   | 'debug'
+  | 'inspect'
   | 'shaping'
   | 'sound';
 
@@ -136,6 +137,12 @@ export const KEY_BINDINGS: readonly KeyBinding[] = [
     action: 'debug',
   },
   {
+    codes: ['KeyX'],
+    label: 'X',
+    description: 'equation inspector: the step’s formulas and numbers (pauses)',
+    action: 'inspect',
+  },
+  {
     codes: ['KeyI'],
     label: 'I',
     description: 'input shaping on / off (ramps, steering at speed)',
@@ -143,7 +150,12 @@ export const KEY_BINDINGS: readonly KeyBinding[] = [
   },
   { codes: ['KeyM'], label: 'M', description: 'engine sound on / off', action: 'sound' },
   { codes: ['KeyH'], keys: ['?'], label: 'H / ?', description: 'this help', action: 'help' },
-  { codes: ['Escape'], label: 'Esc', description: 'close the help', action: 'closeHelp' },
+  {
+    codes: ['Escape'],
+    label: 'Esc',
+    description: 'close the help, the inspector',
+    action: 'closeHelp',
+  },
 ];
 
 /** One line of the gamepad table (standard mapping button indices). */

@@ -35,6 +35,7 @@ import uPlot from './uplot';
 import 'uplot/dist/uPlot.min.css';
 import './telemetry.css';
 import type { CarParams } from '../physics/schema';
+import { ChartLinks } from './chart-links';
 import { type ChartState, applyReference } from './chart-markers';
 import {
   type OptionsContext,
@@ -49,6 +50,7 @@ import {
   DEFAULT_CHART_IDS,
   TIME_CHART_IDS,
   TIME_SERIES,
+  type TimeChartId,
 } from './chart-series';
 import { type Toolbar, buildToolbar } from './chart-toolbar';
 import { downloadText } from './download';
@@ -128,6 +130,8 @@ export class TelemetryCharts {
   private readonly curves: TyreCurves;
   /** Absolute sample number under the time cursor, −1 when none. */
   private hoverAbs = -1;
+  /** The cursor's time for listeners, and the highlighted series (./chart-links). */
+  private readonly links: ChartLinks;
   private readonly legendOpts = { idx: 0 };
   /** Whether this update also writes the legends' numbers (every LEGEND_INTERVAL_MS). */
   private legendDue = true;
@@ -162,6 +166,11 @@ export class TelemetryCharts {
       recorder,
       TIME_CHART_IDS.map((id) => TIME_SERIES[id]),
     );
+    this.links = new ChartLinks(recorder.ring, {
+      chart: (id) => this.entry(id).u,
+      figure: (id) => this.entry(id).figure,
+      show: (id) => this.setChartVisible(id, true),
+    });
 
     const d = this.doc;
     container.classList.add('tm-host');
@@ -197,6 +206,7 @@ export class TelemetryCharts {
         const abs = idx == null || !(u.cursor.left! >= 0) ? -1 : this.reader.sampleAt(idx);
         if (abs === this.hoverAbs) return;
         this.hoverAbs = abs;
+        if (this.links.listening) this.links.cursorMoved(abs);
         if (!this.inRedraw) this.drawCurves();
       },
     };
@@ -427,6 +437,34 @@ export class TelemetryCharts {
     return this.entry(id)
       .u.series.slice(1)
       .map((s) => String(s.label));
+  }
+
+  /**
+   * Subscribes to the shared time cursor: `fn(timeS)` whenever the sample under it changes, with
+   * its simulated time, s (the recorder's `t`), or NaN when the cursor leaves the charts.
+   * Returns the unsubscribe function. Nobody listening costs the cursor nothing.
+   */
+  onCursorTime(fn: (timeS: number) => void): () => void {
+    return this.links.onCursorTime(fn);
+  }
+
+  /** The time of the sample under the time cursor, s; NaN when the cursor is off the charts. */
+  get cursorTimeS(): number {
+    return this.links.timeOf(this.hoverAbs);
+  }
+
+  /**
+   * Highlights the series of a telemetry channel (CLI name, e.g. 'loadFL'; `@prev` allowed):
+   * focused in its chart (the others dimmed), the chart shown, outlined and scrolled into view;
+   * null clears. Returns the chart, or null when no time chart plots the channel.
+   */
+  highlightChannel(channel: string | null): TimeChartId | null {
+    return this.links.highlight(channel);
+  }
+
+  /** The series highlighted now (`highlightChannel`): its chart and uPlot series index, or null. */
+  get highlightedSeries(): { readonly id: TimeChartId; readonly series: number } | null {
+    return this.links.highlighted;
   }
 
   /** Resizes every visible chart to its container's width (call if the layout changed). */

@@ -40,6 +40,8 @@ export const ACTIONS: Readonly<Record<InputAction, (app: App) => void>> = {
   debug: (app) => {
     app.debug = !app.debug;
   },
+  // The equation inspector's panel (src/ui/inspector.ts) listens through app.onInputAction.
+  inspect: () => undefined,
   shaping: (app) => {
     const o = app.input.shaper.options;
     o.enabled = !o.enabled;

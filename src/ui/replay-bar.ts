@@ -148,6 +148,16 @@ export class ReplayBar {
     this.refresh();
   }
 
+  /**
+   * Puts another part's buttons in the bar (the equation inspector's Inspect): `live` at the end
+   * of the live group, `replay` at the end of the transport. Their owner handles, shows and
+   * hides them; the bar only lays them out.
+   */
+  addTools(live: HTMLElement, replay: HTMLElement): void {
+    this.liveGroup.append(live);
+    this.replayGroup.append(replay);
+  }
+
   /** Detaches the bar from the App and the view. */
   dispose(): void {
     for (const off of this.offs) off();

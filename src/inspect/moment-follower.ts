@@ -1,0 +1,101 @@
+/**
+ * Which moment the equation inspector shows, and the last one it computed (README, "The equation
+ * inspector"). The step is the car's (`recording.stepCount`: the last step driven when paused
+ * live, the replay's position in a replay) or, while the charts' time cursor is on a sample, the
+ * step of the recording that ends nearest that sample's time. Its moment is re-simulated from the
+ * replay's keyframes (./recorded-moment.ts) and kept until the step, the recording or the car's
+ * setup changes, so a cursor that stays on one step costs nothing more. DOM-free.
+ */
+import { type CarConfig } from '../physics/config';
+import { type CarState, createState } from '../physics/state';
+import type { DriveRecording } from '../sim/drive-recording';
+import type { Keyframes } from '../sim/keyframes';
+import { recordedMoment, stepAtTime } from './recorded-moment';
+import type { InspectMoment } from './types';
+
+/** What the moments are taken from (the App has all of it). */
+export interface MomentSource {
+  /** The compiled setup the recording is driven on. */
+  readonly cfg: CarConfig;
+  /** The car now: the state after `recording.stepCount` steps (for the charts' clock). */
+  readonly state: Readonly<CarState>;
+  readonly recording: DriveRecording;
+  readonly replay: { readonly keyframes: Keyframes };
+}
+
+/** The moment shown and the step it is of. */
+export class MomentFollower {
+  private scratch: CarState | null = null;
+  private scratchCfg: CarConfig | null = null;
+  private shownEpoch = -1;
+  private shownStep = -1;
+  private shownCfg: CarConfig | null = null;
+  private momentValue: InspectMoment | null = null;
+  private computed = 0;
+
+  constructor(private readonly source: MomentSource) {}
+
+  /**
+   * The step to show for the charts' cursor at simulated time `cursorTimeS`, s (NaN: no cursor):
+   * the car's step without a cursor; with one, the step of the recording whose end is nearest,
+   * or 0 when the time lies before the recording (the charts still show the drive before a
+   * setup change). 0 also means "no step yet" (just reset).
+   */
+  stepFor(cursorTimeS: number): number {
+    const rec = this.source.recording;
+    if (!Number.isFinite(cursorTimeS)) return rec.stepCount;
+    // The charts' clock is the car's (state.timeS, which a setup change does not restart); the
+    // recording's starts at its step 0. The car is at step stepCount on both.
+    const offsetS = this.source.state.timeS - rec.timeAt(rec.stepCount);
+    const t = cursorTimeS - offsetS;
+    if (rec.lengthSteps === 0 || t < rec.timeAt(0) - rec.stepS(0) / 2) return 0;
+    return stepAtTime(rec, t);
+  }
+
+  /**
+   * The moment of step `n` of the recording (1 … lengthSteps), or null for none (0, or no
+   * keyframe before it). Computed again only when `n`, the recording (its epoch) or the setup
+   * changed since the last call.
+   */
+  momentAt(n: number): InspectMoment | null {
+    const src = this.source;
+    const rec = src.recording;
+    const cfg = src.cfg;
+    if (n === this.shownStep && rec.epoch === this.shownEpoch && cfg === this.shownCfg) {
+      return this.momentValue;
+    }
+    this.shownStep = n;
+    this.shownEpoch = rec.epoch;
+    this.shownCfg = cfg;
+    if (this.scratchCfg !== cfg || this.scratch === null) {
+      this.scratch = createState(cfg);
+      this.scratchCfg = cfg;
+    }
+    this.computed++;
+    this.momentValue = recordedMoment(
+      { cfg, recording: rec, keyframes: src.replay.keyframes, scratch: this.scratch },
+      n,
+    );
+    return this.momentValue;
+  }
+
+  /** The step of the last `momentAt` (−1 before the first). */
+  get step(): number {
+    return this.shownStep;
+  }
+
+  /** The last moment computed (null before the first, or when its step had none). */
+  get moment(): InspectMoment | null {
+    return this.momentValue;
+  }
+
+  /** How many moments were computed (a probe for tests: a cursor on one step computes one). */
+  get computedCount(): number {
+    return this.computed;
+  }
+
+  /** Forgets the moment, so that the next `momentAt` computes it again. */
+  invalidate(): void {
+    this.shownStep = -1;
+  }
+}
