@@ -119,9 +119,22 @@ export function frictionStage(m: MomentContext): InspectStage {
       'N',
       `friction limit, ${w}`,
     );
+    const g = T.step(
+      'g',
+      `g_{${w}}`,
+      `wheelGrip${w}`,
+      m.pre.wheelGrip[k]!,
+      '',
+      `the surface’s friction factor under the wheel, ${w}`,
+    );
     if (!mf) {
       formulas.push(
-        T.formula(res, 'mu * W', [mu, load], 'What the tyre can transmit in any direction.'),
+        T.formula(
+          res,
+          'mu * g * W',
+          [mu, g, load],
+          'What the tyre can transmit in any direction: the road’s μ times the surface factor under the wheel.',
+        ),
       );
     } else {
       const ks = T.param('k_s', 'k_s', 'tyres.loadSensitivity', '', 'load sensitivity');
@@ -129,8 +142,8 @@ export function frictionStage(m: MomentContext): InspectStage {
       formulas.push(
         T.formula(
           res,
-          'mu * max(1 - k_s * (W - F_0) / F_0, 0.2) * W',
-          [mu, ks, load, z0],
+          'mu * g * max(1 - k_s * (W - F_0) / F_0, 0.2) * W',
+          [mu, g, ks, load, z0],
           'Load sensitivity: μ(F_z) = μ·(1 − k_s·(F_z − F_z0)/F_z0), at least 0.2·μ; D = μ(F_z)·F_z is the Magic Formula’s peak.',
         ),
       );

@@ -295,6 +295,14 @@ export function wheelsStage(m: MomentContext): InspectStage {
     );
     if (!mf) {
       const load = T.chan('W', `W_{${w}}`, `load${w}`, 'N', `load, ${w}`);
+      const g = T.step(
+        'g',
+        `g_{${w}}`,
+        `wheelGrip${w}`,
+        m.pre.wheelGrip[k]!,
+        '',
+        `the surface’s friction factor, ${w}`,
+      );
       const sx = f(
         T.step(
           's_x',
@@ -304,8 +312,8 @@ export function wheelsStage(m: MomentContext): InspectStage {
           '',
           `longitudinal demand, ${w} (fraction of μ·W)`,
         ),
-        'C_t / (max(abs(v), v_0) * mu) * (omega_s * R - v)',
-        [ct, v, floor, mu, om, rr],
+        'C_t / (max(abs(v), v_0) * (mu * g)) * (omega_s * R - v)',
+        [ct, v, floor, mu, g, om, rr],
         'The slip ratio (ω·r − v)/max(|v|, v_0) times the traction stiffness C_t, as a fraction of μ·W (README, Model notes, errata 1, 2).',
       );
       formulas.push(sx);
@@ -321,8 +329,8 @@ export function wheelsStage(m: MomentContext): InspectStage {
         formulas.push(
           f(
             Fs,
-            'mu * W * s_x / max(1, sqrt(s_x * s_x + s_y * s_y))',
-            [mu, load, T.of(sx), sy],
+            'mu * g * W * s_x / max(1, sqrt(s_x * s_x + s_y * s_y))',
+            [mu, g, load, T.of(sx), sy],
             'The friction circle: the demand vector (s_x, s_y) scaled back onto |s| ≤ 1, so |F| ≤ μ·W.',
           ),
         );
@@ -334,8 +342,8 @@ export function wheelsStage(m: MomentContext): InspectStage {
         formulas.push(
           f(
             Fs,
-            'mu * W * min(max(s_x, -1), 1)',
-            [mu, load, T.of(sx)],
+            'mu * g * W * min(max(s_x, -1), 1)',
+            [mu, g, load, T.of(sx)],
             'Lecture: F_long = C_t·σ·W, clamped at μ·W (README, Model notes, erratum 1).',
           ),
         );
@@ -598,7 +606,7 @@ export function magicFormulaStage(m: MomentContext): InspectStage {
       const t = p.tyres;
       const pure = mfPureForceN(
         m.cfg.mfLong,
-        t.frictionCoefficient,
+        t.frictionCoefficient * m.pre.wheelGrip[k]!,
         t.loadSensitivity,
         t.nominalLoadN,
         m.post.wheelLoadN[k]!,

@@ -44,13 +44,16 @@ export function writeLoads(s: CarState, cfg: CarConfig, out: Float64Array): void
 }
 
 /**
- * Each tyre's friction limit at its load, N: μ·W on the lecture tyre, μ(F_z)·F_z with the
- * Magic Formula tyre's load sensitivity (magic-formula.ts loadSensitiveMu) when `mfTyre`.
+ * Each tyre's friction limit at its load, N: μ_k·W on the lecture tyre, μ_k(F_z)·F_z with the
+ * Magic Formula tyre's load sensitivity (magic-formula.ts loadSensitiveMu) when `mfTyre`, where
+ * μ_k = μ·g_k is the road's friction times the surface factor under the wheel, `grip`
+ * (s.wheelGrip; × 1 is exact, so the default surface changes no bit).
  */
 export function writeFrictionLimits(
   cfg: CarConfig,
   mfTyre: boolean,
   loads: Float64Array,
+  grip: Float64Array,
   out: Float64Array,
 ): void {
   const t = cfg.params.tyres;
@@ -60,9 +63,9 @@ export function writeFrictionLimits(
     const z0 = t.nominalLoadN;
     for (let k = 0; k < WHEEL_COUNT; k++) {
       const z = loads[k]!;
-      out[k] = loadSensitiveMu(mu, ks, z0, z) * z;
+      out[k] = loadSensitiveMu(mu * grip[k]!, ks, z0, z) * z;
     }
   } else {
-    for (let k = 0; k < WHEEL_COUNT; k++) out[k] = mu * loads[k]!;
+    for (let k = 0; k < WHEEL_COUNT; k++) out[k] = mu * grip[k]! * loads[k]!;
   }
 }

@@ -31,7 +31,9 @@ const { slideWeight } = slide;
 export function slideDemands(s: CarState, cfg: CarConfig, x: StepContext): void {
   const t = cfg.params.tyres;
   const floor = t.slipSpeedFloorMps;
-  const ctOverMu = t.tractionStiffness / t.frictionCoefficient;
+  const ct = t.tractionStiffness;
+  const mu = t.frictionCoefficient;
+  const grip = s.wheelGrip;
   const demand = s.gripDemand;
   const lateral = x.lateralDemand;
   for (let k = 0; k < WHEEL_COUNT; k++) {
@@ -41,8 +43,9 @@ export function slideDemands(s: CarState, cfg: CarConfig, x: StepContext): void 
     if (!(sy > 1e-12 || sy < -1e-12)) continue;
     const gs = x.groundSpeed[k]!;
     const d = gs > floor ? gs : gs < -floor ? -gs : floor;
-    // a·v_across with a = C_t/(d·μ), as wheels.ts forms a: (C_t/μ)/d differs by rounding only.
-    const slideSy = (ctOverMu / d) * x.patchLat[k]!;
+    // a·v_across with a = C_t/(d·μ_k), as wheels.ts forms a: (C_t/μ_k)/d differs by rounding
+    // only (μ_k = μ·g_k, the surface's).
+    const slideSy = (ct / (mu * grip[k]!) / d) * x.patchLat[k]!;
     const blended = (1 - sw) * sy + sw * slideSy;
     const ratio = blended / sy;
     lateral[k] = blended;

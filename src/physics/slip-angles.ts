@@ -106,12 +106,15 @@ export function stageSlipAngles(s: CarState, cfg: CarConfig, x: StepContext): vo
       share = u >= 1 ? 1 : u * u * (3 - 2 * u);
     }
   }
-  // The lecture tyre's lateral demands, as fractions of μ·W.
-  const syF = (p.tyres.corneringStiffnessFront * alphaF) / mu;
-  const syR = (p.tyres.corneringStiffnessRear * alphaR) / mu;
+  // The lecture tyre's lateral demands, as fractions of μ_k·W (μ_k = μ·g_k, the surface's).
+  const cyF = p.tyres.corneringStiffnessFront * alphaF;
+  const cyR = p.tyres.corneringStiffnessRear * alphaR;
   const demand = x.lateralDemand;
-  demand[FL] = demand[FR] = syF;
-  demand[RL] = demand[RR] = syR;
+  const grip = s.wheelGrip;
+  demand[FL] = cyF / (mu * grip[FL]!);
+  demand[FR] = cyF / (mu * grip[FR]!);
+  demand[RL] = cyR / (mu * grip[RL]!);
+  demand[RR] = cyR / (mu * grip[RR]!);
   x.alphaF = alphaF;
   x.alphaR = alphaR;
   x.frontLat = frontLat;

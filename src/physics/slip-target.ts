@@ -120,7 +120,7 @@ export function netTorqueForSlip(s: CarState, cfg: CarConfig, x: StepContext, k:
     f = f > cap ? cap : f < -cap ? -cap : f;
   } else {
     // The lecture tyre at s_x = C_t·σ*/μ with the lateral demand s_y (tyre.ts longForceN).
-    const mu = p.tyres.frictionCoefficient;
+    const mu = p.tyres.frictionCoefficient * s.wheelGrip[k]!;
     const fmax = mu * s.wheelLoadN[k]!;
     const sx = (p.tyres.tractionStiffness * sigmaT) / mu;
     if (circle) {

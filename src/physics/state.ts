@@ -60,6 +60,13 @@ export interface CarState {
    */
   relaxedSlipRatio: Float64Array;
   relaxedSlipTan: Float64Array;
+  /**
+   * The surface under each wheel (FL, FR, RL, RR): a factor on tyres.frictionCoefficient,
+   * MIN_WHEEL_GRIP…2 (1: the road the setup describes; grass, ice or a puddle less). An input
+   * the step reads and never writes (a game sets it, e.g. through the engine package's
+   * setWheelGrip, which clamps it to that range).
+   */
+  wheelGrip: Float64Array;
   /** Body-frame CG acceleration of the last step, m/s² (dvLong/dt − vLat·r, dvLat/dt + vLong·r). */
   accelLongMps2: number;
   accelLatMps2: number;
@@ -108,6 +115,12 @@ export interface CarState {
   rollingForceN: number;
 }
 
+/**
+ * The least surface factor (state.wheelGrip): a tyre with no friction at all would leave its
+ * demands (force over μ·W) undefined; 0.001 of the road's friction is ice far beyond any real one.
+ */
+export const MIN_WHEEL_GRIP = 0.001;
+
 /** Where and how a car starts. */
 export interface InitialState {
   /** Forward speed, m/s (negative: rolling backwards); wheels spin to match. */
@@ -154,6 +167,7 @@ export function createState(cfg: CarConfig, init: Partial<InitialState> = {}): C
     shiftHoldS: 0,
     relaxedSlipRatio: new Float64Array(WHEEL_COUNT),
     relaxedSlipTan: new Float64Array(2),
+    wheelGrip: new Float64Array(WHEEL_COUNT).fill(1),
     accelLongMps2: 0,
     accelLatMps2: 0,
     engineOmegaRadps: 0,

@@ -149,7 +149,7 @@ export function step(s: CarState, controls: Controls, cfg: CarConfig, dt: number
   x.yr = yr;
 
   writeLoads(s, cfg, s.wheelLoadN);
-  writeFrictionLimits(cfg, x.mfTyre, s.wheelLoadN, x.frictionN);
+  writeFrictionLimits(cfg, x.mfTyre, s.wheelLoadN, s.wheelGrip, x.frictionN);
   stagePatches(cfg, x);
   stageSlipAngles(s, cfg, x);
   stageTorques(s, cfg, x);

@@ -81,7 +81,6 @@ export function stageWheels(s: CarState, cfg: CarConfig, x: StepContext): void {
   if (p.model.wheels === 'slip') {
     // What every wheel's solve shares, set once a step.
     wheel.radiusM = p.wheels.radiusM;
-    wheel.mu = p.tyres.frictionCoefficient;
     wheel.circle = p.model.frictionCircle;
     wheel.dt = x.dt;
     wheel.floorMps = p.tyres.slipSpeedFloorMps;
@@ -163,12 +162,13 @@ function solveAxleWheels(s: CarState, cfg: CarConfig, x: StepContext, axle: numb
 
 /**
  * The lecture tyre's coefficients of wheel k for an axle solve, as `solveWheel` leaves them:
- * x.aSlip = C_t/(max(|v|, floor)·μ), x.fmaxN = μ·W, x.sySlip (the lateral demand on the circle).
+ * x.aSlip = C_t/(max(|v|, floor)·μ_k), x.fmaxN = μ_k·W, x.sySlip (the lateral demand on the
+ * circle), with μ_k = μ·g_k the friction of the surface under the wheel (s.wheelGrip).
  */
 function lectureTyreCoefficients(s: CarState, cfg: CarConfig, x: StepContext, k: number): void {
   const p = cfg.params;
   const floor = p.tyres.slipSpeedFloorMps;
-  const mu = p.tyres.frictionCoefficient;
+  const mu = p.tyres.frictionCoefficient * s.wheelGrip[k]!;
   const gs = x.groundSpeed[k]!;
   const d = Math.abs(gs) > floor ? Math.abs(gs) : floor;
   x.aSlip[k] = p.tyres.tractionStiffness / (d * mu);
@@ -191,13 +191,15 @@ export function solveWheels(
   // The module's record in a local: V8 reloads and re-checks a module-level object at every
   // use after a store (about 100 ns a step here); a local it checks once.
   const w = wheel;
-  // w.radiusM, .mu, .circle, .dt, .floorMps and .relaxLengthM are set by stageWheels.
+  // w.radiusM, .circle, .dt, .floorMps and .relaxLengthM are set by stageWheels; .mu per wheel.
   const r = w.radiusM;
   const floor = w.floorMps;
   const relax = x.relax;
   const mfTyre = x.mfTyre;
   const loads = s.wheelLoadN;
+  const grip = s.wheelGrip;
   const ct = cfg.params.tyres.tractionStiffness;
+  const muRoad = cfg.params.tyres.frictionCoefficient;
   for (let k = from; k < to; k++) {
     // I_w, or with a locked clutch I_w + the wheel's share of the engine's (x.wheelInertia).
     const iwOverDt = x.wheelInertia[k]! / x.dt;
@@ -235,7 +237,9 @@ export function solveWheels(
       x.mfFc[k] = w.mfFc;
       x.mfCap[k] = w.mfCap;
     } else {
-      const mu = w.mu;
+      // μ_k = μ·g_k, the friction of the surface under the wheel (× 1 is exact).
+      const mu = muRoad * grip[k]!;
+      w.mu = mu;
       const a = ct / (d * mu);
       const sy = x.lateralDemand[k]!;
       w.slipGain = a;
@@ -288,7 +292,7 @@ function rollingWheels(s: CarState, cfg: CarConfig, x: StepContext): void {
   const { lateralDemand, driveNm, brakeNm, frictionN, latSecant, longC, wheelResp } = x;
   let bodyBrakeN = x.bodyBrakeN;
   for (let k = 0; k < WHEEL_COUNT; k++) {
-    const lim = mfTyre ? frictionN[k]! : mu * loads[k]!;
+    const lim = mfTyre ? frictionN[k]! : mu * s.wheelGrip[k]! * loads[k]!;
     const f = driveNm[k]! / r;
     longF[k] = f > lim ? lim : f < -lim ? -lim : f;
     const bf = brakeNm[k]! / r;

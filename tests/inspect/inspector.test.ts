@@ -45,6 +45,10 @@ const setupArb = fc.record({
   layout: fc.constantFrom('rwd' as const, 'fwd' as const, 'awd' as const),
   aids: fc.boolean(),
   inertia: fc.constantFrom(0, 0, 0.2),
+  grip: fc.oneof(
+    fc.constant([1, 1, 1, 1]),
+    fc.array(fc.double({ min: 0.001, max: 2, noNaN: true }), { minLength: 4, maxLength: 4 }),
+  ),
 });
 const driveArb = fc.record({
   setup: setupArb,
@@ -82,6 +86,7 @@ function moments(
 ): void {
   const cfg = cfgOf(d);
   const s = start(cfg, { speedMps: d.speedMps, gear: d.gear });
+  for (let k = 0; k < 4; k++) s.wheelGrip[k] = d.setup.grip[k]!;
   const pre = new Float64Array(CHANNELS.length);
   const post = new Float64Array(CHANNELS.length);
   let i = 0;
@@ -191,6 +196,7 @@ describe('equation inspector', () => {
         layout: 'rwd',
         aids: false,
         inertia: 0,
+        grip: [1, 1, 1, 1],
       },
       speedMps: 10,
       gear: 1,

@@ -8,12 +8,14 @@
  * The expectation is independent of the step: Coulomb friction bounds what tyres can push on
  * the road, whatever the model does inside. The drives include spins, handbrake turns,
  * reversing, braking to rest and shifting, from any start speed, with each kind of
- * differential (open, locked, limited slip).
+ * differential (open, locked, limited slip), and on a random surface under each wheel
+ * (state.wheelGrip: μ_i is then the road's μ times the wheel's factor).
  */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { loadSensitiveMu } from '../../src/physics/magic-formula';
 import { shiftTo } from '../../src/physics/gearbox';
+import { MIN_WHEEL_GRIP } from '../../src/physics/state';
 import { step } from '../../src/physics/step';
 import { car, controls, start } from './helpers';
 
@@ -42,6 +44,15 @@ const driveArb = fc.record({
   dt: fc.constantFrom(0.001, 1 / 240, 1 / 60, 1 / 30),
   phases: fc.array(phaseArb, { minLength: 1, maxLength: 6 }),
   differential: fc.constantFrom('open' as const, 'locked' as const, 'limitedSlip' as const),
+  // The surface under each wheel (state.wheelGrip): the road, or a random patchwork of
+  // ice, grass and grippier patches.
+  grip: fc.oneof(
+    fc.constant([1, 1, 1, 1]),
+    fc.array(fc.double({ min: MIN_WHEEL_GRIP, max: 2, noNaN: true }), {
+      minLength: 4,
+      maxLength: 4,
+    }),
+  ),
 });
 
 type Drive = typeof driveArb extends fc.Arbitrary<infer T> ? T : never;
@@ -65,6 +76,7 @@ function worstRatio(lateral: Lateral, tyre: Tyre, d: Drive, relaxationLengthM = 
   const p = cfg.params;
   const m = p.chassis.massKg;
   const s = start(cfg, { speedMps: d.speedMps, gear: d.gear });
+  for (let k = 0; k < 4; k++) s.wheelGrip[k] = d.grip[k]!;
   let worst = 0;
   for (const ph of d.phases) {
     if (ph.gear !== null) shiftTo(s, cfg, ph.gear);
@@ -80,18 +92,19 @@ function worstRatio(lateral: Lateral, tyre: Tyre, d: Drive, relaxationLengthM = 
         const mu =
           tyre === 'magicFormula'
             ? loadSensitiveMu(
-                p.tyres.frictionCoefficient,
+                p.tyres.frictionCoefficient * d.grip[k]!,
                 p.tyres.loadSensitivity,
                 p.tyres.nominalLoadN,
                 w,
               )
-            : p.tyres.frictionCoefficient;
+            : p.tyres.frictionCoefficient * d.grip[k]!;
         limit += mu * w;
       }
       const drag = p.aero.dragCoefficient * speed * speed;
       const rolling = Math.abs(s.rollingForceN);
       const pushed = m * Math.hypot(s.accelLongMps2, s.accelLatMps2) - drag - rolling;
       const ratio = pushed / limit;
+      if (!Number.isFinite(ratio)) throw new Error(`not finite at t = ${s.timeS}: ${ratio}`);
       if (ratio > worst) worst = ratio;
     }
   }
@@ -122,6 +135,7 @@ describe('friction bounds the force on the body', () => {
       dt: 0.001,
       phases: [{ durationS: 1, throttle: 0, brake: 1, steer: 0, handbrake: 1, gear: 0 }],
       differential: 'open' as const,
+      grip: [1, 1, 1, 1],
     };
     const worst = worstRatio('dynamic', 'lecture', d);
     expect(worst).toBeGreaterThan(0.9);

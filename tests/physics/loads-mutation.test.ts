@@ -136,11 +136,12 @@ describe('writeLoads against the hand-computed loads', () => {
 
 describe('writeFrictionLimits against μ·W and the load-sensitive μ(F_z)·F_z', () => {
   const loads = new Float64Array([2000, 4000, 6000, 60000]);
+  const road = new Float64Array(4).fill(1);
 
   it('the lecture tyre: μ·W per wheel', () => {
     const cfg = roundCar(true, { frictionCoefficient: 1.2 });
     const out = new Float64Array(4).fill(Number.NaN);
-    writeFrictionLimits(cfg, false, loads, out);
+    writeFrictionLimits(cfg, false, loads, road, out);
     expectLoads([...out], [2400, 4800, 7200, 72000]);
   });
 
@@ -152,8 +153,23 @@ describe('writeFrictionLimits against μ·W and the load-sensitive μ(F_z)·F_z'
       nominalLoadN: 4000,
     });
     const out = new Float64Array(4).fill(Number.NaN);
-    writeFrictionLimits(cfg, true, loads, out);
+    writeFrictionLimits(cfg, true, loads, road, out);
     expectLoads([...out], [1.2 * 1.05 * 2000, 4800, 1.2 * 0.95 * 6000, 1.2 * 0.2 * 60000]);
+  });
+
+  it('a surface factor g_k scales each wheel’s μ: μ·g_k·W, and μ·g_k in the load-sensitive μ', () => {
+    const grip = new Float64Array([0.5, 1, 1.5, 0.1]);
+    const lecture = roundCar(true, { frictionCoefficient: 1.2 });
+    const out = new Float64Array(4).fill(Number.NaN);
+    writeFrictionLimits(lecture, false, loads, grip, out);
+    expectLoads([...out], [0.6 * 2000, 1.2 * 4000, 1.8 * 6000, 0.12 * 60000]);
+    const mf = roundCar(true, {
+      frictionCoefficient: 1.2,
+      loadSensitivity: 0.1,
+      nominalLoadN: 4000,
+    });
+    writeFrictionLimits(mf, true, loads, grip, out);
+    expectLoads([...out], [0.6 * 1.05 * 2000, 4800, 1.8 * 0.95 * 6000, 0.12 * 0.2 * 60000]);
   });
 
   it('the Magic Formula tyre with k = 0 is the lecture tyre', () => {
@@ -163,7 +179,7 @@ describe('writeFrictionLimits against μ·W and the load-sensitive μ(F_z)·F_z'
       nominalLoadN: 4000,
     });
     const out = new Float64Array(4).fill(Number.NaN);
-    writeFrictionLimits(cfg, true, loads, out);
+    writeFrictionLimits(cfg, true, loads, road, out);
     expectLoads([...out], [1600, 3200, 4800, 48000]);
   });
 });
