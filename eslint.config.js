@@ -76,8 +76,15 @@ export default tseslint.config(
   {
     // The physics is pure: no DOM, no clock, no randomness (README, Architecture: src/physics/).
     // The sine with dwell's steering is a control the step reads, so it is held to the same rule,
-    // and so are the determinism drives' scripts and hash, which every engine must compute alike.
-    files: ['src/physics/**/*.ts', 'src/sim/sine-with-dwell.ts', 'src/sim/determinism-drives.ts'],
+    // and so are the determinism drives' scripts and hash, which every engine must compute alike,
+    // and the engine package's car (src/engine), whose impulses and events a game's replay needs
+    // bit for bit.
+    files: [
+      'src/physics/**/*.ts',
+      'src/engine/**/*.ts',
+      'src/sim/sine-with-dwell.ts',
+      'src/sim/determinism-drives.ts',
+    ],
     languageOptions: { globals: {} },
     rules: {
       'no-restricted-properties': [
