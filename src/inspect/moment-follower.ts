@@ -3,14 +3,19 @@
  * inspector"). The step is the car's (`recording.stepCount`: the last step driven when paused
  * live, the replay's position in a replay) or, while the charts' time cursor is on a sample, the
  * step of the recording that ends nearest that sample's time. Its moment is re-simulated from the
- * replay's keyframes (./recorded-moment.ts) and kept until the step, the recording or the car's
- * setup changes, so a cursor that stays on one step costs nothing more. DOM-free.
+ * replay's keyframes as ./recorded-moment.ts does (the last keyframe before the step, then the
+ * recorded controls and step lengths on a copy of the car) and kept until the step, the recording
+ * or the car's setup changes, so a cursor that stays on one step costs nothing more. A cursor
+ * moving forward in time goes on from the copy where the last moment left it instead of from the
+ * keyframe (the same steps from the same state: the same numbers, bit for bit). DOM-free.
  */
 import { type CarConfig } from '../physics/config';
-import { type CarState, createState } from '../physics/state';
+import { type CarState, createState, neutralControls } from '../physics/state';
+import { step } from '../physics/step';
 import type { DriveRecording } from '../sim/drive-recording';
 import type { Keyframes } from '../sim/keyframes';
-import { recordedMoment, stepAtTime } from './recorded-moment';
+import { inspectStep } from './moment';
+import { stepAtTime } from './recorded-moment';
 import type { InspectMoment } from './types';
 
 /** What the moments are taken from (the App has all of it). */
@@ -27,6 +32,11 @@ export interface MomentSource {
 export class MomentFollower {
   private scratch: CarState | null = null;
   private scratchCfg: CarConfig | null = null;
+  /** The scratch car is the state after this many steps of recording `scratchEpoch` (−1: none). */
+  private scratchStep = -1;
+  private scratchEpoch = -1;
+  private readonly controls = neutralControls();
+  private stepsValue = 0;
   private shownEpoch = -1;
   private shownStep = -1;
   private shownCfg: CarConfig | null = null;
@@ -67,16 +77,48 @@ export class MomentFollower {
     this.shownStep = n;
     this.shownEpoch = rec.epoch;
     this.shownCfg = cfg;
+    this.computed++;
+    this.momentValue = this.simulate(n);
+    return this.momentValue;
+  }
+
+  /** recordedMoment (./recorded-moment.ts) of step n, going on from the scratch car when it can. */
+  private simulate(n: number): InspectMoment | null {
+    const src = this.source;
+    const rec = src.recording;
+    const cfg = src.cfg;
+    if (!(n >= 1 && n <= rec.lengthSteps) || !Number.isInteger(n)) return null;
+    const keys = src.replay.keyframes;
+    const j = keys.before(n - 1);
+    if (j < 0) return null;
     if (this.scratchCfg !== cfg || this.scratch === null) {
       this.scratch = createState(cfg);
       this.scratchCfg = cfg;
+      this.scratchStep = -1;
     }
-    this.computed++;
-    this.momentValue = recordedMoment(
-      { cfg, recording: rec, keyframes: src.replay.keyframes, scratch: this.scratch },
-      n,
-    );
-    return this.momentValue;
+    const s = this.scratch;
+    let k = this.scratchStep;
+    // Go on from the scratch car if it is on this recording between the keyframe and step n − 1.
+    if (!(this.scratchEpoch === rec.epoch && k >= j && k <= n - 1)) {
+      keys.restore(j, s);
+      k = j;
+    }
+    const cursor = rec.cursor();
+    const c = this.controls;
+    for (; k < n - 1; k++) {
+      cursor.controlsAt(k, c);
+      step(s, c, cfg, rec.stepS(k));
+      this.stepsValue++;
+    }
+    this.scratchStep = n - 1;
+    this.scratchEpoch = rec.epoch;
+    cursor.controlsAt(n - 1, c);
+    return inspectStep(cfg, s, c, rec.stepS(n - 1));
+  }
+
+  /** Steps re-simulated so far (a probe for tests: a cursor moving forward re-simulates the gap). */
+  get simulatedSteps(): number {
+    return this.stepsValue;
   }
 
   /** The step of the last `momentAt` (−1 before the first). */

@@ -35,7 +35,7 @@ import uPlot from './uplot';
 import 'uplot/dist/uPlot.min.css';
 import './telemetry.css';
 import type { CarParams } from '../physics/schema';
-import { ChartLinks } from './chart-links';
+import { ChartLinks, seriesOfChannel } from './chart-links';
 import { type ChartState, applyReference } from './chart-markers';
 import {
   type OptionsContext,
@@ -460,6 +460,11 @@ export class TelemetryCharts {
    */
   highlightChannel(channel: string | null): TimeChartId | null {
     return this.links.highlight(channel);
+  }
+
+  /** Whether a time chart plots telemetry channel `channel` (CLI name; `@prev` allowed). */
+  plotsChannel(channel: string): boolean {
+    return seriesOfChannel(channel.replace(/@prev$/, '')) !== null;
   }
 
   /** The series highlighted now (`highlightChannel`): its chart and uPlot series index, or null. */

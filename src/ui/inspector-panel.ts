@@ -10,21 +10,26 @@
  *    that sample's time, following the cursor as it moves.
  * A change (the cursor, a single step, a seek, a new recording) marks the moment due, and it is
  * computed in the next animation frame, once however many changes came in between: a moment
- * re-simulates up to a keyframe's spacing of steps (1000) and typesets the formulas in sight.
+ * re-simulates up to a keyframe's spacing of steps (1000) and shows its numbers; the formulas
+ * in sight are typeset in the frames after, a few milliseconds' worth per frame (./inspector-view).
  * While the car runs the moment stays as it was (the panel says so): the drive's frames are not
  * spent on it. Open, the panel listens to the frames, the loop, new recordings and the cursor;
  * closed, to nothing.
  *
  * A number that has a telemetry chart is a button: pressing it highlights its series in the
- * charts (TelemetryCharts.highlightChannel), pressing it again clears the highlight.
+ * charts (TelemetryCharts.highlightChannel), pressing it again clears the highlight. (The charts
+ * say which channels they plot: the panel's chunk imports nothing of theirs, so the two lazy
+ * chunks share none.)
  */
 import { MomentFollower } from '../inspect/moment-follower';
 import type { InspectMoment } from '../inspect/types';
-import { seriesOfChannel } from '../telemetry/chart-links';
 import type { InspectorCharts, InspectorSession } from './inspector';
 import { Typesetter } from './inspector-typeset';
 import { MomentView, plainNumber } from './inspector-view';
 import './inspector.css';
+
+/** Time for typesetting per frame, ms: a formula or two (KaTeX takes 1–5 ms for one). */
+const TYPESET_BUDGET_MS = 6;
 
 /** The panel in its host element (./inspector.ts makes the host and opens and closes it). */
 export class InspectorPanel {
@@ -84,7 +89,7 @@ export class InspectorPanel {
     this.empty.hidden = true;
     this.view = new MomentView(d, {
       typeset: (tex, display) => this.typesetter.html(tex, display),
-      charted: (key) => seriesOfChannel(key.replace(/@prev$/, '')) !== null,
+      charted: (key) => this.charts()?.plotsChannel(key) ?? false,
       onTerm: (key) => this.pressTerm(key),
       scrollRoot: body,
     });
@@ -154,11 +159,18 @@ export class InspectorPanel {
     this.host.replaceChildren();
   }
 
+  /**
+   * A frame: the moment when one is due (its numbers at once), else the formulas in sight that
+   * still show the last moment's TeX, within the frame's typesetting budget.
+   */
   private frame(): void {
     if (!this.cursorOff) this.followCursor();
-    if (!this.due) return;
-    this.due = false;
-    this.refresh();
+    if (this.due) {
+      this.due = false;
+      this.refresh();
+    } else if (this.view.pending) {
+      this.view.typesetPending(TYPESET_BUDGET_MS, () => performance.now());
+    }
   }
 
   /** Listens to the charts' cursor once they are built. */

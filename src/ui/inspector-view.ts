@@ -7,10 +7,15 @@
  * "W_FL = 1479 N — load FL". A number that has a telemetry chart is a button (the panel then
  * highlights its series).
  *
- * The next moment usually has the same stages and formulas with other numbers: the DOM is then
- * kept and only the texts change (built anew when the shape differs: an aid that starts to act).
+ * The next moment usually has the same stages and formulas with other numbers: a stage's DOM is
+ * then kept and only its texts change (a number that is another quantity, the torque curve's
+ * next point, gets a new row); a stage with other formulas (an aid that starts to act) is built
+ * anew, the others kept.
  * Formulas are typeset only when their box is within (or near) the scrolled view of the panel,
- * so a moment that follows the charts' cursor typesets the dozen formulas in sight, not all.
+ * and not in `show` (which changes the numbers, a millisecond or two) but by `typesetPending`
+ * within a time budget, which the panel calls in the frames after: a formula costs KaTeX a few
+ * milliseconds in the browser, a dozen in sight would make one long frame per moment while the
+ * view follows the charts' cursor. (Without an IntersectionObserver, `show` typesets them all.)
  */
 import type { InspectFormula, InspectMoment, InspectStage, InspectTerm } from '../inspect/types';
 import { MODEL_CHAPTERS } from '../physics/presets';
@@ -26,6 +31,9 @@ export interface MomentViewOptions {
   /** The element that scrolls the view (formulas out of its sight wait); null: typeset all. */
   scrollRoot: HTMLElement | null;
 }
+
+/** Formulas typeset at once when the view is built, before the observer reports what is in sight. */
+const FIRST_TYPESET = 8;
 
 /** Titles of the chapters beyond the lecture's (MODEL_CHAPTERS has the lecture's). */
 const OTHER_CHAPTERS: Readonly<Record<string, string>> = {
@@ -85,9 +93,14 @@ export function withUnit(v: number, unit: string): string {
   return unit === '' ? plainNumber(v) : `${plainNumber(v)} ${unit}`;
 }
 
-/** One number's row: its value changes from moment to moment, its symbol and label do not. */
+/** One number's row: its value changes from moment to moment, its quantity seldom. */
 interface TermRow {
+  readonly li: HTMLElement;
   readonly value: HTMLElement;
+  /** The quantity it shows (another one: the row is built anew). */
+  readonly key: string;
+  readonly tex: string;
+  readonly label: string;
 }
 
 /** One formula's box and rows. */
@@ -100,8 +113,10 @@ interface FormulaRow {
   shown: string;
 }
 
-/** One stage's note (it can change: a chapter's switch with the setup). */
+/** One stage's element, its shape (./shapeOf) and its rows. */
 interface StageRow {
+  readonly el: HTMLElement;
+  readonly shape: string;
   readonly note: HTMLElement | null;
   readonly formulas: FormulaRow[];
 }
@@ -110,7 +125,8 @@ interface StageRow {
 export class MomentView {
   readonly element: HTMLElement;
   private readonly doc: Document;
-  private shape = '';
+  /** The stages' ids and chapters in order: another list builds the view anew. */
+  private listShape = '';
   private stages: StageRow[] = [];
   private readonly byBox = new Map<Element, FormulaRow>();
   /** Boxes within the scroll root's sight (plus a margin). */
@@ -134,11 +150,22 @@ export class MomentView {
         : null;
   }
 
-  /** Shows moment `m`: texts updated in place when it has the shape of the one shown. */
+  /**
+   * Shows moment `m`: a stage of the shape shown keeps its DOM and changes its numbers; one of
+   * another shape is built anew (all of them when the list of stages differs).
+   */
   show(m: InspectMoment): void {
-    const shape = shapeOf(m);
-    if (shape !== this.shape) this.build(m, shape);
-    else this.update(m);
+    const list = m.stages.map((st) => `${st.id}:${st.chapterNumber}:${st.chapter}`).join('|');
+    if (list !== this.listShape) {
+      this.build(m, list);
+      return;
+    }
+    m.stages.forEach((st, i) => {
+      const row = this.stages[i]!;
+      const shape = shapeOf(st);
+      if (shape === row.shape) this.update(st, row);
+      else this.rebuildStage(st, i, shape);
+    });
   }
 
   /** Stops watching the boxes. */
@@ -155,11 +182,11 @@ export class MomentView {
     return n;
   }
 
-  private build(m: InspectMoment, shape: string): void {
+  private build(m: InspectMoment, list: string): void {
     this.observer?.disconnect();
     this.byBox.clear();
     this.inSight.clear();
-    this.shape = shape;
+    this.listShape = list;
     this.stages = [];
     const d = this.doc;
     const parts: HTMLElement[] = [];
@@ -176,11 +203,13 @@ export class MomentView {
         chapter.append(h);
         parts.push(chapter);
       }
-      chapter.append(this.buildStage(st));
+      const row = this.buildStage(st, shapeOf(st));
+      this.stages.push(row);
+      chapter.append(row.el);
     }
     this.element.replaceChildren(...parts);
     // The first formulas at once (the observer reports the boxes in sight a frame later).
-    let first = 8;
+    let first = FIRST_TYPESET;
     for (const f of this.byBox.values()) {
       if (first-- <= 0 && this.observer) break;
       this.typeset(f);
@@ -188,7 +217,28 @@ export class MomentView {
     if (this.observer) for (const box of this.byBox.keys()) this.observer.observe(box);
   }
 
-  private buildStage(st: InspectStage): HTMLElement {
+  /** Builds stage `i` anew in place of the one shown (its formulas typeset if that was in sight). */
+  private rebuildStage(st: InspectStage, i: number, shape: string): void {
+    const old = this.stages[i]!;
+    let seen = !this.observer;
+    for (const f of old.formulas) {
+      seen ||= this.inSight.has(f.tex);
+      this.observer?.unobserve(f.tex);
+      this.inSight.delete(f.tex);
+      this.byBox.delete(f.tex);
+    }
+    const row = this.buildStage(st, shape);
+    old.el.replaceWith(row.el);
+    this.stages[i] = row;
+    for (const f of row.formulas) {
+      // In sight before: in sight now, until the observer says otherwise (typesetPending).
+      if (seen) this.inSight.add(f.tex);
+      if (!this.observer) this.typeset(f);
+      this.observer?.observe(f.tex);
+    }
+  }
+
+  private buildStage(st: InspectStage, shape: string): StageRow {
     const d = this.doc;
     const el = d.createElement('article');
     el.className = st.active ? 'insp-stage' : 'insp-stage insp-off';
@@ -210,8 +260,7 @@ export class MomentView {
       el.append(note);
     }
     const formulas = st.formulas.map((f) => this.buildFormula(f, el));
-    this.stages.push({ note, formulas });
-    return el;
+    return { el, shape, note, formulas };
   }
 
   private buildFormula(f: InspectFormula, parent: HTMLElement): FormulaRow {
@@ -235,7 +284,11 @@ export class MomentView {
     const list = d.createElement('ul');
     list.className = 'insp-terms';
     list.setAttribute('aria-label', `Numbers of ${f.result.label}`);
-    const rows = [f.result, ...f.terms].map((t, i) => this.buildTerm(t, i === 0, list));
+    const rows = [f.result, ...f.terms].map((t, i) => {
+      const r = this.buildTerm(t, i === 0);
+      list.append(r.li);
+      return r;
+    });
     box.append(list);
     parent.append(box);
     const row: FormulaRow = { tex, note, rows, want: f.tex, shown: '' };
@@ -243,7 +296,7 @@ export class MomentView {
     return row;
   }
 
-  private buildTerm(t: InspectTerm, isResult: boolean, list: HTMLElement): TermRow {
+  private buildTerm(t: InspectTerm, isResult: boolean): TermRow {
     const d = this.doc;
     const li = d.createElement('li');
     if (isResult) li.className = 'insp-result';
@@ -270,30 +323,61 @@ export class MomentView {
     label.textContent = t.key.endsWith('@prev') ? `${t.label} (the step before)` : t.label;
     body.append(sym, ' = ', value, ' — ', label);
     li.append(body);
-    list.append(li);
-    return { value };
+    return { li, value, key: t.key, tex: t.tex, label: t.label };
   }
 
-  private update(m: InspectMoment): void {
-    m.stages.forEach((st, i) => {
-      const row = this.stages[i]!;
-      if (row.note && st.note !== undefined && row.note.textContent !== st.note) {
-        row.note.textContent = st.note;
+  /** A stage of the shape shown: its texts and numbers. */
+  private update(st: InspectStage, row: StageRow): void {
+    if (row.note && st.note !== undefined && row.note.textContent !== st.note) {
+      row.note.textContent = st.note;
+    }
+    st.formulas.forEach((f, j) => {
+      const fr = row.formulas[j]!;
+      fr.want = f.tex;
+      const name = `Formula for ${f.result.label}`;
+      if (fr.tex.getAttribute('aria-label') !== name) fr.tex.setAttribute('aria-label', name);
+      if (fr.note && f.note !== undefined && fr.note.textContent !== f.note) {
+        fr.note.textContent = f.note;
       }
-      st.formulas.forEach((f, j) => {
-        const fr = row.formulas[j]!;
-        fr.want = f.tex;
-        if (fr.note && f.note !== undefined && fr.note.textContent !== f.note) {
-          fr.note.textContent = f.note;
+      [f.result, ...f.terms].forEach((t, k) => {
+        const r = fr.rows[k]!;
+        if (r.key !== t.key || r.tex !== t.tex || r.label !== t.label) {
+          // Another quantity in this place (the torque curve's next segment): a new row.
+          const fresh = this.buildTerm(t, k === 0);
+          r.li.replaceWith(fresh.li);
+          fr.rows[k] = fresh;
+          return;
         }
-        [f.result, ...f.terms].forEach((t, k) => {
-          const text = withUnit(t.value, t.unit);
-          const v = fr.rows[k]!.value;
-          if (v.textContent !== text) v.textContent = text;
-        });
-        if (!this.observer || this.inSight.has(fr.tex)) this.typeset(fr);
+        const text = withUnit(t.value, t.unit);
+        if (r.value.textContent !== text) r.value.textContent = text;
       });
+      if (!this.observer) this.typeset(fr);
     });
+  }
+
+  /** Whether a formula in sight shows another moment's TeX (`typesetPending` has work). */
+  get pending(): boolean {
+    for (const box of this.inSight) {
+      const f = this.byBox.get(box);
+      if (f && f.shown !== f.want) return true;
+    }
+    return false;
+  }
+
+  /**
+   * Typesets the formulas in sight that show another moment's TeX, in document order, until
+   * `budgetMs` of `now()` is spent (at least one). Returns whether some are left.
+   */
+  typesetPending(budgetMs: number, now: () => number): boolean {
+    const t0 = now();
+    for (const st of this.stages) {
+      for (const f of st.formulas) {
+        if (f.shown === f.want || !this.inSight.has(f.tex)) continue;
+        if (now() - t0 >= budgetMs) return true;
+        this.typeset(f);
+      }
+    }
+    return false;
   }
 
   private typeset(f: FormulaRow): void {
@@ -304,28 +388,19 @@ export class MomentView {
 
   private onSight(entries: IntersectionObserverEntry[]): void {
     for (const e of entries) {
-      if (e.isIntersecting) {
-        this.inSight.add(e.target);
-        const f = this.byBox.get(e.target);
-        if (f) this.typeset(f);
-      } else this.inSight.delete(e.target);
+      if (e.isIntersecting) this.inSight.add(e.target);
+      else this.inSight.delete(e.target);
     }
   }
 }
 
 /**
- * What must match for a moment to reuse the DOM of the one shown: its stages, their switches
- * and notes' presence, each formula's expression and its numbers' keys, symbols and labels (the
- * values may differ).
+ * What must match for a stage to keep the DOM shown: its switch, its note's presence, and how
+ * many formulas it has, each with or without a note and how many numbers (a number that is
+ * another quantity gets a new row; the TeX is typeset anew anyway).
  */
-function shapeOf(m: InspectMoment): string {
-  const parts: string[] = [];
-  for (const st of m.stages) {
-    parts.push(`${st.id}:${st.active ? 1 : 0}:${st.note === undefined ? 0 : 1}`);
-    for (const f of st.formulas) {
-      parts.push(`${f.note === undefined ? 0 : 1}${f.expr}`);
-      for (const t of [f.result, ...f.terms]) parts.push(`${t.key}:${t.tex}:${t.label}`);
-    }
-  }
-  return parts.join('|');
+function shapeOf(st: InspectStage): string {
+  let out = `${st.active ? 1 : 0}${st.note === undefined ? 0 : 1}`;
+  for (const f of st.formulas) out += `|${f.note === undefined ? 0 : 1}${f.terms.length}`;
+  return out;
 }

@@ -37,6 +37,8 @@ export interface InspectorCharts {
   readonly cursorTimeS: number;
   /** Highlights a channel's series (null clears); returns its chart, or null when none plots it. */
   highlightChannel(channel: string | null): string | null;
+  /** Whether a time chart plots the channel (CLI name; `@prev` allowed). */
+  plotsChannel(channel: string): boolean;
 }
 
 /** Where the inspector puts its buttons (the replay bar). */

@@ -2,12 +2,15 @@
  * Which moment the inspector shows (src/inspect/moment-follower.ts): the car's step without a
  * cursor; with one, the step ending nearest the cursor's time on the car's clock, which runs on
  * from before the recording when a setup change restarted it (0 before the recording); a
- * moment computed once per step, recording and setup.
+ * moment computed once per step, recording and setup; a cursor moving forward goes on from the
+ * last moment's car, and every moment equals recordedMoment's, bit for bit.
  */
 import { describe, expect, it } from 'vitest';
 import { CHANNELS, channelIndex, writeSample } from '../../src/physics/channels';
 import { compileConfig } from '../../src/physics/config';
 import { MomentFollower } from '../../src/inspect/moment-follower';
+import { recordedMoment } from '../../src/inspect/recorded-moment';
+import { createState } from '../../src/physics/state';
 import type { InspectMoment } from '../../src/inspect/types';
 import { recordedDrive } from './drive-fixture';
 
@@ -65,5 +68,28 @@ describe('the moment the inspector follows', () => {
     expect(f.computedCount).toBe(5);
     expect(f.momentAt(0)).toBeNull();
     expect(f.moment).toBeNull();
+  });
+
+  it('going on from the last moment gives recordedMoment’s numbers; forward costs the gap', () => {
+    const d = recordedDrive(4200);
+    const f = new MomentFollower(d);
+    const scratch = createState(d.cfg);
+    const fresh = (n: number) =>
+      recordedMoment(
+        { cfg: d.cfg, recording: d.recording, keyframes: d.replay.keyframes, scratch },
+        n,
+      );
+    // Forward within a keyframe's span, back, across keyframes, onto a keyframe.
+    const steps = [1200, 1210, 1500, 1499, 1001, 2999, 3001, 3001, 4200, 1, 2, 1000, 1001];
+    let sim = 0;
+    for (const n of steps) {
+      const before = f.simulatedSteps;
+      const m = f.momentAt(n)!;
+      sim = f.simulatedSteps - before;
+      expect(m, `step ${n}`).toEqual(fresh(n));
+      if (n === 1210) expect(sim).toBe(10);
+      if (n === 1500) expect(sim).toBe(290);
+    }
+    expect(sim).toBe(0); // 1000 → 1001: the keyframe at 1000 is the state before step 1001
   });
 });

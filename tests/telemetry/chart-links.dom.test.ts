@@ -75,6 +75,8 @@ describe('the charts’ links: cursor time and highlight', () => {
     expect(seriesOfChannel('loadFL')).toEqual({ id: 'weight', series: 1 });
     expect(seriesOfChannel('driveTorqueRL')?.id).toBe('torques');
     expect(seriesOfChannel('chassis.massKg')).toBeNull();
+    expect(charts.plotsChannel('loadFL@prev')).toBe(true);
+    expect(charts.plotsChannel('step.weight')).toBe(false);
 
     expect(charts.highlightChannel('loadFL')).toBe('weight');
     const weight = charts.chart('weight');

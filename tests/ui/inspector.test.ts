@@ -82,6 +82,7 @@ function fixture() {
       highlighted.push(ch);
       return ch === null ? null : 'weight';
     },
+    plotsChannel: (ch) => /^(load|slipRatio|forceLong)/.test(ch),
   };
   const view = document.createElement('section');
   document.body.append(view);
