@@ -21,7 +21,7 @@ import { ValidationError, applyPatch, checkNumber, parseParamPatch } from '../ph
 import { MAX_INITIAL_SPEED_MPS, MAX_POSITION_M } from '../sim/scenario';
 import { type CarEvents, EventTracker, createEvents } from './events';
 import { applyImpulse } from './impulse';
-import { SNAPSHOT_LENGTH, readSnapshot, writeSnapshot } from './snapshot';
+import { SNAPSHOT_LENGTH, readSnapshot, writeSnapshot } from '../physics/snapshot';
 
 /** How `createCar` makes a car. */
 export interface CreateCarOptions {

@@ -5,7 +5,7 @@
 export { Car, type CreateCarOptions, MAX_WHEEL_GRIP, WHEEL_INDEX, createCar } from './car';
 export { type CarEvents, LOCK_SPEED_MPS } from './events';
 export { type Pose, createPose, lerpPose, poseOf } from './pose';
-export { SNAPSHOT_LENGTH, SNAPSHOT_VERSION } from './snapshot';
+export { SNAPSHOT_LENGTH, SNAPSHOT_VERSION } from '../physics/snapshot';
 export { CHANNELS, CHANNEL_COUNT, type ChannelSpec, channelIndex } from '../physics/channels';
 export { PRESETS, DEFAULT_PRESET } from '../physics/presets';
 export { listParams } from '../physics/schema';

@@ -5,8 +5,8 @@
  * shared-context.test.ts), and every field of the state is here (tests/engine check the list
  * against the state the physics makes, so a new field cannot be left out unnoticed).
  */
-import type { CarState } from '../physics/state';
-import { ValidationError } from '../physics/validate';
+import type { CarState } from './state';
+import { ValidationError } from './validate';
 
 /** The snapshot format's version, its first number. Bumped whenever the field list changes. */
 export const SNAPSHOT_VERSION = 1;
@@ -62,6 +62,11 @@ export const SNAPSHOT_FIELDS: readonly string[] = [...SCALARS, ...ARRAYS.map(([k
 
 /** Numbers in a snapshot: the version, the scalars, the arrays. */
 export const SNAPSHOT_LENGTH = 1 + SCALARS.length + ARRAYS.reduce((n, [, len]) => n + len, 0);
+
+/** The value of scalar field `key` in a snapshot of this format. */
+export function snapshotScalar(snap: ArrayLike<number>, key: (typeof SCALARS)[number]): number {
+  return snap[1 + SCALARS.indexOf(key)]!;
+}
 
 /** Writes `s` into `out` (a fresh array when not given) and returns it. */
 export function writeSnapshot(

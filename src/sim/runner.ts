@@ -12,6 +12,7 @@ import {
   neutralControls,
 } from '../physics/state';
 import { shiftTo } from '../physics/gearbox';
+import { readSnapshot } from '../physics/snapshot';
 import { step } from '../physics/step';
 import { stepHeld } from './rig';
 import type { Scenario } from './scenario';
@@ -32,6 +33,11 @@ export class ScenarioRun {
   constructor(readonly scenario: Scenario) {
     this.cfg = compileConfig(scenario.params);
     this.state = createState(this.cfg, scenario.initial);
+    // A snapshot is the whole start: the run continues from it exactly.
+    if (scenario.initialSnapshot !== undefined) {
+      readSnapshot(scenario.initialSnapshot, this.state);
+      this.state.timeS = 0; // the run's own clock (the step reads no time)
+    }
     // Whole steps of dt; a remainder of more than a millionth of dt makes one last short step.
     const n = scenario.durationS / scenario.dtS;
     this.totalSteps = Math.max(0, Math.ceil(n - 1e-6));

@@ -6,6 +6,8 @@
  *   "preset": "corvette",
  *   "params": { "chassis": { "massKg": 1400 } },
  *   "initial": { "speed": 20, "gear": 4, "x": 0, "y": 0, "heading": 0 },
+ *     (or "initial": { "snapshot": [1, …] }: a car's state as the engine's car.snapshot() gives
+ *     it, from which the run continues exactly, wheel spins and yaw included)
  *   "controls": [ { "t": 0, "throttle": 1, "steer": 0.2, "gear": 4 } ],
  *   "test": { "holdSpeed": false },
  *   "duration": 10, "dt": 0.001
@@ -13,7 +15,9 @@
  */
 import { DEFAULT_PRESET, PRESETS, findPreset, presetParams } from '../physics/presets';
 import type { CarParams } from '../physics/schema';
-import { DEFAULT_INITIAL, type InitialState } from '../physics/state';
+import { compileConfig } from '../physics/config';
+import { readSnapshot, snapshotScalar } from '../physics/snapshot';
+import { DEFAULT_INITIAL, type InitialState, createState } from '../physics/state';
 import { DEFAULT_DT_S, MAX_DT_S, MIN_DT_S } from '../physics/step';
 import {
   ValidationError,
@@ -40,6 +44,11 @@ export interface Scenario {
   params: CarParams;
   initial: InitialState;
   controls: ControlEvent[];
+  /**
+   * A state to start from instead of `initial`'s pose (physics/snapshot.ts; its first number
+   * the format version), or absent.
+   */
+  initialSnapshot?: readonly number[];
   /** Test rig: hold the forward speed at the initial speed. */
   holdSpeed: boolean;
   durationS: number;
@@ -56,7 +65,7 @@ export const MAX_INITIAL_SPEED_MPS = 150;
 export const MAX_POSITION_M = 1e6;
 
 const TOP_KEYS = ['preset', 'params', 'initial', 'controls', 'test', 'duration', 'dt'] as const;
-const INITIAL_KEYS = ['speed', 'gear', 'x', 'y', 'heading'] as const;
+const INITIAL_KEYS = ['speed', 'gear', 'x', 'y', 'heading', 'snapshot'] as const;
 const CONTROL_KEYS = ['t', 'throttle', 'brake', 'steer', 'handbrake', 'gear'] as const;
 const TEST_KEYS = ['holdSpeed'] as const;
 
@@ -106,6 +115,7 @@ export function parseScenario(raw: unknown, name = ''): Scenario {
   const gearCount = params.gearbox.ratios.length;
 
   const initial: InitialState = { ...DEFAULT_INITIAL };
+  let snapshot: number[] | undefined;
   if (raw.initial !== undefined) {
     const p = at(name, 'initial');
     const ini = raw.initial;
@@ -127,6 +137,22 @@ export function parseScenario(raw: unknown, name = ''): Scenario {
       initial.yM = checkNumber(`${p}.y`, ini.y, -MAX_POSITION_M, MAX_POSITION_M, 'm');
     if (ini.heading !== undefined) {
       initial.headingRad = checkNumber(`${p}.heading`, ini.heading, -1000, 1000, 'rad');
+    }
+    if (ini.snapshot !== undefined) {
+      const others = INITIAL_KEYS.filter((k) => k !== 'snapshot' && ini[k] !== undefined);
+      if (others.length > 0) {
+        throw new ValidationError(
+          `${p}.snapshot`,
+          `${p}.snapshot: a snapshot is the whole start; leave out ${others.join(', ')}`,
+        );
+      }
+      const snap = ini.snapshot;
+      if (!Array.isArray(snap)) fail(`${p}.snapshot`, snap, 'a list of numbers (car.snapshot())');
+      // Checked by reading it into a car of these parameters (its version, length, numbers).
+      readSnapshot(snap as number[], createState(compileConfig(params)), `${p}.snapshot`);
+      snapshot = (snap as number[]).slice();
+      // The rig (test.holdSpeed) holds the speed the car starts with.
+      initial.speedMps = snapshotScalar(snap as number[], 'vLongMps');
     }
   }
 
@@ -174,5 +200,14 @@ export function parseScenario(raw: unknown, name = ''): Scenario {
     }
   }
 
-  return { presetId, params, initial, controls, holdSpeed, durationS, dtS };
+  return {
+    presetId,
+    params,
+    initial,
+    ...(snapshot !== undefined ? { initialSnapshot: snapshot } : {}),
+    controls,
+    holdSpeed,
+    durationS,
+    dtS,
+  };
 }

@@ -11,7 +11,7 @@ import { compileConfig } from '../../src/physics/config';
 import { presetParams } from '../../src/physics/presets';
 import { ValidationError } from '../../src/physics/validate';
 import { createCar } from '../../src/engine/car';
-import { SNAPSHOT_FIELDS, SNAPSHOT_LENGTH, SNAPSHOT_VERSION } from '../../src/engine/snapshot';
+import { SNAPSHOT_FIELDS, SNAPSHOT_LENGTH, SNAPSHOT_VERSION } from '../../src/physics/snapshot';
 
 const row = (car: ReturnType<typeof createCar>): number[] => {
   const out = new Float64Array(CHANNEL_COUNT);
@@ -266,5 +266,38 @@ describe('validation', () => {
       a2.step(0.001, controls(0.5, 0, 0.3));
     }
     expect(row(a)).toEqual(row(a2));
+  });
+});
+
+describe('a scenario that starts from a snapshot', () => {
+  it('continues the drive exactly, wheel spins and yaw included', async () => {
+    const { parseScenario } = await import('../../src/sim/scenario');
+    const { runScenario } = await import('../../src/sim/runner');
+    const car = createCar({
+      params: { model: { tyre: 'magicFormula' } },
+      initial: { speedMps: 12, gear: 2 },
+    });
+    for (let i = 0; i < 700; i++) car.step(0.001, controls(1, 0, 0.6, i > 400 ? 1 : 0));
+    const snap = Array.from(car.snapshot());
+    expect(car.state.yawRateRadps).not.toBe(0);
+    const sc = parseScenario({
+      params: { model: { tyre: 'magicFormula' } },
+      initial: { snapshot: snap },
+      controls: [{ t: 0, throttle: 0.3, steer: -0.2 }],
+      duration: 0.5,
+    });
+    let last: number[] = [];
+    runScenario(sc, 1, (r) => (last = Array.from(r)));
+    // The runner keeps time as i·dt, so its steps are the differences of those times.
+    for (let i = 0; i < 500; i++) car.step((i + 1) * 0.001 - i * 0.001, controls(0.3, 0, -0.2));
+    const mine = row(car);
+    // Every channel but the clock (the run starts its own at 0).
+    expect(last.slice(1)).toEqual(mine.slice(1));
+    expect(() => parseScenario({ initial: { snapshot: snap, speed: 3 } })).toThrow(
+      /initial.snapshot: a snapshot is the whole start; leave out speed/,
+    );
+    expect(() => parseScenario({ initial: { snapshot: [2, 1, 2] } })).toThrow(
+      /initial.snapshot: 3 numbers/,
+    );
   });
 });
