@@ -292,7 +292,8 @@ describe.skipIf(!available)('the replay bar on a phone', () => {
       expect(box.y).toBeGreaterThanOrEqual(layout.view.y);
       expect(box.y + box.height).toBeLessThan(layout.view.y + layout.view.height / 2);
       const controls = bar(page).locator('button:visible, select:visible, input:visible');
-      expect(await controls.count()).toBe(10);
+      // The transport's ten, and the equation inspector's Inspect.
+      expect(await controls.count()).toBe(11);
       for (const c of await controls.all()) {
         const r = (await c.boundingBox())!;
         expect(r.x + r.width).toBeLessThanOrEqual(390);
