@@ -38,6 +38,7 @@ import type { TouchInput } from './input/touch';
 import { type CarConfig, compileConfig } from './physics/config';
 import { LIMITER_BAND_RPM } from './physics/engine';
 import { DEFAULT_PRESET } from './physics/presets';
+import { writeSnapshot } from './physics/snapshot';
 import type { CarParams } from './physics/schema';
 import {
   type CarState,
@@ -246,13 +247,12 @@ export class App {
       this.selectGear(top);
     }
     this.fitShaping();
-    this.startRecording({
-      speedMps: s.vLongMps,
-      gear: s.gear,
-      xM: s.xM,
-      yM: s.yM,
-      headingRad: s.headingRad,
-    });
+    // The car's whole state goes with the recording (its wheel spins and yaw), so that the file
+    // replays exactly in the CLI too.
+    this.startRecording(
+      { speedMps: s.vLongMps, gear: s.gear, xM: s.xM, yM: s.yM, headingRad: s.headingRad },
+      writeSnapshot(s),
+    );
     return note;
   };
 
@@ -268,12 +268,12 @@ export class App {
 
   /**
    * Starts a new recording from `from` on the current setup. A setup change mid-drive starts
-   * one from the car as it is: at rest it is the state a scenario's `initial` describes; moving,
-   * its wheel spins and yaw are not, so such a recording reproduces only approximately.
+   * one from the car as it is, with its whole state as `snapshot` (a scenario's
+   * initial.snapshot), so that the recording reproduces exactly.
    */
-  private startRecording(from: InitialState): void {
+  private startRecording(from: InitialState, snapshot?: Float64Array): void {
     const file = setupToObject(this.setup.setup);
-    this.recording.start(file.preset, file.params, from, this.loop.options.dtS);
+    this.recording.start(file.preset, file.params, from, this.loop.options.dtS, snapshot);
     this.replay.restart();
     // Listeners subscribe after construction: the first recording is announced to nobody.
     for (const fn of this.recordingListeners) fn(from);

@@ -27,7 +27,9 @@ import { MAX_DURATION_S, type ControlEvent, type Scenario } from './scenario';
 export interface RecordedScenario {
   preset: string;
   params: ParamPatch;
-  initial: { speed: number; gear: number; x: number; y: number; heading: number };
+  /** The start: a pose, or a car's whole state (physics/snapshot.ts) when it began moving. */
+  initial:
+    { speed: number; gear: number; x: number; y: number; heading: number } | { snapshot: number[] };
   dt: number;
   duration: number;
   controls: ControlEvent[];
@@ -38,6 +40,8 @@ export class DriveRecording {
   private presetId = '';
   private params: ParamPatch = {};
   private initial: InitialState = { speedMps: 0, gear: 1, xM: 0, yM: 0, headingRad: 0 };
+  /** The car's whole state at the start, when the recording began from a moving car, or null. */
+  private snapshot: number[] | null = null;
   /** A gear a loaded file selects at t = 0 (part of its initial state), or NO_GEAR_REQUEST. */
   private initialGear = NO_GEAR_REQUEST;
   private dtS = 0.001;
@@ -53,10 +57,17 @@ export class DriveRecording {
   private epochValue = 0;
 
   /** Starts a new recording: the setup (preset and changes from it), the start state and dt. */
-  start(presetId: string, params: ParamPatch, initial: InitialState, dtS: number): void {
+  start(
+    presetId: string,
+    params: ParamPatch,
+    initial: InitialState,
+    dtS: number,
+    snapshot?: ArrayLike<number>,
+  ): void {
     this.presetId = presetId;
     this.params = structuredClone(params);
     this.initial = { ...initial };
+    this.snapshot = snapshot === undefined ? null : Array.from(snapshot);
     this.initialGear = NO_GEAR_REQUEST;
     this.dtS = dtS;
     this.length = 0;
@@ -74,7 +85,7 @@ export class DriveRecording {
   load(sc: Scenario, file: { preset: string; params: ParamPatch }): void {
     if (sc.holdSpeed)
       throw new RangeError('DriveRecording.load: a test rig (holdSpeed) is not a drive');
-    this.start(file.preset, file.params, sc.initial, sc.dtS);
+    this.start(file.preset, file.params, sc.initial, sc.dtS, sc.initialSnapshot);
     const dt = sc.dtS;
     const total = Math.max(0, Math.ceil(sc.durationS / dt - 1e-6));
     this.length = total;
@@ -135,6 +146,14 @@ export class DriveRecording {
   /** The start state. */
   get initialState(): Readonly<InitialState> {
     return this.initial;
+  }
+
+  /**
+   * The car's whole state at the start (physics/snapshot.ts), when the recording began from a
+   * moving car (its wheel spins and yaw), or null for a start the pose describes.
+   */
+  get initialSnapshot(): readonly number[] | null {
+    return this.snapshot;
   }
 
   /** A gear a loaded file selects at t = 0 (NO_GEAR_REQUEST when none). */
@@ -274,7 +293,10 @@ export class DriveRecording {
     return {
       preset: this.presetId,
       params: structuredClone(this.params),
-      initial: { speed: i.speedMps, gear: i.gear, x: i.xM, y: i.yM, heading: i.headingRad },
+      initial:
+        this.snapshot !== null
+          ? { snapshot: this.snapshot.slice() }
+          : { speed: i.speedMps, gear: i.gear, x: i.xM, y: i.yM, heading: i.headingRad },
       dt: this.dtS,
       duration,
       controls: events.filter((e) => e.t <= duration),

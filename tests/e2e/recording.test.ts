@@ -58,6 +58,8 @@ describe.skipIf(!available)('a recorded drive', () => {
     expect(scenario.duration).toBeGreaterThan(2);
     expect(scenario.controls.some((e) => e.gear !== undefined)).toBe(true);
     // The page moved: a real drive, not a car at rest.
+    // The page's first recording starts from a pose (a setup change mid-drive gives a snapshot).
+    if (!('x' in scenario.initial)) throw new Error('the first recording has no pose');
     expect(Math.hypot(x - scenario.initial.x, y - scenario.initial.y)).toBeGreaterThan(5);
     const run = runScenario(parseScenario(JSON.parse(JSON.stringify(scenario))), 1, () => {});
     expect(run.state.timeS).toBeCloseTo(t, 6);

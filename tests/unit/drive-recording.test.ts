@@ -76,3 +76,45 @@ describe('a drive recording', () => {
     expect(rec.scenario().duration).toBeCloseTo(1, 12);
   });
 });
+
+describe('a recording started from a moving car', () => {
+  it('carries the whole state (initial.snapshot), so that its file replays exactly', async () => {
+    const { writeSnapshot } = await import('../../src/physics/snapshot');
+    const params = presetParams('corvette');
+    const cfg = compileConfig(params);
+    const s = createState(cfg, { speedMps: 15, gear: 2 });
+    const c = neutralControls();
+    // A drift first: the wheels spin and the car yaws when the new recording starts.
+    for (let i = 0; i < 1500; i++) {
+      c.throttle = 1;
+      c.steer = 0.7;
+      c.handbrake = i < 400 ? 1 : 0;
+      step(s, c, cfg, 0.001);
+    }
+    expect(Math.abs(s.yawRateRadps)).toBeGreaterThan(0.1);
+    const rec = new DriveRecording();
+    rec.start(
+      'corvette',
+      {},
+      { speedMps: s.vLongMps, gear: s.gear, xM: s.xM, yM: s.yM, headingRad: s.headingRad },
+      0.001,
+      writeSnapshot(s),
+    );
+    for (let i = 0; i < 900; i++) {
+      c.throttle = 0.4;
+      c.steer = -0.2;
+      c.handbrake = 0;
+      const dt = rec.nextStepS;
+      rec.record(c);
+      step(s, c, cfg, dt);
+    }
+    const file = JSON.parse(JSON.stringify(rec.scenario()));
+    expect(file.initial.snapshot).toHaveLength(writeSnapshot(s).length);
+    const run = runScenario(parseScenario(file), 1, () => {});
+    // Every number of the state but the clock (the run keeps its own from 0; snapshot index 1).
+    const a = Array.from(writeSnapshot(run.state));
+    const b = Array.from(writeSnapshot(s));
+    expect(a.slice(2)).toEqual(b.slice(2));
+    expect(a[1]).toBeCloseTo(0.9, 12);
+  });
+});
