@@ -175,13 +175,6 @@ export class MomentView {
     this.inSight.clear();
   }
 
-  /** Formulas typeset so far in this view (boxes showing their current TeX). */
-  get typesetCount(): number {
-    let n = 0;
-    for (const f of this.byBox.values()) if (f.shown === f.want) n++;
-    return n;
-  }
-
   private build(m: InspectMoment, list: string): void {
     this.observer?.disconnect();
     this.byBox.clear();

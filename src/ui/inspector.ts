@@ -112,11 +112,6 @@ export class Inspector {
     return this.wanted;
   }
 
-  /** Whether the panel's module was loaded (KaTeX with it). */
-  get loaded(): boolean {
-    return this.panel !== null;
-  }
-
   /** Opens the panel: pauses the car and shows the moment (loads the panel the first time). */
   open(): Promise<void> {
     this.wanted = true;
