@@ -46,7 +46,16 @@ const NO_POWER = {
 };
 
 export default tseslint.config(
-  { ignores: ['dist/', 'node_modules/', 'test-results/', 'coverage/'] },
+  {
+    ignores: [
+      'dist/',
+      'node_modules/',
+      'test-results/',
+      'coverage/',
+      'packages/car-physics-engine/dist/',
+      'dist-pack/',
+    ],
+  },
   js.configs.recommended,
   ...tseslint.configs.recommended,
   {
