@@ -54,6 +54,8 @@ export default tseslint.config(
       'coverage/',
       'packages/car-physics-engine/dist/',
       'dist-pack/',
+      '.stryker-tmp/',
+      'reports/',
     ],
   },
   js.configs.recommended,

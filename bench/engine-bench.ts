@@ -9,7 +9,8 @@ import { createCar } from '../src/engine/car';
 import { CHANNEL_COUNT } from '../src/physics/channels';
 import { compileConfig } from '../src/physics/config';
 import { presetParams } from '../src/physics/presets';
-import { type Controls, createState } from '../src/physics/state';
+import type { Controls } from '../src/physics/state';
+import { createState } from '../src/physics/create-state';
 import { step } from '../src/physics/step';
 
 const DT = 0.001;

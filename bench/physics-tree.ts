@@ -9,6 +9,7 @@
  * the script's arithmetic.
  */
 import { pathToFileURL } from 'node:url';
+import { existsSync } from 'node:fs';
 import { join } from 'node:path';
 
 /** The controls the step reads (every commit's step has these four). */
@@ -42,7 +43,12 @@ export async function loadPhysicsTree(root: string): Promise<PhysicsTree> {
   };
   const configMod = (await import(at('config.ts'))) as { compileConfig: (p: unknown) => unknown };
   const presetsMod = (await import(at('presets.ts'))) as { presetParams: (id: string) => unknown };
-  const stateMod = (await import(at('state.ts'))) as {
+  // createState lives in create-state.ts since the state's data module imports no behaviour;
+  // older trees have it in state.ts.
+  const stateFile = existsSync(join(root, 'src', 'physics', 'create-state.ts'))
+    ? 'create-state.ts'
+    : 'state.ts';
+  const stateMod = (await import(at(stateFile))) as {
     createState: (cfg: unknown) => { xM: number };
   };
   const step = stepMod.step;

@@ -11,7 +11,8 @@
 import { PerformanceObserver } from 'node:perf_hooks';
 import { compileConfig } from '../src/physics/config';
 import { DEFAULT_PRESET, presetParams } from '../src/physics/presets';
-import { type Controls, createState, neutralControls } from '../src/physics/state';
+import { type Controls, neutralControls } from '../src/physics/state';
+import { createState } from '../src/physics/create-state';
 import { step } from '../src/physics/step';
 import { ShadowFleet } from '../src/sim/shadow-fleet';
 import { CompareRecorder } from '../src/telemetry/compare-recorder';

@@ -17,7 +17,8 @@
 import { PerformanceObserver } from 'node:perf_hooks';
 import { compileConfig } from '../src/physics/config';
 import { presetParams } from '../src/physics/presets';
-import { type CarState, type Controls, createState } from '../src/physics/state';
+import type { CarState, Controls } from '../src/physics/state';
+import { createState } from '../src/physics/create-state';
 import { step } from '../src/physics/step';
 import { TIME_CHART_IDS, TIME_SERIES } from '../src/telemetry/chart-series';
 import { TelemetryRecorder } from '../src/telemetry/recorder';

@@ -45,10 +45,10 @@ import {
   type Controls,
   type InitialState,
   copyState,
-  createState,
   NO_GEAR_REQUEST,
   neutralControls,
 } from './physics/state';
+import { createState } from './physics/create-state';
 import { DEFAULT_DT_S, step } from './physics/step';
 import { DEFAULT_PX_PER_M } from './render/camera';
 import { FrameBusyProbe } from './render/frame-busy';

@@ -9,13 +9,8 @@ import { CHANNEL_COUNT, writeSample } from '../physics/channels';
 import { type CarConfig, compileConfig } from '../physics/config';
 import { DEFAULT_PRESET, PRESETS, presetParams } from '../physics/presets';
 import type { CarParams } from '../physics/schema';
-import {
-  type CarState,
-  type Controls,
-  type InitialState,
-  MIN_WHEEL_GRIP,
-  createState,
-} from '../physics/state';
+import { type CarState, type Controls, type InitialState, MIN_WHEEL_GRIP } from '../physics/state';
+import { createState } from '../physics/create-state';
 import { MAX_DT_S, MIN_DT_S, step } from '../physics/step';
 import { ValidationError, applyPatch, checkNumber, parseParamPatch } from '../physics/validate';
 import { MAX_INITIAL_SPEED_MPS, MAX_POSITION_M } from '../sim/scenario';

@@ -10,7 +10,8 @@
  * keyframe (the same steps from the same state: the same numbers, bit for bit). DOM-free.
  */
 import { type CarConfig } from '../physics/config';
-import { type CarState, createState, neutralControls } from '../physics/state';
+import { type CarState, neutralControls } from '../physics/state';
+import { createState } from '../physics/create-state';
 import { step } from '../physics/step';
 import type { DriveRecording } from '../sim/drive-recording';
 import type { Keyframes } from '../sim/keyframes';

@@ -5,7 +5,8 @@
  * (402.336 m) and the speed there (the trap speed), each interpolated between steps.
  */
 import type { CarConfig } from '../physics/config';
-import { type Controls, createState, neutralControls } from '../physics/state';
+import { type Controls, neutralControls } from '../physics/state';
+import { createState } from '../physics/create-state';
 import { step } from '../physics/step';
 import { SeriesRecorder, crossing, finiteOrNull, lerp, stepsPer } from './fit';
 import { type LabRunHooks, NO_HOOKS } from './run-hooks';

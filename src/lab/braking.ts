@@ -7,7 +7,8 @@
  * less than its peak, and the brake balance may lock one axle before the other reaches μ.
  */
 import { type CarConfig, GRAVITY_MPS2 } from '../physics/config';
-import { type Controls, createState, neutralControls } from '../physics/state';
+import { type Controls, neutralControls } from '../physics/state';
+import { createState } from '../physics/create-state';
 import { step } from '../physics/step';
 import { KMH_100_MPS } from './acceleration';
 import { SeriesRecorder, finiteOrNull, stepsPer } from './fit';

@@ -12,7 +12,8 @@
  * B = aero.rollingResistance (C_rr), C = aero.dragCoefficient (C_drag) (theory.ts).
  */
 import type { CarConfig } from '../physics/config';
-import { type Controls, createState, neutralControls } from '../physics/state';
+import { type Controls, neutralControls } from '../physics/state';
+import { createState } from '../physics/create-state';
 import { step } from '../physics/step';
 import { polyFit, round, stepsPer } from './fit';
 import { equivalentMassKg, roadLoadCoefficients } from './theory';

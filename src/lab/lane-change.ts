@@ -39,7 +39,8 @@
  * rear axle to 0.8 m ahead of the front axle (assumed overhangs of a passenger car).
  */
 import type { CarConfig } from '../physics/config';
-import { type CarState, type Controls, createState, neutralControls } from '../physics/state';
+import { type CarState, type Controls, neutralControls } from '../physics/state';
+import { createState } from '../physics/create-state';
 import { step } from '../physics/step';
 import { cruisingGear } from './drivers';
 import { round } from './fit';

@@ -15,7 +15,8 @@
  */
 import type { CarConfig } from '../physics/config';
 import { GRAVITY_MPS2 } from '../physics/config';
-import { type Controls, createState, neutralControls } from '../physics/state';
+import { type Controls, neutralControls } from '../physics/state';
+import { createState } from '../physics/create-state';
 import { step } from '../physics/step';
 import {
   SIS_FIT_BAND_G,

@@ -25,7 +25,8 @@
  * Theory (theory.ts): K of the bicycle model, μ·g, and δ = L/R + K·μ·g at the limit.
  */
 import { type CarConfig, GRAVITY_MPS2 } from '../physics/config';
-import { type Controls, createState, neutralControls } from '../physics/state';
+import { type Controls, neutralControls } from '../physics/state';
+import { createState } from '../physics/create-state';
 import { stepHeld } from '../sim/rig';
 import { CircleDriver } from './drivers';
 import { lineFit, round, stepsPer } from './fit';

@@ -19,7 +19,8 @@
  * tyres' cornering stiffness at the static loads).
  */
 import { type CarConfig, GRAVITY_MPS2 } from '../physics/config';
-import { type Controls, createState, neutralControls } from '../physics/state';
+import { type Controls, neutralControls } from '../physics/state';
+import { createState } from '../physics/create-state';
 import { step } from '../physics/step';
 import { STEERING_RATIO, SpeedHolder, cruisingGear } from './drivers';
 import { SeriesRecorder, finiteOrNull, stepsPer } from './fit';

@@ -16,7 +16,8 @@
  * exponentially, so the bar moves at a roughly even pace).
  */
 import type { CarConfig } from '../physics/config';
-import { type Controls, createState, neutralControls } from '../physics/state';
+import { type Controls, neutralControls } from '../physics/state';
+import { createState } from '../physics/create-state';
 import { step } from '../physics/step';
 import { cannotDrive } from './acceleration';
 import { SeriesRecorder } from './fit';

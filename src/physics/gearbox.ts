@@ -8,6 +8,7 @@ import * as clutch from './clutch';
 import * as config from './config';
 import type { CarConfig } from './config';
 import * as engine from './engine';
+import * as stateData from './state';
 import type { CarState } from './state';
 import type { StepContext } from './step-context';
 
@@ -16,8 +17,8 @@ const { WHEEL_COUNT } = config;
 const { RADPS_TO_RPM } = engine;
 const { engineSpins, writeSpinningRpm, openClutch, clutchEndStep } = clutch;
 
-/** `Controls.gearRequest` (state.ts) when the driver selects no gear. */
-export const NO_GEAR_REQUEST = -1000;
+const { NO_GEAR_REQUEST } = stateData;
+export { NO_GEAR_REQUEST };
 
 /** The automatic waits this long after any shift before it shifts again, s (no hunting). */
 export const AUTO_SHIFT_HOLD_S = 0.5;

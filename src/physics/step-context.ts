@@ -7,7 +7,7 @@
  */
 import { WHEEL_COUNT } from './config';
 import { type EngineEval, createEngineEval } from './engine';
-import { NO_GEAR_REQUEST } from './gearbox';
+import { NO_GEAR_REQUEST } from './state';
 
 export interface StepContext {
   /** Time step, s. */

@@ -25,10 +25,10 @@ import {
   type CarState,
   type Controls,
   type InitialState,
-  createState,
   neutralControls,
   NO_GEAR_REQUEST,
 } from '../physics/state';
+import { createState } from '../physics/create-state';
 import { step } from '../physics/step';
 import { applyPatch, parseParamPatch } from '../physics/validate';
 

@@ -4,13 +4,8 @@
  */
 import { CHANNEL_COUNT, writeSample } from '../physics/channels';
 import { type CarConfig, compileConfig } from '../physics/config';
-import {
-  type CarState,
-  type Controls,
-  createState,
-  NO_GEAR_REQUEST,
-  neutralControls,
-} from '../physics/state';
+import { type CarState, type Controls, NO_GEAR_REQUEST, neutralControls } from '../physics/state';
+import { createState } from '../physics/create-state';
 import { shiftTo } from '../physics/gearbox';
 import { readSnapshot } from '../physics/snapshot';
 import { step } from '../physics/step';

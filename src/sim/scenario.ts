@@ -17,7 +17,8 @@ import { DEFAULT_PRESET, PRESETS, findPreset, presetParams } from '../physics/pr
 import type { CarParams } from '../physics/schema';
 import { compileConfig } from '../physics/config';
 import { readSnapshot, snapshotScalar } from '../physics/snapshot';
-import { DEFAULT_INITIAL, type InitialState, createState } from '../physics/state';
+import { DEFAULT_INITIAL, type InitialState } from '../physics/state';
+import { createState } from '../physics/create-state';
 import { DEFAULT_DT_S, MAX_DT_S, MIN_DT_S } from '../physics/step';
 import {
   ValidationError,

@@ -20,9 +20,9 @@ import {
   type Controls,
   type InitialState,
   copyState,
-  createState,
   neutralControls,
 } from '../physics/state';
+import { createState } from '../physics/create-state';
 import { step } from '../physics/step';
 import { Keyframes } from './keyframes';
 

@@ -40,7 +40,8 @@ import { sin as detSin } from '../physics/det-math';
 
 import { type CarConfig, GRAVITY_MPS2 } from '../physics/config';
 import { RADPS_TO_RPM } from '../physics/engine';
-import { type CarState, type Controls, createState } from '../physics/state';
+import type { CarState, Controls } from '../physics/state';
+import { createState } from '../physics/create-state';
 import { step } from '../physics/step';
 import { stepHeld } from './rig';
 

@@ -6,7 +6,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { CHANNEL_COUNT } from '../../src/physics/channels';
-import { createState } from '../../src/physics/state';
+import { createState } from '../../src/physics/create-state';
 import { compileConfig } from '../../src/physics/config';
 import { presetParams } from '../../src/physics/presets';
 import { ValidationError } from '../../src/physics/validate';

@@ -5,7 +5,8 @@
  */
 import { type CarConfig, compileConfig } from '../../src/physics/config';
 import { presetParams } from '../../src/physics/presets';
-import { type CarState, createState, neutralControls } from '../../src/physics/state';
+import { type CarState, neutralControls } from '../../src/physics/state';
+import { createState } from '../../src/physics/create-state';
 import { step } from '../../src/physics/step';
 import { DriveRecording } from '../../src/sim/drive-recording';
 import { Keyframes } from '../../src/sim/keyframes';

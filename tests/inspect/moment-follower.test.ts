@@ -10,7 +10,7 @@ import { CHANNELS, channelIndex, writeSample } from '../../src/physics/channels'
 import { compileConfig } from '../../src/physics/config';
 import { MomentFollower } from '../../src/inspect/moment-follower';
 import { recordedMoment } from '../../src/inspect/recorded-moment';
-import { createState } from '../../src/physics/state';
+import { createState } from '../../src/physics/create-state';
 import type { InspectMoment } from '../../src/inspect/types';
 import { recordedDrive } from './drive-fixture';
 

@@ -6,7 +6,8 @@
 import { describe, expect, it } from 'vitest';
 import { compileConfig } from '../../src/physics/config';
 import { presetParams } from '../../src/physics/presets';
-import { type CarState, createState, neutralControls } from '../../src/physics/state';
+import { type CarState, neutralControls } from '../../src/physics/state';
+import { createState } from '../../src/physics/create-state';
 import { step } from '../../src/physics/step';
 import { DriveRecording } from '../../src/sim/drive-recording';
 import { Keyframes } from '../../src/sim/keyframes';

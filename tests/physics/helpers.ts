@@ -7,9 +7,9 @@ import {
   type Controls,
   type InitialState,
   copyState,
-  createState,
   kineticEnergyJ,
 } from '../../src/physics/state';
+import { createState } from '../../src/physics/create-state';
 import { step } from '../../src/physics/step';
 import { stepHeld } from '../../src/sim/rig';
 import { applyPatch, parseParamPatch } from '../../src/physics/validate';

@@ -13,7 +13,7 @@ import {
   defaultParams,
 } from '../../src/physics/schema';
 import { shiftTo } from '../../src/physics/gearbox';
-import { createState } from '../../src/physics/state';
+import { createState } from '../../src/physics/create-state';
 import { MAX_DT_S, MIN_DT_S, step } from '../../src/physics/step';
 import { checkParamRelations } from '../../src/physics/validate';
 import { stateNumbers } from './helpers';

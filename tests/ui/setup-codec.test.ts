@@ -478,7 +478,12 @@ describe('properties', () => {
         expectValid(d.params);
         // Whatever was accepted is what the damaged text says, entry by entry.
         for (const [name, raw] of s.split('&').map((e) => e.split('=') as [string, string])) {
-          const [g, k] = name.split('.') as [string, string];
+          // A name is group.key exactly: 'tyres.loadSensitivity.' (a dot inserted) is another,
+          // unknown, name, reported under itself (seed 1871508080 found the test reading it as
+          // tyres.loadSensitivity).
+          const parts = name.split('.');
+          if (parts.length !== 2) continue;
+          const [g, k] = parts as [string, string];
           const spec = listParams().find((x) => x.group === g && x.key === k)?.spec;
           if (spec?.kind !== 'number' || raw === undefined || !/^\d+(\.\d+)?$/.test(raw)) continue;
           const v = Number(raw);

@@ -3,7 +3,7 @@ import 'vitest-canvas-mock';
 import { describe, expect, it, vi } from 'vitest';
 import { compileConfig } from '../../src/physics/config';
 import { DEFAULT_PRESET, presetParams } from '../../src/physics/presets';
-import { createState } from '../../src/physics/state';
+import { createState } from '../../src/physics/create-state';
 import { Camera, MAX_PX_PER_M, MIN_PX_PER_M } from '../../src/render/camera';
 import { carDims } from '../../src/render/car-view';
 import { forceScaleMPerN } from '../../src/render/debug-overlay';
