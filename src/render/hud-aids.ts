@@ -9,7 +9,7 @@
  * name ('abs', 'tcs', 'esc', 'differential'), so the layout checks cover them.
  */
 import { AID_CHIPS, differentialLabel } from './aid-activity';
-import type { Rect } from './hud';
+import type { Rect } from './rect';
 
 /** What the drivetrain chips show (the HUD info's `aids`). */
 export interface HudAidsInfo {

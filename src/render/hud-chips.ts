@@ -3,7 +3,7 @@
  * then the view settings, each with a long label and a short one for a phone, and whether it
  * is on. The HUD (./hud) lays them out and draws them.
  */
-import type { HudInfo } from './hud';
+import type { HudInfo } from './hud-types';
 
 /** One switch chip: a stable name, its label (long and short), and whether it is on. */
 export interface Chip {

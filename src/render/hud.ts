@@ -16,58 +16,20 @@
  * another of its parts or a touch button.
  */
 import type { ModelParams } from '../physics/schema';
-import type { CameraMode } from './camera';
-import { HudAids, type HudAidsInfo } from './hud-aids';
+import { HudAids } from './hud-aids';
+import type { HudInfo, SpeedUnit } from './hud-types';
+import type { Rect } from './rect';
 import { type Chip, chipList } from './hud-chips';
 import { gearLabel } from './labels';
 
 export { gearLabel } from './labels';
-
-/** Speed units of the HUD. */
-export type SpeedUnit = 'kmh' | 'mph';
+export type { HudInfo, SpeedUnit } from './hud-types';
+export type { Rect } from './rect';
 
 /** m/s → km/h. */
 export const MPS_TO_KMH = 3.6;
 /** m/s → mph (1 mile = 1609.344 m). */
 export const MPS_TO_MPH = 3600 / 1609.344;
-
-/** What the HUD shows. */
-export interface HudInfo {
-  /** Speed |v|, m/s. */
-  speedMps: number;
-  /** Forward speed (negative when reversing), m/s. */
-  vLongMps: number;
-  units: SpeedUnit;
-  engineRpm: number;
-  redlineRpm: number;
-  /** −1 reverse, 0 neutral, 1…n. */
-  gear: number;
-  autoShift: boolean;
-  /** Applied pedals, 0…1. */
-  throttle: number;
-  brake: number;
-  handbrake: number;
-  model: Readonly<ModelParams>;
-  shaping: boolean;
-  camera: CameraMode;
-  sound: boolean;
-  gamepad: string;
-  paused: boolean;
-  /** Zoom, CSS pixels per metre (for the scale bar). */
-  pxPerM: number;
-  /** The touch controls are on screen (the HUD keeps clear of them). */
-  touch: boolean;
-  /** The drivetrain chips (aids and differential); none when absent. */
-  aids?: HudAidsInfo;
-}
-
-/** A rectangle in CSS px. */
-export interface Rect {
-  x: number;
-  y: number;
-  width: number;
-  height: number;
-}
 
 /** Views narrower than this (CSS px) get the compact HUD. */
 export const COMPACT_WIDTH_PX = 600;
