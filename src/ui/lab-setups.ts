@@ -2,7 +2,9 @@
  * The setups the lab can compare: the page's current setup, every preset, and the current
  * setup with the model switches of one lecture chapter (how the same car measures as the model
  * is built up), and the current setup with one number changed (`change:group.key=value`, made
- * by the user; what a change does). A choice is a string id (`current`, `preset:ID`,
+ * by the user; what a change does; also `change:aids.abs=false` or
+ * `change:drivetrain.differential=locked` for a switch or a choice, which the lessons' "try
+ * changing" adds as a shadow car). A choice is a string id (`current`, `preset:ID`,
  * `chapter:ID`, `change:…`, or `none`), as
  * the pickers' <select> values hold it; `resolveLabSetup` turns it into a setup to run.
  */
@@ -53,19 +55,36 @@ export function labNumberParams(): LabNumberParam[] {
 /** The choice id of the current setup with parameter `name` (dotted) at `value`. */
 export const changeChoiceId = (name: string, value: number): string => `change:${name}=${value}`;
 
-/** The parameter and value of a `change:` id, with the label it shows; null for another id. */
-function parseChange(
-  id: string,
-): { group: string; key: string; value: number; label: string } | null {
+/**
+ * The parameter and value of a `change:` id, with the label it shows; null for another id.
+ * The value is read as the parameter's kind takes it: `true`/`false` for a switch (shown on,
+ * off), an option's name for a choice, a number otherwise.
+ */
+function parseChange(id: string): {
+  group: string;
+  key: string;
+  value: number | boolean | string;
+  kind: string | undefined;
+  label: string;
+} | null {
   const m = /^change:([A-Za-z]+)\.([A-Za-z]+)=(.+)$/.exec(id);
   if (!m) return null;
   const [, group, key, text] = m as unknown as [string, string, string, string];
   const spec = listParams().find((p) => p.group === group && p.key === key)?.spec;
-  const value = Number(text);
-  const label = spec
-    ? `Current, ${group} ${spec.label} ${value}${spec.unit ? ` ${spec.unit}` : ''}`
-    : id;
-  return { group, key, value, label };
+  let value: number | boolean | string;
+  let shown: string;
+  if (spec?.kind === 'boolean') {
+    value = text === 'true' ? true : text === 'false' ? false : text;
+    shown = value === true ? 'on' : value === false ? 'off' : text;
+  } else if (spec?.kind === 'choice') {
+    value = text;
+    shown = text;
+  } else {
+    value = Number(text);
+    shown = `${value}${spec?.unit ? ` ${spec.unit}` : ''}`;
+  }
+  const label = spec ? `Current, ${group} ${spec.label} ${shown}` : id;
+  return { group, key, value, kind: spec?.kind, label };
 }
 
 /**
@@ -142,11 +161,14 @@ export function resolveLabSetup(
   }
   const change = parseChange(id);
   if (change) {
-    const { group, key, value, label } = change;
-    if (!labNumberParams().some((p) => p.name === `${group}.${key}`)) {
-      return `there is no number parameter "${group}.${key}"`;
+    const { group, key, value, kind, label } = change;
+    if (kind !== 'boolean' && kind !== 'choice') {
+      if (!labNumberParams().some((p) => p.name === `${group}.${key}`)) {
+        return `there is no number parameter "${group}.${key}"`;
+      }
+      if (typeof value !== 'number' || !Number.isFinite(value))
+        return `${label}: the value is not a number`;
     }
-    if (!Number.isFinite(value)) return `${label}: the value is not a number`;
     try {
       const params = applyPatch(
         source.params as CarParams,

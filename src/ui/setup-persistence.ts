@@ -17,6 +17,10 @@
  * (`shadows`, `onShadowLinkChange`) and writes them back after the setup whenever it rewrites
  * the address (`setShadows` when the shadows change).
  *
+ * It keeps the open lesson apart the same way (`lesson=weight-transfer`, one entry, written last;
+ * README, Lessons): `lesson` and `onLessonLinkChange` give it, `setLesson` when a lesson opens
+ * or closes. Which ids are lessons is the lessons' business (src/ui/lessons.ts), not this one's.
+ *
  * The encoding and every check of untrusted input are the codec's (./setup-codec); this
  * module never throws on what it reads.
  */
@@ -67,6 +71,8 @@ export interface StartSetup extends DecodedSetup {
   readonly notes: readonly string[];
   /** The link's shadow cars (`shadow=` tokens that check out), in order. */
   readonly shadows: readonly string[];
+  /** The link's lesson (`lesson=` value, unchecked), or null. */
+  readonly lesson: string | null;
 }
 
 /** What a changed link brought. */
@@ -86,6 +92,8 @@ export class SetupPersistence {
   private readonly linkListeners: ((d: LinkSetup) => void)[] = [];
   private readonly shadowListeners: ((tokens: readonly string[], notes: string[]) => void)[] = [];
   private shadowTokens: string[] = [];
+  private readonly lessonListeners: ((id: string | null) => void)[] = [];
+  private lessonValue: string | null = null;
   private storageOkValue = true;
   private savesValue = 0;
 
@@ -116,12 +124,14 @@ export class SetupPersistence {
     const start = initialSetup(split.setup, stored);
     const shadows = readShadowEntries(split.shadows);
     this.shadowTokens = shadows.tokens;
+    this.lessonValue = split.lesson;
     this.lastFragment = stripHash(hash);
     const from = start.from === 'link' ? 'link' : 'stored setup';
     return {
       ...start,
       notes: [...ignoredNotes(start.ignored, from), ...shadows.notes],
       shadows: shadows.tokens,
+      lesson: split.lesson,
     };
   }
 
@@ -137,7 +147,34 @@ export class SetupPersistence {
   setShadows(tokens: readonly string[]): void {
     this.shadowTokens = tokens.slice();
     const setupPart = splitShadows(stripHash(this.readHash())).setup;
-    this.writeAddress(joinShadows(setupPart, this.shadowTokens));
+    this.writeAddress(joinShadows(setupPart, this.shadowTokens, this.lessonValue));
+  }
+
+  /** The lesson the address carries (`lesson=` value), or null. */
+  get lesson(): string | null {
+    return this.lessonValue;
+  }
+
+  /**
+   * A lesson opened (its id) or closed (null) on the page: the address carries it from now on
+   * (at once; the setup and the shadow cars stay as they are).
+   */
+  setLesson(id: string | null): void {
+    this.lessonValue = id;
+    const setupPart = splitShadows(stripHash(this.readHash())).setup;
+    this.writeAddress(joinShadows(setupPart, this.shadowTokens, id));
+  }
+
+  /**
+   * Subscribes to links opened while the page is open whose lesson differs from the page's:
+   * the new `lesson=` value (unchecked), or null for none; returns the unsubscribe function.
+   */
+  onLessonLinkChange(fn: (id: string | null) => void): () => void {
+    this.lessonListeners.push(fn);
+    return () => {
+      const i = this.lessonListeners.indexOf(fn);
+      if (i >= 0) this.lessonListeners.splice(i, 1);
+    };
   }
 
   /**
@@ -179,7 +216,7 @@ export class SetupPersistence {
 
   /** Writes `setup` to the address and to storage now. Returns whether storage took it. */
   save(setup: Setup): boolean {
-    this.writeAddress(joinShadows(fragmentOf(setup), this.shadowTokens));
+    this.writeAddress(joinShadows(fragmentOf(setup), this.shadowTokens, this.lessonValue));
     this.storageOkValue = saveStoredSetup(this.env.storage, setup, this.key);
     this.savesValue++;
     return this.storageOkValue;
@@ -218,6 +255,7 @@ export class SetupPersistence {
     this.env.window.removeEventListener('hashchange', this.onHashChange);
     this.env.window.removeEventListener('pagehide', this.onPageHide);
     this.linkListeners.length = 0;
+    this.lessonListeners.length = 0;
   }
 
   /** Puts `fragment` (without '#'; '' for none) into the address, unless it is there. */
@@ -253,6 +291,10 @@ export class SetupPersistence {
     if (shadows.tokens.join('&') !== this.shadowTokens.join('&') || shadows.notes.length > 0) {
       this.shadowTokens = shadows.tokens;
       for (const fn of this.shadowListeners.slice()) fn(shadows.tokens, shadows.notes);
+    }
+    if (split.lesson !== this.lessonValue) {
+      this.lessonValue = split.lesson;
+      for (const fn of this.lessonListeners.slice()) fn(split.lesson);
     }
     if (split.setup === previous) return;
     // A change made by hand is newer than one still waiting to be written: drop the latter.
@@ -305,46 +347,66 @@ export const MAX_LINK_SHADOWS = 3;
 
 /** Name of the fragment's shadow entries. */
 const SHADOW_NAME = 'shadow';
+/** Name of the fragment's lesson entry. */
+const LESSON_NAME = 'lesson';
+
+/** A fragment entry's value, percent-decoded (an undecodable one as written, so that a check names it). */
+function entryValue(piece: string, name: string): string {
+  const raw = piece.slice(name.length + 1);
+  try {
+    return decodeURIComponent(raw);
+  } catch {
+    return raw;
+  }
+}
 
 /**
  * Splits a fragment (without '#') into its setup part (every other entry, in order, as
- * written) and the values of its `shadow=` entries (percent-decoded; undecodable ones as
- * written, so that the check names them).
+ * written), the values of its `shadow=` entries and the value of its first `lesson=` entry
+ * (null without one), percent-decoded.
  */
-export function splitShadows(fragment: string): { setup: string; shadows: string[] } {
+export function splitShadows(fragment: string): {
+  setup: string;
+  shadows: string[];
+  lesson: string | null;
+} {
   const rest: string[] = [];
   const shadows: string[] = [];
-  if (fragment === '') return { setup: '', shadows };
+  let lesson: string | null = null;
+  if (fragment === '') return { setup: '', shadows, lesson };
   for (const piece of fragment.split('&')) {
-    if (piece.startsWith(`${SHADOW_NAME}=`)) {
-      const raw = piece.slice(SHADOW_NAME.length + 1);
-      let value: string;
-      try {
-        value = decodeURIComponent(raw);
-      } catch {
-        value = raw;
-      }
-      shadows.push(value);
-    } else rest.push(piece);
+    if (piece.startsWith(`${SHADOW_NAME}=`)) shadows.push(entryValue(piece, SHADOW_NAME));
+    else if (piece.startsWith(`${LESSON_NAME}=`)) lesson ??= entryValue(piece, LESSON_NAME);
+    else rest.push(piece);
   }
-  return { setup: rest.join('&'), shadows };
+  return { setup: rest.join('&'), shadows, lesson };
 }
 
-/** `setup` (a setup fragment, '' for none) with a `shadow=` entry per token after it. */
-export function joinShadows(setup: string, tokens: readonly string[]): string {
+/**
+ * `setup` (a setup fragment, '' for none) with a `shadow=` entry per token after it, and the
+ * `lesson=` entry last when `lesson` is not null.
+ */
+export function joinShadows(
+  setup: string,
+  tokens: readonly string[],
+  lesson: string | null = null,
+): string {
   const parts = setup === '' ? [] : [setup];
   for (const t of tokens) {
     parts.push(`${SHADOW_NAME}=${encodeURIComponent(t).replace(/%3A/g, ':')}`);
   }
+  if (lesson !== null) parts.push(`${LESSON_NAME}=${encodeURIComponent(lesson)}`);
   return parts.join('&');
 }
 
-const CHANGE_TOKEN = /^change:[A-Za-z]+\.[A-Za-z]+=[+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?$/;
+const CHANGE_TOKEN =
+  /^change:[A-Za-z]+\.[A-Za-z]+=([+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?|[A-Za-z][A-Za-z0-9-]*)$/;
 
 /**
  * Checks a link's `shadow=` values: a preset id, `current`, `chapter:<id>` (a lecture chapter
- * of the current setup) or `change:<group.key>=<number>` (the current setup with one number
- * changed). The first MAX_LINK_SHADOWS that check out are kept; a note says what was left out.
+ * of the current setup) or `change:<group.key>=<value>` (the current setup with one parameter
+ * changed: a number, `true`/`false` for a switch, an option's name for a choice; whether the
+ * parameter takes it is the shadow cars' check when they add it). The first MAX_LINK_SHADOWS that check out are kept; a note says what was left out.
  */
 export function readShadowEntries(values: readonly string[]): {
   tokens: string[];
