@@ -23,7 +23,7 @@
  */
 import { MomentFollower } from '../inspect/moment-follower';
 import type { InspectMoment } from '../inspect/types';
-import type { InspectorCharts, InspectorSession } from './inspector';
+import type { InspectorCharts, InspectorSession } from './inspector-types';
 import { Typesetter } from './inspector-typeset';
 import { MomentView, plainNumber } from './inspector-view';
 import './inspector.css';
