@@ -13,6 +13,7 @@ import './style.css';
 import { LiveTelemetry } from './telemetry/live';
 import { LivePanel } from './ui/live-panel';
 import { mountInspector } from './ui/inspector';
+import { mountLessons } from './ui/lessons';
 import { mountReplayBar } from './ui/replay-bar';
 import { mountLapPanel } from './ui/lap-panel';
 import { LapSession, createLapsHook } from './ui/lap-session';
@@ -107,6 +108,19 @@ const inspector = mountInspector({
   session: app,
   charts: () => telemetry.charts,
 });
+// The lessons: their buttons in the bar, their panel at the top of the side panel (loaded on
+// opening, or at once for a #lesson= link).
+const lessons = mountLessons({
+  container: byId('panel', HTMLElement),
+  before: byId('compare', HTMLElement),
+  toolbar: replayBar,
+  link: persistence,
+  driving: app,
+  store: setup,
+  shadows,
+  charts: () => telemetry.charts,
+  storage,
+});
 window.__sandbox = createPageHook(
   app,
   canvas,
@@ -116,6 +130,7 @@ window.__sandbox = createPageHook(
   createLapsHook(laps, () => lapPanel.map.draws),
   shadows,
   inspector,
+  lessons.hook,
 );
 app.start();
 // The comparison charts (uPlot) after the first frame, as the telemetry's.

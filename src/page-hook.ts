@@ -23,6 +23,7 @@ import { type SetupPersistence, fragmentOf } from './ui/setup-persistence';
 import type { SetupStore } from './ui/setup-store';
 import type { ShadowInfo } from './ui/shadow-cars';
 import type { LapsHook } from './ui/lap-session';
+import type { LessonsHook } from './ui/lessons';
 
 /** Frame figures for tests and tools. */
 export interface FrameStatsSnapshot {
@@ -372,6 +373,12 @@ export interface PageHook extends SandboxHook {
    * value, unit, label }`; null when the inspector is closed (or loading) or has no step.
    */
   inspect(): InspectMoment | null;
+  /**
+   * The lessons (README, Lessons): `list()`, `open(id)`, `play()` (as fast as the page can) and
+   * `state()` → `{ id, step, prediction, measured, tolerance, passed, done, open }`; null without.
+   * Unlike the rest of the hook, `open` and `play` act (as the lessons' buttons do).
+   */
+  readonly lessons: LessonsHook | null;
 }
 
 /** Builds the page's hook (frozen; every member reads, none writes the simulation). */
@@ -384,6 +391,7 @@ export function createPageHook(
   laps: LapsHook | null = null,
   shadows: { info(): ShadowHookEntry[] } | null = null,
   inspector: { inspect(): InspectMoment | null } | null = null,
+  lessons: LessonsHook | null = null,
 ): PageHook {
   const rec = telemetry.recorder;
   const tm: TelemetryHook = Object.freeze({
@@ -499,6 +507,7 @@ export function createPageHook(
       laps: { value: laps, enumerable: true },
       shadows: { get: () => shadows?.info() ?? [], enumerable: true },
       inspect: { value: () => inspector?.inspect() ?? null, enumerable: true },
+      lessons: { value: lessons, enumerable: true },
     }) as PageHook,
   );
 }

@@ -53,7 +53,7 @@ export const LESSONS: readonly Lesson[] = [
     initial: { speedMps: 30, gear: 1 },
     script: [{ t: 0, throttle: 0, brake: 0, steer: 0 }],
     durationS: 3,
-    watch: { chart: 'speed', channels: ['speed', 'accelLong', 'dragForce', 'rollingForce'] },
+    watch: { chart: 'motion', channels: ['speed', 'accelLong', 'dragForce', 'rollingForce'] },
     question: 'Coasting at 30 m/s, how hard do drag and rolling resistance slow the car?',
     predict(p) {
       const v = 30;
@@ -93,7 +93,7 @@ export const LESSONS: readonly Lesson[] = [
     initial: { speedMps: 20, gear: 1 },
     script: [{ t: 0, throttle: 0, brake: 1, steer: 0 }],
     durationS: 2,
-    watch: { chart: 'loads', channels: ['loadFront', 'loadRear', 'accelLong'] },
+    watch: { chart: 'weight', channels: ['loadFront', 'loadRear', 'accelLong'] },
     question:
       'Braking with the constant brake force, at 15 m/s, how much load moves onto the front axle?',
     predict(p) {
@@ -264,7 +264,7 @@ export const LESSONS: readonly Lesson[] = [
     holdSpeed: true,
     script: [{ t: 0, throttle: 0, brake: 0, steer: 0.03 }],
     durationS: 5,
-    watch: { chart: 'yaw', channels: ['yawRate', 'slipAngleFront', 'slipAngleRear'] },
+    watch: { chart: 'slip', channels: ['slipAngleFront', 'slipAngleRear', 'yawRate'] },
     question: 'At 20 m/s with the wheels turned a little, what yaw rate does the car settle to?',
     predict(p) {
       const v = 20;

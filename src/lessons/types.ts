@@ -47,7 +47,11 @@ export interface Lesson {
   readonly script: readonly ControlEvent[];
   readonly durationS: number;
   readonly holdSpeed?: boolean;
-  /** The chart to watch (src/telemetry chart id) and the channels that show the effect. */
+  /**
+   * The chart to watch (a chart id of src/telemetry/chart-series.ts, or a name where no chart
+   * plots the effect) and the channels that show it, the first one a chart plots first (the
+   * page highlights it).
+   */
   readonly watch: { readonly chart: string; readonly channels: readonly string[] };
   /** The question, with the prediction and the measurement side by side. */
   readonly question: string;
