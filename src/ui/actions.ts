@@ -4,12 +4,35 @@
  * own: the setup changes go to the setup store (cause 'keys'; the aids and the differential
  * through ./setup-keys), time to the loop's owner.
  */
-import type { App } from '../app';
 import type { InputAction } from '../input/bindings';
+import type { CarParams } from '../physics/schema';
+import type { SpeedUnit } from '../render/hud-types';
 import { runSetupKey } from './setup-keys';
+import type { SetupStore } from './setup-store';
+
+/**
+ * What the actions use of the page (the App has all of it): the setup store, time (pause, a
+ * single step, reset), the gear, the view's camera, help, the display settings, shaping, sound.
+ */
+export interface ActionHost {
+  readonly setup: SetupStore;
+  readonly params: Readonly<CarParams>;
+  readonly paused: boolean;
+  shift(delta: number): void;
+  reset(): void;
+  togglePause(): void;
+  stepFrame(): void;
+  readonly help: { toggle(): void; setVisible(visible: boolean): void };
+  readonly renderer: { readonly camera: { toggleMode(): void; zoomBy(factor: number): void } };
+  /** The HUD's speed unit and the debug overlay (display settings the App owns). */
+  units: SpeedUnit;
+  debug: boolean;
+  readonly input: { readonly shaper: { readonly options: { enabled: boolean } } };
+  readonly sound: { toggle(): void };
+}
 
 /** The handler of every action. */
-export const ACTIONS: Readonly<Record<InputAction, (app: App) => void>> = {
+export const ACTIONS: Readonly<Record<InputAction, (app: ActionHost) => void>> = {
   shiftUp: (app) => app.shift(1),
   shiftDown: (app) => app.shift(-1),
   toggleAutoShift: (app) => {
