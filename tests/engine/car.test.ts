@@ -130,6 +130,23 @@ describe('the surface under each wheel', () => {
     expect(car.state.yawRateRadps).toBeLessThan(-0.01);
   });
 
+  it('a scale of 0.5 halves that wheel’s grip limit, and no other’s', async () => {
+    const { lastStepContext } = await import('../../src/physics/step');
+    for (const tyre of ['lecture', 'magicFormula'] as const) {
+      const car = createCar({ params: { model: { tyre }, tyres: { loadSensitivity: 0 } } });
+      car.step(0.001, controls(0, 0, 0));
+      const before = Array.from(lastStepContext().frictionN);
+      car.setWheelGrip(2, 0.5);
+      car.step(0.001, controls(0, 0, 0));
+      const after = Array.from(lastStepContext().frictionN);
+      const loads = Array.from(car.state.wheelLoadN);
+      const mu = car.params.tyres.frictionCoefficient;
+      expect(after[2]).toBeCloseTo(0.5 * mu * loads[2]!, 9);
+      for (const k of [0, 1, 3]) expect(after[k]).toBeCloseTo(mu * loads[k]!, 9);
+      expect(after[2]! / before[2]!).toBeCloseTo(0.5, 9);
+    }
+  });
+
   it('takes 0…2 for wheels 0…3, and says so otherwise', () => {
     const car = createCar();
     expect(() => car.setWheelGrip(4, 1)).toThrow(

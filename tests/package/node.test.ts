@@ -13,6 +13,12 @@ import { createCar } from '../../src/engine/car';
 import { CHANNEL_COUNT } from '../../src/physics/channels';
 
 const root = resolve(import.meta.dirname, '../..');
+const sim = (...args: string[]): string =>
+  execFileSync(process.execPath, ['--import', 'tsx', 'src/cli/sim.ts', ...args], {
+    cwd: root,
+    encoding: 'utf8',
+    maxBuffer: 64 * 1024 * 1024,
+  });
 let tarball = '';
 let project = '';
 
@@ -50,6 +56,27 @@ describe('the car-physics-engine package', () => {
         readFileSync(join(project, 'node_modules/car-physics-engine', e.import), 'utf8'),
       ).toMatch(/export/);
     }
+  });
+
+  it('examples/engine-node.mjs (≤ 20 lines) ends the scenario where npm run sim does, bit for bit', () => {
+    const example = readFileSync(join(root, 'examples/engine-node.mjs'), 'utf8');
+    expect(example.trimEnd().split('\n').length).toBeLessThanOrEqual(20);
+    writeFileSync(join(project, 'engine-node.mjs'), example);
+    const scenario = join(root, 'examples/launch.json');
+    const got = JSON.parse(
+      execFileSync(process.execPath, ['engine-node.mjs', scenario], {
+        cwd: project,
+        encoding: 'utf8',
+      }),
+    );
+    const cli = JSON.parse(sim(scenario, '--format', 'json')) as {
+      channels: { name: string }[];
+      rows: number[][];
+    };
+    const last = cli.rows[cli.rows.length - 1]!;
+    const col = (n: string) => last[cli.channels.findIndex((c) => c.name === n)];
+    expect(got).toEqual({ x: col('x'), y: col('y'), heading: col('heading') });
+    expect(Math.abs(got.x)).toBeGreaterThan(10);
   });
 
   it('drives a car in Node by its name, the same rows as the sandbox', () => {
