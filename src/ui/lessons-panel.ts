@@ -57,7 +57,7 @@ export interface LessonsPanelOptions {
   storage: ProgressStorage | null;
   /** The address's lesson entry: told when a lesson opens (its id) and when none is open. */
   setLink: (id: string | null) => void;
-  /** The Close button. */
+  /** The Hide button. */
   onClose: () => void;
 }
 
@@ -81,12 +81,22 @@ function chapterLine(chapter: string): string {
   return `${chapterLabel(chapter)} · ${ch ? ch.title : `the ${chapter}`}`;
 }
 
-/** A number for the panel: five significant digits (one decimal from 1000), '—' for none. */
+const SUPERSCRIPT = '⁰¹²³⁴⁵⁶⁷⁸⁹';
+
+/**
+ * A number for the panel: five significant digits (one decimal from 1000), four below 1, a
+ * power of ten below 0.0001 ("1.3×10⁻¹²"), '—' for none.
+ */
 export function formatNumber(v: number): string {
   if (!Number.isFinite(v)) return '—';
   const a = Math.abs(v);
   if (a === 0) return '0';
   if (a >= 1000) return v.toFixed(1);
+  if (a < 1e-4) {
+    const [m, e] = v.toExponential(1).split('e') as [string, string];
+    const exp = String(Number(e)).replace('-', '⁻');
+    return `${m}×10${exp.replace(/\d/g, (d) => SUPERSCRIPT[Number(d)]!)}`;
+  }
   return String(Number(v.toPrecision(a >= 1 ? 5 : 4)));
 }
 
@@ -136,7 +146,13 @@ export class LessonsPanel {
       textContent: 'All lessons',
     });
     this.back.addEventListener('click', () => this.showList());
-    const close = el(d, 'button', { type: 'button', className: 'lsn-small', textContent: 'Close' });
+    const close = el(d, 'button', {
+      type: 'button',
+      className: 'lsn-small',
+      // Not "Close": the help's Close button keeps its name to itself.
+      textContent: 'Hide',
+      label: 'Hide the lessons',
+    });
     close.addEventListener('click', () => options.onClose());
     head.append(this.title, this.back, close);
     host.setAttribute('aria-labelledby', this.title.id);
@@ -360,7 +376,8 @@ class LessonView {
   private readonly task: HTMLElement;
   private readonly taskState: HTMLElement;
   private readonly restore: HTMLButtonElement;
-  private readonly texShown = new Map<HTMLElement, string>();
+  /** Each formula's node, its TeX and whether it is a display formula (else inline, wrapping). */
+  private readonly texShown = new Map<HTMLElement, { tex: string; display: boolean }>();
 
   constructor(
     private readonly doc: Document,
@@ -386,7 +403,7 @@ class LessonView {
     const title = el(d, 'h3', { className: 'lsn-lesson-title', textContent: lesson.title });
     const text = lesson.text.map((t) => el(d, 'p', { textContent: t }));
     this.formula = el(d, 'div', { className: 'lsn-tex lsn-formula' });
-    this.setTex(this.formula, lesson.formula);
+    this.setTex(this.formula, lesson.formula, true);
 
     const watch = el(d, 'p', { className: 'lsn-watch' });
     const chart = (CHART_IDS as readonly string[]).includes(lesson.watch.chart)
@@ -508,7 +525,7 @@ class LessonView {
       this.predictionValue.dataset.value = String(r.prediction.value);
       this.predictionValue.dataset.unit = r.prediction.unit;
       setText(this.predictionHow, r.prediction.text);
-      this.setTex(this.predictionTex, r.prediction.tex);
+      this.setTex(this.predictionTex, r.prediction.tex, false);
       setText(this.measuredValue, withUnit(r.measured));
       this.measuredValue.dataset.value = String(r.measured.value);
       this.measuredValue.dataset.unit = r.measured.unit;
@@ -543,17 +560,21 @@ class LessonView {
 
   /** Typesets every formula of the view not yet typeset as it stands. */
   typeset(t: Typesetter): void {
-    for (const [node, tex] of this.texShown) {
+    for (const [node, { tex, display }] of this.texShown) {
       if (node.dataset.typeset === tex) continue;
-      node.innerHTML = t.html(tex, true);
+      // KaTeX's own HTML of our own TeX (the catalogue's), not the user's.
+      node.innerHTML = t.html(tex, display);
       node.dataset.typeset = tex;
     }
   }
 
-  /** Shows `tex` in `node`: as text until KaTeX is there, then typeset by `typeset`. */
-  private setTex(node: HTMLElement, tex: string): void {
-    if (this.texShown.get(node) === tex) return;
-    this.texShown.set(node, tex);
+  /**
+   * Shows `tex` in `node`: as text until KaTeX is there, then typeset by `typeset`, centred on
+   * its line (`display`) or inline, where KaTeX breaks a long formula after = and +.
+   */
+  private setTex(node: HTMLElement, tex: string, display: boolean): void {
+    if (this.texShown.get(node)?.tex === tex) return;
+    this.texShown.set(node, { tex, display });
     delete node.dataset.typeset;
     node.replaceChildren(el(this.doc, 'code', { textContent: tex }));
   }

@@ -292,8 +292,8 @@ describe.skipIf(!available)('the replay bar on a phone', () => {
       expect(box.y).toBeGreaterThanOrEqual(layout.view.y);
       expect(box.y + box.height).toBeLessThan(layout.view.y + layout.view.height / 2);
       const controls = bar(page).locator('button:visible, select:visible, input:visible');
-      // The transport's ten, and the equation inspector's Inspect.
-      expect(await controls.count()).toBe(11);
+      // The transport's ten, the equation inspector's Inspect and the lessons' Lessons.
+      expect(await controls.count()).toBe(12);
       for (const c of await controls.all()) {
         const r = (await c.boundingBox())!;
         expect(r.x + r.width).toBeLessThanOrEqual(390);

@@ -165,7 +165,7 @@ describe('the lessons panel', () => {
     button('All lessons').click();
     expect(lessons.hook.state()).toMatchObject({ id: null, step: 'list' });
     expect(link.lesson).toBeNull();
-    button('Close').click();
+    host.querySelector<HTMLButtonElement>('[aria-label="Hide the lessons"]')!.click();
     expect(host.hidden).toBe(true);
     expect(lessons.hook.state().step).toBe('closed');
   });
@@ -309,5 +309,21 @@ describe('the lessons panel', () => {
       ...presetParams('corvette'),
       chassis: { ...presetParams('corvette').chassis, massKg: 1400 },
     });
+  });
+
+  it('formats its numbers: five digits, one decimal from 1000, a power of ten when tiny', () => {
+    expect(
+      [1.292e-12, -3.4e-6, 0.51142, 1941.09, -0.0857, 0, 4500.31, 12.3456, NaN].map(formatNumber),
+    ).toEqual([
+      '1.3×10⁻¹²',
+      '-3.4×10⁻⁶',
+      '0.5114',
+      '1941.1',
+      '-0.0857',
+      '0',
+      '4500.3',
+      '12.346',
+      '—',
+    ]);
   });
 });
