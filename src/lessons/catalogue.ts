@@ -258,31 +258,42 @@ export const LESSONS: readonly Lesson[] = [
       'If the front tyres need a larger angle than the rear ones for their share of the turn, the car turns less than the steering asks: it understeers, more the faster it goes.',
     ],
     formula:
-      'r = \\frac{v\\,\\delta}{L + K v^2 / g},\\quad K = \\frac{1}{C_{\\alpha f}} - \\frac{1}{C_{\\alpha r}}',
+      'r = \\frac{v\\,\\delta}{L + K v^2 / g},\\quad K = \\frac{W_f^0 / W_f}{C_{\\alpha f}} - \\frac{W_r^0 / W_r}{C_{\\alpha r}}',
     setup: { model: chapter('high-speed-curves') },
-    initial: { speedMps: 20, gear: 3 },
-    holdSpeed: true,
+    // In neutral: no engine braking, so only drag and rolling resistance slow the car.
+    initial: { speedMps: 20, gear: 0 },
     script: [{ t: 0, throttle: 0, brake: 0, steer: 0.03 }],
-    durationS: 5,
+    durationS: 3.5,
     watch: { chart: 'slip', channels: ['slipAngleFront', 'slipAngleRear', 'yawRate'] },
-    question: 'At 20 m/s with the wheels turned a little, what yaw rate does the car settle to?',
-    predict(p) {
-      const v = 20;
+    question:
+      'Coasting at about 20 m/s with the wheels turned a little, what yaw rate does the car settle to?',
+    predict(p, cfg, t) {
+      // The conditions of the moment, from the drive: its speed and its axle loads.
+      const mean = (ch: string): number =>
+        t ? t.mean(2.5, 3.5, (i) => t.value(i, ch)) : Number.NaN;
+      const v = t ? mean('vLong') : 20;
       const delta = 0.03 * p.steering.maxAngleRad;
       const L = p.chassis.cgToFrontAxleM + p.chassis.cgToRearAxleM;
-      const K = 1 / p.tyres.corneringStiffnessFront - 1 / p.tyres.corneringStiffnessRear;
+      // The share of the weight each axle's lateral force must carry (W_f^0 = W·c/L), over the
+      // load it has now: a car that slows carries more load at the front, and understeers less.
+      const wf0 = (cfg.weightN * p.chassis.cgToRearAxleM) / L;
+      const wr0 = cfg.weightN - wf0;
+      const wf = t ? mean('loadFront') : wf0;
+      const wr = t ? mean('loadRear') : wr0;
+      const K =
+        wf0 / wf / p.tyres.corneringStiffnessFront - wr0 / wr / p.tyres.corneringStiffnessRear;
       const r = (v * delta) / (L + (K * v * v) / GRAVITY_MPS2);
       return {
         value: r,
         unit: 'rad/s',
-        tex: 'r = \\frac{v\\,\\delta}{L + (1/C_{\\alpha f} - 1/C_{\\alpha r})\\, v^2/g}',
-        text: `δ = ${f3(delta)} rad, K = ${f3(K)} rad → r = ${f3(r)} rad/s (the kinematic turn would give ${f3((v * delta) / L)})`,
+        tex: 'r = \\frac{v\\,\\delta}{L + K v^2/g},\\quad K = \\frac{W_f^0/W_f}{C_{\\alpha f}} - \\frac{W_r^0/W_r}{C_{\\alpha r}}',
+        text: `v = ${f3(v)} m/s, δ = ${f3(delta)} rad, K = ${f3(K)} rad → r = ${f3(r)} rad/s (the kinematic turn would give ${f3((v * delta) / L)})`,
       };
     },
-    measure: (t) => ({ value: t.mean(4, 5, (i) => t.value(i, 'yawRate')), unit: 'rad/s' }),
+    measure: (t) => ({ value: t.mean(2.5, 3.5, (i) => t.value(i, 'yawRate')), unit: 'rad/s' }),
     tolerance: {
-      relative: 0.04,
-      why: 'The formula is the linear bicycle model with static axle loads. In the turn the car’s sideslip gives its body a forward acceleration −v_y·r, which moves load between the axles, and the understeer term, a small difference of two large ones, is sensitive to that (most with soft tyres and a high centre of gravity); small angles (tan α ≈ α) cost a little more.',
+      relative: 0.01,
+      why: 'The formula is the linear bicycle model (tan α ≈ α, sin δ ≈ δ, one tyre per axle) in a steady turn, and the car slows a little over the second it is measured; it takes the speed and the axle loads of that second from the drive.',
     },
     task: {
       text: 'A corner without sliding: hold a turn above 15 m/s for 3 s with every tyre’s grip demand under 1.',
@@ -429,7 +440,6 @@ export const LESSONS: readonly Lesson[] = [
       aids: { abs: false, tcs: false, esc: false },
     },
     initial: { speedMps: 10, gear: 0 },
-    holdSpeed: true,
     script: [{ t: 0, throttle: 0, brake: 0, steer: 0.15 }],
     durationS: 4,
     watch: { chart: 'wheels', channels: ['wheelOmegaRL', 'wheelOmegaRR', 'yawRate'] },

@@ -15,7 +15,7 @@
  */
 import 'vitest-canvas-mock';
 import { afterEach, describe, expect, it } from 'vitest';
-import { findLesson } from '../../src/lessons/catalogue';
+import { LESSONS, findLesson } from '../../src/lessons/catalogue';
 import { lessonScenario, runLesson } from '../../src/lessons/run';
 import { presetParams } from '../../src/physics/presets';
 import { ScenarioRun } from '../../src/sim/runner';
@@ -274,10 +274,10 @@ describe('the lessons panel', () => {
     expect(new LessonProgress(mixed, ['basic']).ids).toEqual(['basic']);
   });
 
-  it('a lesson on the rig: its numbers and its setup without the replay', async () => {
-    const { app, setup, lessons, host } = mount();
+  it('high-speed curves plays in the replay too (no lesson needs the steady-speed rig now)', async () => {
+    const { app, setup, lessons } = mount();
     await lessons.hook.open('high-speed-curves');
-    expect(await lessons.hook.play()).toBeNull();
+    await lessons.hook.play();
     const lesson = findLesson('high-speed-curves')!;
     const r = runLesson(lesson, 'corvette', presetParams('corvette'));
     expect(lessons.hook.state()).toMatchObject({
@@ -286,9 +286,9 @@ describe('the lessons panel', () => {
       measured: { value: r.measured.value },
       passed: true,
     });
-    expect(app.replay.mode).toBe('live');
+    expect(app.replay.mode).toBe('replay');
     expect(setup.params.model).toEqual(lesson.setup.model);
-    expect(host.querySelector('.lsn-hint')!.textContent).toMatch(/test rig/);
+    expect(LESSONS.every((l) => !l.holdSpeed)).toBe(true);
   });
 
   it('try changing adds its shadow car and replays from the start; back to my setup', async () => {
