@@ -109,6 +109,7 @@ const IO = new Float64Array(2);
 export const DET_IO = IO;
 export function sinIO() { IO[0] = Math.sin(IO[0]); }
 export function cosIO() { IO[0] = Math.cos(IO[0]); }
+export function sinCosIO() { const x = IO[0]; IO[0] = Math.sin(x); IO[1] = Math.cos(x); }
 export function atanIO() { IO[0] = Math.atan(IO[0]); }
 export function atan2IO() { IO[0] = Math.atan2(IO[0], IO[1]); }
 export const sin = Math.sin;
