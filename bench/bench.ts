@@ -11,6 +11,9 @@
  *  - the test-track lab's `--test all` on the default car.
  *
  *  - what each feature beyond the lecture costs the step while it is off (bench/feature-cost.ts);
+ *  - after the shadow cars' and the replay's figures, what the page's driving and replaying
+ *    allocate per step: the App on a headless page, and its step chain alone
+ *    (bench/page-loop-bench.ts);
  *  - with `--against REV`: the default car's step here against commit REV's, built in a git
  *    worktree and run in alternating rounds in this process (bench/against.ts).
  *
@@ -32,6 +35,7 @@ import { runScenario } from '../src/sim/runner';
 import { parseScenario } from '../src/sim/scenario';
 import { shadowBench } from './shadow-bench';
 import { replayBench } from './replay-bench';
+import { pageLoopBench } from './page-loop-bench';
 import { againstCommit } from './against';
 import { detMathCost, featureCosts } from './feature-cost';
 import { controlTable } from './physics-tree';
@@ -383,6 +387,8 @@ await main();
 await printShadowBench();
 // The recording's memory and the replay's seeks (bench/replay-bench.ts).
 printRows(replayBench(quick));
+// What the page's driving and replaying allocate per step (bench/page-loop-bench.ts).
+printRows(await pageLoopBench(quick));
 
 function printRows({ rows, json }: { rows: [string, string, string][]; json: object }): void {
   const w0 = Math.max(...rows.map((r) => r[0].length));

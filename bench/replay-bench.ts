@@ -13,10 +13,11 @@
  *    (src/sim/replay.ts) with the telemetry recorder and three shadow cars following each
  *    re-simulated step (as on the page, minus drawing), p50 / p95 / max ms; and the first
  *    jump to the end of a loaded 10-minute recording (no keyframes yet: it simulates all of
- *    it once, making them); and the heap growth while playing: each step's length, the
- *    runner's (k + 1)·dt − k·dt, is a computed double, which V8 boxes (16 B) when it is passed
- *    to the physics step (the live App's steps pass it too; a cache of boxed values did not
- *    help).
+ *    it once, making them); and what playing allocates: the replay's frames at 4 × over a
+ *    million steps or more (from the start to the end of the drive, again and again),
+ *    collections and bytes per step counted by V8's GC profiler (`allocationOf`). Each step's
+ *    length, the runner's (k + 1)·dt − k·dt, reaches the physics step as a number kept boxed
+ *    (StepLengths in src/sim/replay.ts): computed in the step, V8 boxed it anew (16 B).
  */
 import v8 from 'node:v8';
 import vm from 'node:vm';
@@ -135,6 +136,28 @@ function heapOf(make: () => unknown): { bytes: number; keep: unknown } {
   return { bytes: used() - before, keep };
 }
 
+/**
+ * Collections and bytes allocated while `run` takes `steps` steps, by V8's GC profiler: the
+ * heap's growth plus what each collection on the way freed (so a run with collections still
+ * says what it allocated).
+ */
+export function allocationOf(
+  steps: number,
+  run: () => void,
+): { gcs: number; bytesPerStep: number } {
+  const profiler = new v8.GCProfiler();
+  const used0 = v8.getHeapStatistics().used_heap_size;
+  profiler.start();
+  run();
+  const used1 = v8.getHeapStatistics().used_heap_size;
+  const gcs = profiler.stop().statistics;
+  let freed = 0;
+  for (const g of gcs) {
+    freed += g.beforeGC.heapStatistics.usedHeapSize - g.afterGC.heapStatistics.usedHeapSize;
+  }
+  return { gcs: gcs.length, bytesPerStep: Math.max(0, used1 - used0 + freed) / steps };
+}
+
 const pct = (xs: number[], q: number): number => {
   const v = xs.slice().sort((a, b) => a - b);
   return v[Math.min(v.length - 1, Math.max(0, Math.ceil(q * v.length) - 1))]!;
@@ -223,14 +246,32 @@ export function replayBench(quick: boolean): {
     times.push(performance.now() - t);
   }
   const usPerStep = (1000 * firstToEndMs) / tenMin;
-  // Playing allocates nothing: replayed steps over keyframes that exist, heap before and after.
+  // Playing, over keyframes that exist: the replay's frames at 4 ×, 50 ms apart, from the
+  // start to the end and again until a million steps are played; counted pass by pass (the
+  // jump back to the start between passes is not).
+  replay.speed = 4;
+  const played = Math.max(1_000_000, tenMin);
+  let nowMs = 0;
+  let playGcs = 0;
+  let playBytes = 0;
+  const playPass = (): void => {
+    replay.frame((nowMs += 50));
+    while (!replay.atEnd) replay.frame((nowMs += 50));
+  };
   replay.seek(0);
-  replay.stepOnce();
-  gc();
-  const heap0 = process.memoryUsage().heapUsed;
-  const played = Math.min(tenMin - 1, 100_000);
-  for (let i = 0; i < played; i++) replay.stepOnce();
-  const playBytesPerStep = Math.max(0, process.memoryUsage().heapUsed - heap0) / played;
+  replay.resync();
+  playPass(); // warm-up
+  for (let left = played; left > 0;) {
+    replay.seek(0);
+    replay.resync();
+    gc();
+    const a = allocationOf(tenMin, playPass);
+    playGcs += a.gcs;
+    playBytes += a.bytesPerStep * tenMin;
+    left -= tenMin;
+  }
+  const passes = Math.ceil(played / tenMin);
+  const playBytesPerStep = playBytes / (passes * tenMin);
   const p50 = pct(times, 0.5);
   const p95 = pct(times, 0.95);
   const max = pct(times, 1);
@@ -257,9 +298,9 @@ export function replayBench(quick: boolean): {
       '< 100 ms',
     ],
     [
-      'replay: heap growth while playing',
-      `${playBytesPerStep.toFixed(1)} B per step (${played} steps, + telemetry, 3 shadows)`,
-      '0 (the step length, a computed double, is boxed into step(); the live App too)',
+      'replay: allocation while playing',
+      `${playGcs} GCs, ${playBytesPerStep.toFixed(2)} B per step (${(passes * tenMin) / 1000} k steps at 4 ×, + telemetry, 3 shadows)`,
+      '0 GCs, 0 B per step',
     ],
     [
       '  re-simulated per seek',
@@ -278,6 +319,7 @@ export function replayBench(quick: boolean): {
       replaySeekP50Ms: +p50.toFixed(2),
       replaySeekP95Ms: +p95.toFixed(2),
       replaySeekMaxMs: +max.toFixed(2),
+      replayPlayGcs: playGcs,
       replayPlayHeapBytesPerStep: +playBytesPerStep.toFixed(4),
       replayResimulatedStepsPerSeek: Math.round(resimulated / seeks),
       replayUsPerResimulatedStep: +usPerStep.toFixed(3),

@@ -522,8 +522,9 @@ export class App {
     if (gear !== s.gear) this.selectGear(gear);
     // On the recording's grid, so that an hour packs into a few MB (src/sim/control-stream.ts).
     quantizeControls(this.controls);
-    // The runner's step (dt to within an ulp), so that the CLI reproduces the drive bit for bit.
-    const dt = this.recording.nextStepS;
+    // The runner's step (dt to within an ulp), so that the CLI reproduces the drive bit for bit;
+    // kept boxed, so that handing it to the physics and the listeners allocates nothing.
+    const dt = this.replay.stepLengths.at(this.recording.stepCount);
     this.recording.record(this.controls);
     this.takeStep(dt);
     this.replay.afterStep();

@@ -43,16 +43,26 @@ export function defaultLoopOptions(dtS = 0.001): LoopOptions {
   };
 }
 
-/** A physics step callback: advance the simulation by `dtS` seconds. */
+/**
+ * A physics step callback: advance the simulation by `dtS` seconds (the loop's `options.dtS`,
+ * handed over as a number kept boxed: passing it on costs nothing, see `FixedStepLoop`).
+ */
 export type StepFn = (dtS: number) => void;
 
 // Tolerance on "one whole step is due", s: absorbs the rounding of summed frame times, so
 // that 16.666… ms frames at a 1 ms step give 16 or 17 steps, never 16 and a 0.9999999 alpha.
 const DUE_EPS_S = 1e-9;
 
-/** Accumulates real time and steps a simulation at a fixed dt. Allocates nothing per frame. */
+/**
+ * Accumulates real time and steps a simulation at a fixed dt. Allocates nothing per frame or
+ * step: V8 passes a number to a function it does not inline as a heap object, and a double
+ * read from a field (options.dtS) would be boxed anew for every `step(dt)` (16 B a step), so
+ * the loop hands out dt from an array that holds a non-number too, where V8 keeps it boxed.
+ */
 export class FixedStepLoop {
   readonly options: Readonly<LoopOptions>;
+  /** [options.dtS] as a heap number (the null it starts with keeps the array's elements boxed). */
+  private readonly dtKept: (number | null)[] = [null];
   /** Real time owed to the simulation, s, in [0, dtS) after every frame. */
   private accumulatorS = 0;
   private lastMs = Number.NaN;
@@ -82,6 +92,7 @@ export class FixedStepLoop {
       throw new RangeError(`maxStepsPerFrame must be ≥ 1, got ${o.maxStepsPerFrame}`);
     }
     this.options = o;
+    this.dtKept[0] = o.dtS;
   }
 
   /** Interpolation factor between the previous and the current state, in [0, 1). */
@@ -134,7 +145,7 @@ export class FixedStepLoop {
       elapsedS = o.maxFrameS;
     }
     let acc = this.accumulatorS + elapsedS;
-    const dt = o.dtS;
+    const dt = this.dtKept[0]!;
     let n = 0;
     while (acc >= dt - DUE_EPS_S && n < o.maxStepsPerFrame) {
       step(dt);
@@ -164,7 +175,8 @@ export class FixedStepLoop {
   stepFrame(step: StepFn): number {
     const o = this.options;
     const n = Math.max(1, Math.round(o.singleStepS / o.dtS));
-    for (let i = 0; i < n; i++) step(o.dtS);
+    const dt = this.dtKept[0]!;
+    for (let i = 0; i < n; i++) step(dt);
     this.accumulatorS = 0;
     this.alphaValue = 0;
     this.stepsLastFrame = n;

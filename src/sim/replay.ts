@@ -12,7 +12,8 @@
  * the way: the re-simulation starts at the last one there is.
  *
  * Pure and DOM-free: the host (the App) owns the car, the view and the listeners. Playing
- * allocates nothing per step.
+ * allocates nothing per step: each step's length reaches the host's step as a number kept
+ * boxed (`StepLengths`).
  */
 import type { CarState, Controls } from '../physics/state';
 import type { ControlCursor } from './control-stream';
@@ -58,10 +59,77 @@ export interface ReplayOptions {
 /** Tolerance on "a whole step is due", s (as the loop's). */
 const DUE_EPS_S = 1e-9;
 
+/** Distinct step lengths kept before starting again (an hour at 1 ms has 21). */
+const KEPT_LENGTHS = 64;
+
+/**
+ * A recording's step lengths as numbers that cost nothing to pass on. V8 hands a number to a
+ * function it does not inline (the physics step, a step listener) as a heap object, so a
+ * double computed in the caller, as the runner's step t_k+1 − t_k is, is boxed anew at every
+ * such call (16 B a step); a number read from an array that holds other things than numbers
+ * is a heap object already and is passed as it is. A drive's steps take few lengths (dt to
+ * within an ulp, about three for each doubling of the time), so each is boxed once, kept
+ * here, and handed out again.
+ *
+ * No double crosses a call here either: `at(k)` takes the step index (a small integer, never
+ * boxed) and reads the kept number at the index `indexOf(k)` returns, which computes the
+ * length (k + 1)·dt − k·dt as the recording does (DriveRecording.stepS) and looks it up.
+ * Through `stepS` itself the length would be a double returned wherever V8 does not inline
+ * it, which depends on what else it inlined there. A loaded file whose duration is not a
+ * whole number of steps ends on a shorter step; on such a recording each length is its own
+ * `stepS(k)`.
+ */
+export class StepLengths {
+  /** The lengths kept; null fills the rest, so V8 keeps its elements as heap objects. */
+  private readonly kept: (number | null)[] = new Array<number | null>(KEPT_LENGTHS).fill(null);
+  private count = 0;
+  /** The recording's epoch that `dtS` and `oddEnd` were read at. */
+  private epoch = Number.NaN;
+  private dtS = 0;
+  private oddEnd = false;
+
+  constructor(
+    private readonly recording: Pick<
+      DriveRecording,
+      'stepS' | 'epoch' | 'stepLengthS' | 'lengthSteps' | 'durationS'
+    >,
+  ) {}
+
+  /** The length of step `k`, s: the recording's `stepS(k)`, bit for bit (never −0 or NaN). */
+  at(k: number): number {
+    return this.kept[this.indexOf(k)]!;
+  }
+
+  /** Where the length of step `k` is kept (kept now if it was not). */
+  private indexOf(k: number): number {
+    const rec = this.recording;
+    // The step and the end change only with the epoch (a start, a load, a cut).
+    if (rec.epoch !== this.epoch) this.readRecording();
+    const dt = this.dtS;
+    const x = this.oddEnd ? rec.stepS(k) : (k + 1) * dt - k * dt;
+    const kept = this.kept;
+    // Newest first: the lengths of the drive's present time were added last.
+    for (let i = this.count - 1; i >= 0; i--) if (kept[i] === x) return i;
+    if (this.count === KEPT_LENGTHS) this.count = 0;
+    kept[this.count] = x;
+    return this.count++;
+  }
+
+  private readRecording(): void {
+    const rec = this.recording;
+    this.epoch = rec.epoch;
+    this.dtS = rec.stepLengthS;
+    // Its time is k·dt throughout unless a loaded file's duration ends between two steps.
+    this.oddEnd = rec.durationS !== rec.lengthSteps * rec.stepLengthS;
+  }
+}
+
 /** The replay controller of one car and its recording. */
 export class Replay {
   /** Snapshots of the driver's car on the recording's step indices. */
   readonly keyframes: Keyframes;
+  /** The recording's step lengths, kept boxed (the host's live steps take theirs here too). */
+  readonly stepLengths: StepLengths;
   /** Steps re-simulated before a jump's target, so that the telemetry's window refills. */
   windowSteps: number;
   private modeValue: ReplayMode = 'live';
@@ -78,6 +146,7 @@ export class Replay {
     options: ReplayOptions = {},
   ) {
     this.keyframes = new Keyframes(options.keyframeSteps);
+    this.stepLengths = new StepLengths(host.recording);
     this.windowSteps = options.windowSteps ?? 10_000;
     this.maxFrameS = options.maxFrameS ?? 0.1;
   }
@@ -174,7 +243,7 @@ export class Replay {
     const k = rec.stepCount;
     if (k >= rec.lengthSteps) return false;
     this.cursor().controlsAt(k, this.host.controls);
-    const dt = rec.stepS(k);
+    const dt = this.stepLengths.at(k);
     rec.setPosition(k + 1);
     this.host.takeStep(dt);
     this.afterStep();

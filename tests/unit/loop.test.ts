@@ -148,6 +148,17 @@ describe('FixedStepLoop', () => {
     expect(loop.paused).toBe(true);
   });
 
+  it('hands every step exactly options.dtS, in frames and single steps', () => {
+    for (const dtS of [0.001, 1 / 240, 0.0005]) {
+      const loop = new FixedStepLoop({ dtS });
+      const seen = new Set<number>();
+      const s = (dt: number) => seen.add(dt);
+      for (let t = 0; t < 500; t += 16.7) loop.frame(t, s);
+      loop.stepFrame(s);
+      expect([...seen]).toEqual([dtS]);
+    }
+  });
+
   it('resync forgets the clock: a hidden tab costs no simulated time', () => {
     const loop = new FixedStepLoop();
     let n = 0;
