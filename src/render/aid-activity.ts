@@ -68,7 +68,18 @@ export class AidActivity {
   sample(s: Readonly<CarState>): void {
     const st = s as unknown as Readonly<Record<string, number>>;
     for (let i = 0; i < this.fields.length; i++) {
-      const v = st[this.fields[i]!] ?? 0;
+      const f = this.fields[i]!;
+      // The state's known activity fields by name: a read by computed name boxes the double
+      // it returns (48 B a step for the three), a named read does not. Another aid's field,
+      // added later, is still read (by its name, boxed) until it is named here.
+      const v =
+        f === 'absActive'
+          ? s.absActive
+          : f === 'tcsActive'
+            ? s.tcsActive
+            : f === 'escActive'
+              ? s.escActive
+              : (st[f] ?? 0);
       if (v > this.peak[i]!) this.peak[i] = v;
     }
   }
