@@ -98,8 +98,12 @@ async function hoverSlip(page: Page, fx: number, before: number): Promise<Inspec
   // On a phone the chart is below the view, under the sheet: scroll it to the top of the screen.
   await over.evaluate((el) => el.scrollIntoView({ block: 'start' }));
   const box = (await over.boundingBox())!;
-  await page.mouse.move(box.x + box.width * fx, box.y + box.height / 2, { steps: 4 });
-  await until(page, `(h.inspect()?.timeS ?? ${before}) !== ${before}`);
+  // The plot's upper part: on a phone the sheet covers the lower part of the screen, and where
+  // the chart ends up after the scroll depends on the layout's timing (a CI run hovered under it).
+  await page.mouse.move(box.x + box.width * fx, box.y + Math.min(box.height / 4, 24), {
+    steps: 4,
+  });
+  await until(page, `(h.inspect()?.timeS ?? ${before}) !== ${before}`, 20_000);
   return (await inspect(page))!;
 }
 
