@@ -11,14 +11,10 @@ import { type CarState, type Controls, copyState } from '../physics/state';
 import { lastStepContext, step } from '../physics/step';
 import type { MomentContext } from './moment-context';
 import { bodyStage, frictionStage, loadsStage, resistanceStage } from './stages-chassis';
-import {
-  aidsStage,
-  brakesStage,
-  differentialsStage,
-  driveStage,
-  gearboxStage,
-} from './stages-drive';
-import { lateralStage, magicFormulaStage, slipAnglesStage, wheelsStage } from './stages-tyres';
+import { aidsStage, brakesStage } from './stages-brakes';
+import { differentialsStage, driveStage, gearboxStage } from './stages-drive';
+import { lateralStage, magicFormulaStage } from './stages-lateral';
+import { slipAnglesStage, wheelsStage } from './stages-tyres';
 import type { InspectMoment } from './types';
 
 /**
