@@ -25,10 +25,6 @@ export default defineConfig({
           environment: 'node',
           // One browser file at a time: each measures the page's speed.
           fileParallelism: false,
-          // A browser test may be retried twice: the inspector's cursor-following e2e timed out
-          // in two full CI runs (on a phone, then on a desktop) and passes alone every time;
-          // under investigation (see the closing note of 2026-12-24). A test must still pass.
-          retry: 2,
           testTimeout: 60_000,
           hookTimeout: 120_000,
           sequence: { groupOrder: 1 },

@@ -92,18 +92,36 @@ async function recordedAt(page: Page, channel: string, timeS: number): Promise<n
   return Number(best[ci]);
 }
 
-/** Puts the mouse over the slip chart's plot at `fx` of its width; returns the moment then. */
+/**
+ * Puts the mouse over the slip chart's plot at `fx` of its width; returns the moment then.
+ *
+ * uPlot keeps the plot's page rectangle and forgets it on the window's scroll event, which the
+ * browser dispatches at its next frame: a mouse move that arrives between a scroll and that
+ * frame is placed with the old rectangle (a CI run under load hovered off the plot that way and
+ * waited in vain). So the scroll settles for two frames before the move, and a move that brings
+ * no new moment within a second is made again one pixel over, as a hand on a mouse would.
+ */
 async function hoverSlip(page: Page, fx: number, before: number): Promise<InspectMoment> {
   const over = page.locator('.tm-chart[data-chart="slip"] .u-over');
   // On a phone the chart is below the view, under the sheet: scroll it to the top of the screen.
-  await over.evaluate((el) => el.scrollIntoView({ block: 'start' }));
-  const box = (await over.boundingBox())!;
-  // The plot's upper part: on a phone the sheet covers the lower part of the screen, and where
-  // the chart ends up after the scroll depends on the layout's timing (a CI run hovered under it).
-  await page.mouse.move(box.x + box.width * fx, box.y + Math.min(box.height / 4, 24), {
-    steps: 4,
+  await over.evaluate(async (el) => {
+    el.scrollIntoView({ block: 'start' });
+    for (let i = 0; i < 2; i++) await new Promise((r) => requestAnimationFrame(r));
   });
-  await until(page, `(h.inspect()?.timeS ?? ${before}) !== ${before}`, 20_000);
+  const followed = `(h.inspect()?.timeS ?? ${before}) !== ${before}`;
+  for (let attempt = 0; ; attempt++) {
+    const box = (await over.boundingBox())!;
+    // The plot's upper part: on a phone the sheet covers the lower part of the screen.
+    await page.mouse.move(box.x + box.width * fx + attempt, box.y + Math.min(box.height / 4, 24), {
+      steps: 4,
+    });
+    try {
+      await until(page, followed, attempt < 9 ? 1_000 : 20_000);
+      break;
+    } catch (e) {
+      if (attempt >= 9) throw e;
+    }
+  }
   return (await inspect(page))!;
 }
 
