@@ -85,14 +85,14 @@ export default tseslint.config(
     },
   },
   {
-    // The physics is pure: no DOM, no clock, no randomness (README, Architecture: src/physics/).
+    // The physics is pure: no DOM, no clock, no randomness (README, Architecture: packages/car-physics-engine/src/physics/).
     // The sine with dwell's steering is a control the step reads, so it is held to the same rule,
     // and so are the determinism drives' scripts and hash, which every engine must compute alike,
-    // and the engine package's car (src/engine), whose impulses and events a game's replay needs
+    // and the engine package's car (packages/car-physics-engine/src/engine), whose impulses and events a game's replay needs
     // bit for bit.
     files: [
-      'src/physics/**/*.ts',
-      'src/engine/**/*.ts',
+      'packages/car-physics-engine/src/physics/**/*.ts',
+      'packages/car-physics-engine/src/engine/**/*.ts',
       'src/sim/sine-with-dwell.ts',
       'src/sim/determinism-drives.ts',
     ],

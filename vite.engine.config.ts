@@ -1,6 +1,6 @@
 import { defineConfig } from 'vite';
 
-// The engine package (packages/car-physics-engine, `npm run pack:engine`): src/engine built as
+// The engine package (packages/car-physics-engine, `npm run pack:engine`): packages/car-physics-engine/src/engine built as
 // an ES library, one file per entry point, for Node and browsers. Its declarations come from
 // tsconfig.engine.json.
 export default defineConfig({
@@ -12,7 +12,10 @@ export default defineConfig({
     sourcemap: true,
     minify: false,
     lib: {
-      entry: { index: 'src/engine/index.ts', schema: 'src/engine/schema.ts' },
+      entry: {
+        index: 'packages/car-physics-engine/src/engine/index.ts',
+        schema: 'packages/car-physics-engine/src/engine/schema.ts',
+      },
       formats: ['es'],
     },
   },

@@ -22,17 +22,17 @@
  * table and as one JSON line at the end.
  */
 import { PerformanceObserver } from 'node:perf_hooks';
-import { type CarConfig, compileConfig } from '../src/physics/config';
-import { presetParams } from '../src/physics/presets';
-import type { ModelParams } from '../src/physics/schema';
-import type { Controls } from '../src/physics/state';
-import { createState } from '../src/physics/create-state';
-import { step } from '../src/physics/step';
+import { type CarConfig, compileConfig } from '../packages/car-physics-engine/src/physics/config';
+import { presetParams } from '../packages/car-physics-engine/src/physics/presets';
+import type { ModelParams } from '../packages/car-physics-engine/src/physics/schema';
+import type { Controls } from '../packages/car-physics-engine/src/physics/state';
+import { createState } from '../packages/car-physics-engine/src/physics/create-state';
+import { step } from '../packages/car-physics-engine/src/physics/step';
 import { runAll } from '../src/lab/lab';
-import { DEFAULT_PRESET } from '../src/physics/presets';
+import { DEFAULT_PRESET } from '../packages/car-physics-engine/src/physics/presets';
 import { TelemetryWriter } from '../src/sim/format';
-import { runScenario } from '../src/sim/runner';
-import { parseScenario } from '../src/sim/scenario';
+import { runScenario } from '../packages/car-physics-engine/src/sim/runner';
+import { parseScenario } from '../packages/car-physics-engine/src/sim/scenario';
 import { shadowBench } from './shadow-bench';
 import { replayBench } from './replay-bench';
 import { pageLoopBench } from './page-loop-bench';

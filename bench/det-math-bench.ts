@@ -1,5 +1,5 @@
 /**
- * ns per call of the deterministic transcendental functions (src/physics/det-math.ts) against
+ * ns per call of the deterministic transcendental functions (packages/car-physics-engine/src/physics/det-math.ts) against
  * Math.* on the step's typical inputs (`npx tsx bench/det-math-bench.ts`): slip angles
  * (|x| < 1 for atan, |y| < x for atan2), steering-sized angles (|x| < π/4, the kernel
  * polynomial alone) and headings up to a few hundred radians for sin and cos (the Cody–Waite
@@ -9,7 +9,7 @@
  * (default 20 million a side).
  */
 import { PerformanceObserver } from 'node:perf_hooks';
-import { atan, atan2, cos, sin } from '../src/physics/det-math';
+import { atan, atan2, cos, sin } from '../packages/car-physics-engine/src/physics/det-math';
 
 const N = 2048; // inputs per pass (a power of two)
 const CALLS = Number(process.env.CALLS ?? 20_000_000);

@@ -1,17 +1,17 @@
 /**
- * `npx tsx bench/engine-bench.ts`: the engine package's Car as a game steps it (src/engine),
+ * `npx tsx bench/engine-bench.ts`: the engine package's Car as a game steps it (packages/car-physics-engine/src/engine),
  * four cars of different setups stepped in turn with their events and a telemetry row each:
  * ns per car step against the bare physics step on the same drive, and the heap growth and
  * garbage collections over a million car steps (the engine promises none).
  */
 import { PerformanceObserver } from 'node:perf_hooks';
-import { createCar } from '../src/engine/car';
-import { CHANNEL_COUNT } from '../src/physics/channels';
-import { compileConfig } from '../src/physics/config';
-import { presetParams } from '../src/physics/presets';
-import type { Controls } from '../src/physics/state';
-import { createState } from '../src/physics/create-state';
-import { step } from '../src/physics/step';
+import { createCar } from '../packages/car-physics-engine/src/engine/car';
+import { CHANNEL_COUNT } from '../packages/car-physics-engine/src/physics/channels';
+import { compileConfig } from '../packages/car-physics-engine/src/physics/config';
+import { presetParams } from '../packages/car-physics-engine/src/physics/presets';
+import type { Controls } from '../packages/car-physics-engine/src/physics/state';
+import { createState } from '../packages/car-physics-engine/src/physics/create-state';
+import { step } from '../packages/car-physics-engine/src/physics/step';
 
 const DT = 0.001;
 const N = 1_000_000;

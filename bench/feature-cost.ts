@@ -3,7 +3,8 @@
  *
  * Each such feature reaches the step through one flag of the working record (x.mfTyre,
  * x.relax, x.aids, x.axleDiff, x.centreDiff, x.spinning and x.clutchOn; step-context.ts). For
- * each feature this copies src/physics into a temporary folder and writes `false` in place of
+ * each feature this copies the engine package's physics (packages/car-physics-engine/src/physics) into a
+ * temporary folder (as src/physics, the layout bench/physics-tree.ts also reads) and writes `false` in place of
  * every read of its flags (and drops the lines that set them), so that the compiler removes
  * the feature's code: the step as if the feature had never been written. The default car,
  * with every feature off, then runs on this tree's step and on the stripped one in alternating
@@ -17,7 +18,13 @@
 import { cpSync, mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
-import { compareTrees, controlTable, loadPhysicsTree, type TreeControls } from './physics-tree';
+import {
+  compareTrees,
+  controlTable,
+  loadPhysicsTree,
+  PHYSICS_DIR,
+  type TreeControls,
+} from './physics-tree';
 
 /** Each feature and the working record's flags that gate its code. */
 export const FEATURE_FLAGS: readonly { feature: string; flags: readonly string[] }[] = [
@@ -66,7 +73,7 @@ export async function featureCosts(
     const dir = mkdtempSync(join(tmpdir(), 'bench-feature-'));
     try {
       const physics = join(dir, 'src', 'physics');
-      cpSync(join(repo, 'src', 'physics'), physics, { recursive: true });
+      cpSync(join(repo, ...PHYSICS_DIR), physics, { recursive: true });
       // The tree's package.json makes its .ts files ES modules, as in the repo.
       cpSync(join(repo, 'package.json'), join(dir, 'package.json'));
       const seen = new Set<string>();
@@ -82,7 +89,8 @@ export async function featureCosts(
         writeFileSync(path, text);
       }
       for (const flag of flags) {
-        if (!seen.has(flag)) throw new Error(`feature cost: no x.${flag} in src/physics`);
+        if (!seen.has(flag))
+          throw new Error(`feature cost: no x.${flag} in packages/car-physics-engine/src/physics`);
       }
       const stripped = await loadPhysicsTree(dir);
       const t = compareTrees(
@@ -140,7 +148,7 @@ export async function detMathCost(
   const repo = resolve(import.meta.dirname, '..');
   const dir = mkdtempSync(join(tmpdir(), 'bench-det-math-'));
   try {
-    cpSync(join(repo, 'src', 'physics'), join(dir, 'src', 'physics'), { recursive: true });
+    cpSync(join(repo, ...PHYSICS_DIR), join(dir, 'src', 'physics'), { recursive: true });
     cpSync(join(repo, 'package.json'), join(dir, 'package.json'));
     writeFileSync(join(dir, 'src', 'physics', 'det-math.ts'), MATH_DET);
     const det = await loadPhysicsTree(repo);

@@ -35,9 +35,18 @@ export interface TreeCar {
   readonly xM: number;
 }
 
-/** Loads `root`/src/physics (step, config, presets, state). */
+/** Where the physics is in this tree: the engine package's folder, under the repository. */
+export const PHYSICS_DIR = ['packages', 'car-physics-engine', 'src', 'physics'] as const;
+
+/**
+ * Loads the physics of the tree at `root` (step, config, presets, state): in the engine
+ * package's folder (PHYSICS_DIR), or in src/physics for a tree from before the package had one.
+ */
 export async function loadPhysicsTree(root: string): Promise<PhysicsTree> {
-  const at = (file: string) => pathToFileURL(join(root, 'src', 'physics', file)).href;
+  const dir = existsSync(join(root, ...PHYSICS_DIR))
+    ? join(root, ...PHYSICS_DIR)
+    : join(root, 'src', 'physics');
+  const at = (file: string) => pathToFileURL(join(dir, file)).href;
   const stepMod = (await import(at('step.ts'))) as {
     step: (s: unknown, c: TreeControls, cfg: unknown, dt: number) => void;
   };
@@ -45,9 +54,7 @@ export async function loadPhysicsTree(root: string): Promise<PhysicsTree> {
   const presetsMod = (await import(at('presets.ts'))) as { presetParams: (id: string) => unknown };
   // createState lives in create-state.ts since the state's data module imports no behaviour;
   // older trees have it in state.ts.
-  const stateFile = existsSync(join(root, 'src', 'physics', 'create-state.ts'))
-    ? 'create-state.ts'
-    : 'state.ts';
+  const stateFile = existsSync(join(dir, 'create-state.ts')) ? 'create-state.ts' : 'state.ts';
   const stateMod = (await import(at(stateFile))) as {
     createState: (cfg: unknown) => { xM: number };
   };

@@ -22,16 +22,20 @@
 import v8 from 'node:v8';
 import vm from 'node:vm';
 import { steerRefSpeedMps, InputShaper, type PedalRequest } from '../src/input/shaping';
-import { compileConfig } from '../src/physics/config';
-import { DEFAULT_PRESET, presetParams } from '../src/physics/presets';
-import { type CarState, type Controls, neutralControls } from '../src/physics/state';
-import { createState } from '../src/physics/create-state';
-import { step } from '../src/physics/step';
+import { compileConfig } from '../packages/car-physics-engine/src/physics/config';
+import { DEFAULT_PRESET, presetParams } from '../packages/car-physics-engine/src/physics/presets';
+import {
+  type CarState,
+  type Controls,
+  neutralControls,
+} from '../packages/car-physics-engine/src/physics/state';
+import { createState } from '../packages/car-physics-engine/src/physics/create-state';
+import { step } from '../packages/car-physics-engine/src/physics/step';
 import { quantizeControls } from '../src/sim/control-stream';
 import { DriveRecording } from '../src/sim/drive-recording';
 import { Keyframes } from '../src/sim/keyframes';
 import { Replay } from '../src/sim/replay';
-import type { ControlEvent } from '../src/sim/scenario';
+import type { ControlEvent } from '../packages/car-physics-engine/src/sim/scenario';
 import { ShadowFleet } from '../src/sim/shadow-fleet';
 import { TelemetryRecorder } from '../src/telemetry/recorder';
 

@@ -9,11 +9,11 @@
  * replay does) they are overwritten in place and nothing is allocated.
  */
 import { PerformanceObserver } from 'node:perf_hooks';
-import { compileConfig } from '../src/physics/config';
-import { DEFAULT_PRESET, presetParams } from '../src/physics/presets';
-import { type Controls, neutralControls } from '../src/physics/state';
-import { createState } from '../src/physics/create-state';
-import { step } from '../src/physics/step';
+import { compileConfig } from '../packages/car-physics-engine/src/physics/config';
+import { DEFAULT_PRESET, presetParams } from '../packages/car-physics-engine/src/physics/presets';
+import { type Controls, neutralControls } from '../packages/car-physics-engine/src/physics/state';
+import { createState } from '../packages/car-physics-engine/src/physics/create-state';
+import { step } from '../packages/car-physics-engine/src/physics/step';
 import { ShadowFleet } from '../src/sim/shadow-fleet';
 import { CompareRecorder } from '../src/telemetry/compare-recorder';
 

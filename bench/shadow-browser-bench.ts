@@ -8,7 +8,7 @@
  * frame's p50 / p95 / max (the hook's frame log: the App's work and every frame listener).
  */
 import type { Page } from 'playwright-core';
-import { DEFAULT_PRESET } from '../src/physics/presets';
+import { DEFAULT_PRESET } from '../packages/car-physics-engine/src/physics/presets';
 import { startSession } from '../tests/e2e/harness';
 
 /** One measured phase. */

@@ -15,11 +15,11 @@
  * table and as one JSON line at the end.
  */
 import { PerformanceObserver } from 'node:perf_hooks';
-import { compileConfig } from '../src/physics/config';
-import { presetParams } from '../src/physics/presets';
-import type { CarState, Controls } from '../src/physics/state';
-import { createState } from '../src/physics/create-state';
-import { step } from '../src/physics/step';
+import { compileConfig } from '../packages/car-physics-engine/src/physics/config';
+import { presetParams } from '../packages/car-physics-engine/src/physics/presets';
+import type { CarState, Controls } from '../packages/car-physics-engine/src/physics/state';
+import { createState } from '../packages/car-physics-engine/src/physics/create-state';
+import { step } from '../packages/car-physics-engine/src/physics/step';
 import { TIME_CHART_IDS, TIME_SERIES } from '../src/telemetry/chart-series';
 import { TelemetryRecorder } from '../src/telemetry/recorder';
 import { WindowReader } from '../src/telemetry/window-reader';

@@ -1,4 +1,5 @@
-// `npm run lint` (part of it): no import circle among the modules under src/ (issue 25: layers
+// `npm run lint` (part of it): no import circle among the modules under src/ and packages/car-physics-engine/src/ and the engine
+// package's packages/car-physics-engine/src (issue 25: layers
 // point one way). Reads every static import and re-export of each .ts file (type-only ones too,
 // as madge does; dynamic import() is lazy loading and creates no order of initialisation), and
 // reports each circle found by a depth-first search, exiting 1 if there is any.
@@ -7,7 +8,8 @@ import { dirname, join, relative, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
-const src = join(root, 'src');
+const src = root;
+const roots = [join(root, 'src'), join(root, 'packages', 'car-physics-engine', 'src')];
 
 function files(dir) {
   return readdirSync(dir).flatMap((name) => {
@@ -28,7 +30,7 @@ function resolveImport(from, spec) {
 }
 
 const graph = new Map();
-for (const f of files(src)) {
+for (const f of roots.flatMap(files)) {
   const text = readFileSync(f, 'utf8');
   const deps = new Set();
   for (const m of text.matchAll(IMPORT)) {
@@ -58,4 +60,4 @@ if (circles.length > 0) {
     console.error(`import circle: ${c.map((f) => relative(src, f)).join(' → ')}`);
   process.exit(1);
 }
-console.log(`no import circle among ${graph.size} modules under src/`);
+console.log(`no import circle among ${graph.size} modules under src/ and packages/car-physics-engine/src/`);

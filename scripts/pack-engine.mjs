@@ -1,5 +1,5 @@
 // `npm run pack:engine`: builds the engine package (packages/car-physics-engine: the ES library
-// from src/engine with vite.engine.config.ts, its declarations with tsconfig.engine.json) and
+// from packages/car-physics-engine/src/engine with vite.engine.config.ts, its declarations with tsconfig.engine.json) and
 // packs it with npm pack; prints the tarball's absolute path (the last line of the output).
 import { execFileSync } from 'node:child_process';
 import { mkdirSync, readFileSync, readdirSync, statSync, writeFileSync } from 'node:fs';

@@ -35,11 +35,11 @@ import { GamepadInput } from './input/gamepad';
 import { KeyboardInput } from './input/keyboard';
 import { steerRefSpeedMps } from './input/shaping';
 import type { TouchInput } from './input/touch';
-import { type CarConfig, compileConfig } from './physics/config';
-import { LIMITER_BAND_RPM } from './physics/engine';
-import { DEFAULT_PRESET } from './physics/presets';
-import { writeSnapshot } from './physics/snapshot';
-import type { CarParams } from './physics/schema';
+import { type CarConfig, compileConfig } from '../packages/car-physics-engine/src/physics/config';
+import { LIMITER_BAND_RPM } from '../packages/car-physics-engine/src/physics/engine';
+import { DEFAULT_PRESET } from '../packages/car-physics-engine/src/physics/presets';
+import { writeSnapshot } from '../packages/car-physics-engine/src/physics/snapshot';
+import type { CarParams } from '../packages/car-physics-engine/src/physics/schema';
 import {
   type CarState,
   type Controls,
@@ -47,23 +47,23 @@ import {
   copyState,
   NO_GEAR_REQUEST,
   neutralControls,
-} from './physics/state';
-import { createState } from './physics/create-state';
-import { DEFAULT_DT_S, step } from './physics/step';
+} from '../packages/car-physics-engine/src/physics/state';
+import { createState } from '../packages/car-physics-engine/src/physics/create-state';
+import { DEFAULT_DT_S, step } from '../packages/car-physics-engine/src/physics/step';
 import { DEFAULT_PX_PER_M } from './render/camera';
 import { FrameBusyProbe } from './render/frame-busy';
 import { FrameView } from './render/frame-view';
 import { AdaptiveRenderScale } from './render/render-scale';
 import type { SpeedUnit } from './render/hud';
 import { Renderer } from './render/renderer';
-import { FixedStepLoop, FrameStats } from './sim/loop';
+import { FixedStepLoop, FrameStats } from '../packages/car-physics-engine/src/sim/loop';
 import { ACTIONS } from './ui/actions';
 import { HelpOverlay } from './ui/help-overlay';
 import { type SetupChange, SetupStore } from './ui/setup-store';
 import { DriveRecording } from './sim/drive-recording';
 import { Replay } from './sim/replay';
-import { ScenarioRun } from './sim/runner';
-import type { Scenario } from './sim/scenario';
+import { ScenarioRun } from '../packages/car-physics-engine/src/sim/runner';
+import type { Scenario } from '../packages/car-physics-engine/src/sim/scenario';
 import { quantizeControls } from './sim/control-stream';
 import { type SetupFile, setupToObject } from './ui/setup-codec';
 import { setupOf } from './ui/setup-core';

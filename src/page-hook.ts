@@ -11,8 +11,12 @@
  */
 import type { App } from './app';
 import type { InspectMoment } from './inspect/types';
-import { CHANNELS, channelIndex, writeSample } from './physics/channels';
-import type { CarParams } from './physics/schema';
+import {
+  CHANNELS,
+  channelIndex,
+  writeSample,
+} from '../packages/car-physics-engine/src/physics/channels';
+import type { CarParams } from '../packages/car-physics-engine/src/physics/schema';
 import type { RecordedScenario } from './sim/drive-recording';
 import type { Rect } from './render/hud';
 import { CHART_IDS } from './telemetry/chart-series';

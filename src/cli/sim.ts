@@ -13,14 +13,18 @@ import { closeSync, openSync, readFileSync, renameSync, rmSync, writeSync } from
 import { LAB_TESTS, LabError, type LabReport, labCsv, runAll, runTest } from '../lab/lab';
 import { LESSONS } from '../lessons/catalogue';
 import { runLesson } from '../lessons/run';
-import { CHANNELS } from '../physics/channels';
-import { DEFAULT_PRESET, PRESETS, presetParams } from '../physics/presets';
-import { type ParamSpec, listParams } from '../physics/schema';
-import { DEFAULT_DT_S } from '../physics/step';
-import { ValidationError } from '../physics/validate';
+import { CHANNELS } from '../../packages/car-physics-engine/src/physics/channels';
+import {
+  DEFAULT_PRESET,
+  PRESETS,
+  presetParams,
+} from '../../packages/car-physics-engine/src/physics/presets';
+import { type ParamSpec, listParams } from '../../packages/car-physics-engine/src/physics/schema';
+import { DEFAULT_DT_S } from '../../packages/car-physics-engine/src/physics/step';
+import { ValidationError } from '../../packages/car-physics-engine/src/physics/validate';
 import { type TelemetryFormat, TELEMETRY_FORMATS, TelemetryWriter } from '../sim/format';
-import { runScenario } from '../sim/runner';
-import { type Scenario, parseScenario } from '../sim/scenario';
+import { runScenario } from '../../packages/car-physics-engine/src/sim/runner';
+import { type Scenario, parseScenario } from '../../packages/car-physics-engine/src/sim/scenario';
 
 const USAGE = `usage: npm run sim -- SCENARIO.json [--format csv|json] [--out FILE] [--every N]
        npm run sim -- --test NAME|all [SETUP.json] [--format json|csv] [--out FILE]

@@ -3,10 +3,10 @@
  * step, the step's working record right after it (physics/step.ts lastStepContext), the
  * telemetry rows before and after, and the controls it ran with.
  */
-import type { CarConfig } from '../physics/config';
-import type { CarParams } from '../physics/schema';
-import type { CarState, Controls } from '../physics/state';
-import type { StepContext } from '../physics/step-context';
+import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
+import type { CarParams } from '../../packages/car-physics-engine/src/physics/schema';
+import type { CarState, Controls } from '../../packages/car-physics-engine/src/physics/state';
+import type { StepContext } from '../../packages/car-physics-engine/src/physics/step-context';
 
 export interface MomentContext {
   readonly cfg: CarConfig;

@@ -5,10 +5,18 @@
  * Nothing here computes the physics a second time: the formulas show how the step's numbers
  * follow from each other, and tests/inspect checks that they do.
  */
-import { CHANNELS, channelIndex, writeSample } from '../physics/channels';
-import type { CarConfig } from '../physics/config';
-import { type CarState, type Controls, copyState } from '../physics/state';
-import { lastStepContext, step } from '../physics/step';
+import {
+  CHANNELS,
+  channelIndex,
+  writeSample,
+} from '../../packages/car-physics-engine/src/physics/channels';
+import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
+import {
+  type CarState,
+  type Controls,
+  copyState,
+} from '../../packages/car-physics-engine/src/physics/state';
+import { lastStepContext, step } from '../../packages/car-physics-engine/src/physics/step';
 import type { MomentContext } from './moment-context';
 import { bodyStage, frictionStage, loadsStage, resistanceStage } from './stages-chassis';
 import { aidsStage, brakesStage } from './stages-brakes';

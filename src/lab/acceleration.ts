@@ -4,10 +4,13 @@
  * magazines time them). Measured: 0–100 km/h, 0–60 mph, the standing quarter mile
  * (402.336 m) and the speed there (the trap speed), each interpolated between steps.
  */
-import type { CarConfig } from '../physics/config';
-import { type Controls, neutralControls } from '../physics/state';
-import { createState } from '../physics/create-state';
-import { step } from '../physics/step';
+import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
+import {
+  type Controls,
+  neutralControls,
+} from '../../packages/car-physics-engine/src/physics/state';
+import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
+import { step } from '../../packages/car-physics-engine/src/physics/step';
 import { SeriesRecorder, crossing, finiteOrNull, lerp, stepsPer } from './fit';
 import { type LabRunHooks, NO_HOOKS } from './run-hooks';
 import { LabError, type LabOutcome, type LabSetup } from './types';

@@ -6,10 +6,13 @@
  * resistance shorten the real stop a little; a locked wheel on the Magic Formula tyre gives
  * less than its peak, and the brake balance may lock one axle before the other reaches μ.
  */
-import { type CarConfig, GRAVITY_MPS2 } from '../physics/config';
-import { type Controls, neutralControls } from '../physics/state';
-import { createState } from '../physics/create-state';
-import { step } from '../physics/step';
+import { type CarConfig, GRAVITY_MPS2 } from '../../packages/car-physics-engine/src/physics/config';
+import {
+  type Controls,
+  neutralControls,
+} from '../../packages/car-physics-engine/src/physics/state';
+import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
+import { step } from '../../packages/car-physics-engine/src/physics/step';
 import { KMH_100_MPS } from './acceleration';
 import { SeriesRecorder, finiteOrNull, stepsPer } from './fit';
 import { brakeCapacityG } from './theory';

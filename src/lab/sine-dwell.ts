@@ -13,11 +13,14 @@
  * and 20 %) and, from 5·A, the 1.83 m displacement; `steerADeg`, A itself.
  * Theory: A from the bicycle model, 0.3·g·(L/v² + K).
  */
-import type { CarConfig } from '../physics/config';
-import { GRAVITY_MPS2 } from '../physics/config';
-import { type Controls, neutralControls } from '../physics/state';
-import { createState } from '../physics/create-state';
-import { step } from '../physics/step';
+import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
+import { GRAVITY_MPS2 } from '../../packages/car-physics-engine/src/physics/config';
+import {
+  type Controls,
+  neutralControls,
+} from '../../packages/car-physics-engine/src/physics/state';
+import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
+import { step } from '../../packages/car-physics-engine/src/physics/step';
 import {
   SIS_FIT_BAND_G,
   SWD_AMPLITUDE_FACTORS,

@@ -2,7 +2,7 @@
  * Skidpad: ISO 4138 ("Passenger cars — Steady-state circular driving behaviour — Open-loop
  * test methods"), the constant-radius method on a 40 m radius, turning left.
  *
- * The speed is held on the steady-speed rig (src/sim/rig.ts) in neutral, so that no drive or
+ * The speed is held on the steady-speed rig (packages/car-physics-engine/src/sim/rig.ts) in neutral, so that no drive or
  * engine braking loads the tyres along, and raised in two ways that ISO 4138 both allows:
  * through the fit band in steps (0.1, 0.15, … 0.4 g of v²/R, each reached in 1 s and held for
  * 2 s, the last second averaged: truly steady points, free of the yaw moment a rising speed
@@ -24,10 +24,13 @@
  *  - steerAtLimitDeg: the road-wheel angle (smoothed) at the highest lateral acceleration.
  * Theory (theory.ts): K of the bicycle model, μ·g, and δ = L/R + K·μ·g at the limit.
  */
-import { type CarConfig, GRAVITY_MPS2 } from '../physics/config';
-import { type Controls, neutralControls } from '../physics/state';
-import { createState } from '../physics/create-state';
-import { stepHeld } from '../sim/rig';
+import { type CarConfig, GRAVITY_MPS2 } from '../../packages/car-physics-engine/src/physics/config';
+import {
+  type Controls,
+  neutralControls,
+} from '../../packages/car-physics-engine/src/physics/state';
+import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
+import { stepHeld } from '../../packages/car-physics-engine/src/sim/rig';
 import { CircleDriver } from './drivers';
 import { lineFit, round, stepsPer } from './fit';
 import {
@@ -38,7 +41,7 @@ import {
 } from './theory';
 import { type LabRunHooks, NO_HOOKS } from './run-hooks';
 import { LabError, type LabOutcome, type LabSetup } from './types';
-import { atan2 as detAtan2 } from '../physics/det-math';
+import { atan2 as detAtan2 } from '../../packages/car-physics-engine/src/physics/det-math';
 
 /** ISO 4138: the radius, m. */
 export const SKIDPAD_RADIUS_M = 40;

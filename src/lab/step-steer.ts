@@ -18,10 +18,13 @@
  * same steer ramp at the same speed (theory.ts bicycleSteerResponse: two linear states, the
  * tyres' cornering stiffness at the static loads).
  */
-import { type CarConfig, GRAVITY_MPS2 } from '../physics/config';
-import { type Controls, neutralControls } from '../physics/state';
-import { createState } from '../physics/create-state';
-import { step } from '../physics/step';
+import { type CarConfig, GRAVITY_MPS2 } from '../../packages/car-physics-engine/src/physics/config';
+import {
+  type Controls,
+  neutralControls,
+} from '../../packages/car-physics-engine/src/physics/state';
+import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
+import { step } from '../../packages/car-physics-engine/src/physics/step';
 import { STEERING_RATIO, SpeedHolder, cruisingGear } from './drivers';
 import { SeriesRecorder, finiteOrNull, stepsPer } from './fit';
 import { cannotCorner } from './skidpad';

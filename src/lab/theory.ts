@@ -17,9 +17,9 @@
  *  - Grip: a tyre gives at most μ times its load, so lateral and braking accelerations are at
  *    most μ·g (less when the brakes cannot lock the wheels).
  */
-import { type CarConfig, GRAVITY_MPS2 } from '../physics/config';
-import { engineTorqueNm, RADPS_TO_RPM } from '../physics/engine';
-import { loadSensitiveMu } from '../physics/magic-formula';
+import { type CarConfig, GRAVITY_MPS2 } from '../../packages/car-physics-engine/src/physics/config';
+import { engineTorqueNm, RADPS_TO_RPM } from '../../packages/car-physics-engine/src/physics/engine';
+import { loadSensitiveMu } from '../../packages/car-physics-engine/src/physics/magic-formula';
 
 /** Radians to degrees. */
 export const DEG = 180 / Math.PI;

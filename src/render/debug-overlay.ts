@@ -6,8 +6,12 @@
  * CG velocity shows as a cyan arrow. A text panel lists per-wheel load, slip and demand and
  * the frame statistics.
  */
-import { WHEEL_COUNT, WHEEL_NAMES, type CarConfig } from '../physics/config';
-import type { CarState } from '../physics/state';
+import {
+  WHEEL_COUNT,
+  WHEEL_NAMES,
+  type CarConfig,
+} from '../../packages/car-physics-engine/src/physics/config';
+import type { CarState } from '../../packages/car-physics-engine/src/physics/state';
 import type { CarPose } from './car-view';
 
 /** Frame figures for the debug panel. */

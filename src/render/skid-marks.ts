@@ -8,9 +8,9 @@
  * oldest first, once per wheel, joining each wheel's consecutive segments into polylines, and
  * strokes one path per wheel and fade level: a few dozen strokes for thousands of segments.
  */
-import { WHEEL_COUNT } from '../physics/config';
-import type { CarConfig } from '../physics/config';
-import type { CarState } from '../physics/state';
+import { WHEEL_COUNT } from '../../packages/car-physics-engine/src/physics/config';
+import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
+import type { CarState } from '../../packages/car-physics-engine/src/physics/state';
 
 /** Floats per segment: x0, y0, x1, y1 (m), birth time (s), wheel index. */
 const STRIDE = 6;

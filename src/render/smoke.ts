@@ -3,9 +3,9 @@
  * transfer chapter): puffs from a fixed pool, so memory is bounded; when the pool is full the
  * oldest puff is reused. Puffs grow, drift and fade over their life in simulated time.
  */
-import { WHEEL_COUNT } from '../physics/config';
-import type { CarConfig } from '../physics/config';
-import type { CarState } from '../physics/state';
+import { WHEEL_COUNT } from '../../packages/car-physics-engine/src/physics/config';
+import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
+import type { CarState } from '../../packages/car-physics-engine/src/physics/state';
 import { wheelWorld } from './skid-marks';
 
 /** Options of the smoke. */

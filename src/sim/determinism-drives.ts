@@ -18,19 +18,25 @@
  * Box2D's determinism test is the model: the same drives, hashed after every step, one pinned
  * digest per drive (its EXPECTED_HASH), asserted in every engine.
  */
-import { type CarConfig, compileConfig } from '../physics/config';
-import { presetParams } from '../physics/presets';
-import type { ParamPatch } from '../physics/schema';
+import {
+  type CarConfig,
+  compileConfig,
+} from '../../packages/car-physics-engine/src/physics/config';
+import { presetParams } from '../../packages/car-physics-engine/src/physics/presets';
+import type { ParamPatch } from '../../packages/car-physics-engine/src/physics/schema';
 import {
   type CarState,
   type Controls,
   type InitialState,
   neutralControls,
   NO_GEAR_REQUEST,
-} from '../physics/state';
-import { createState } from '../physics/create-state';
-import { step } from '../physics/step';
-import { applyPatch, parseParamPatch } from '../physics/validate';
+} from '../../packages/car-physics-engine/src/physics/state';
+import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
+import { step } from '../../packages/car-physics-engine/src/physics/step';
+import {
+  applyPatch,
+  parseParamPatch,
+} from '../../packages/car-physics-engine/src/physics/validate';
 
 /** The step length of every drive, s (the page's and the CLI's default). */
 export const DRIVE_DT_S = 0.001;
@@ -43,7 +49,7 @@ export interface DeterminismDrive {
   /** Its name in the pinned digests. */
   readonly id: string;
   readonly preset: string;
-  /** Validated like a scenario's `params` (src/physics/validate.ts). */
+  /** Validated like a scenario's `params` (packages/car-physics-engine/src/physics/validate.ts). */
   readonly patch: ParamPatch;
   readonly initial: Partial<InitialState>;
   /** Number of steps of DRIVE_DT_S. */

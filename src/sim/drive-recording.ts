@@ -1,7 +1,7 @@
 /**
  * A drive as a scenario: the controls of every physics step, kept as change records (packed,
  * src/sim/control-stream.ts), with the setup and the start state, in the CLI's scenario format
- * (src/sim/scenario.ts). Because the engine is deterministic, `npm run sim` on it takes the
+ * (packages/car-physics-engine/src/sim/scenario.ts). Because the engine is deterministic, `npm run sim` on it takes the
  * same steps with the same controls and ends where the page's car ended, bit for bit.
  *
  * How the steps map onto the format: step k runs from t_k = k·dt to t_k+1 under the controls
@@ -17,11 +17,15 @@
  * goes on recording. A scenario file can be loaded (`load`): its events become records at the
  * steps the runner applies them on, so that replaying it takes the runner's steps.
  */
-import type { Controls, InitialState } from '../physics/state';
-import { NO_GEAR_REQUEST } from '../physics/state';
-import type { ParamPatch } from '../physics/schema';
+import type { Controls, InitialState } from '../../packages/car-physics-engine/src/physics/state';
+import { NO_GEAR_REQUEST } from '../../packages/car-physics-engine/src/physics/state';
+import type { ParamPatch } from '../../packages/car-physics-engine/src/physics/schema';
 import { BRAKE, ControlCursor, ControlStream, HANDBRAKE, STEER, THROTTLE } from './control-stream';
-import { MAX_DURATION_S, type ControlEvent, type Scenario } from './scenario';
+import {
+  MAX_DURATION_S,
+  type ControlEvent,
+  type Scenario,
+} from '../../packages/car-physics-engine/src/sim/scenario';
 
 /** A recording in the scenario file's shape (what `npm run sim` reads). */
 export interface RecordedScenario {

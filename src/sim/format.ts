@@ -3,7 +3,7 @@
  * (the channels with their units, then the rows). Numbers are written in the shortest form
  * that reads back to the same double, so the text is lossless and bit-identical across runs.
  */
-import { CHANNELS } from '../physics/channels';
+import { CHANNELS } from '../../packages/car-physics-engine/src/physics/channels';
 
 export type TelemetryFormat = 'csv' | 'json';
 export const TELEMETRY_FORMATS: readonly TelemetryFormat[] = ['csv', 'json'];

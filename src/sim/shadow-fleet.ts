@@ -13,17 +13,20 @@
  * Pure and DOM-free. `step` allocates nothing (a keyframe's first save clones one state, once
  * per 1000 steps per car; ./keyframes).
  */
-import { type CarConfig, compileConfig } from '../physics/config';
-import { type CarParams, cloneParams } from '../physics/schema';
+import {
+  type CarConfig,
+  compileConfig,
+} from '../../packages/car-physics-engine/src/physics/config';
+import { type CarParams, cloneParams } from '../../packages/car-physics-engine/src/physics/schema';
 import {
   type CarState,
   type Controls,
   type InitialState,
   copyState,
   neutralControls,
-} from '../physics/state';
-import { createState } from '../physics/create-state';
-import { step } from '../physics/step';
+} from '../../packages/car-physics-engine/src/physics/state';
+import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
+import { step } from '../../packages/car-physics-engine/src/physics/step';
 import { Keyframes } from './keyframes';
 
 /** Most shadow cars at once. */

@@ -28,7 +28,7 @@
  *    here, taken earlier, is the smaller one (the stricter reading).
  *  - The slowly increasing steer winds the front wheels at 0.0147 rad/s: the rule's 13.5°/s
  *    at the steering wheel through a 16:1 steering ratio (a typical passenger car's; assumed).
- *    The speed is held by the steady-speed rig (src/sim/rig.ts) in place of a driver's throttle.
+ *    The speed is held by the steady-speed rig (packages/car-physics-engine/src/sim/rig.ts) in place of a driver's throttle.
  *    The line is fitted to the samples between 0.1 g and 0.375 g (our choice of the linear
  *    band; A lies inside it).
  *  - The car starts at exactly 80 km/h, in the gear its automatic would hold there coasting
@@ -36,14 +36,14 @@
  *
  * Outside the physics: it allocates its records freely (once per run).
  */
-import { sin as detSin } from '../physics/det-math';
+import { sin as detSin } from '../../packages/car-physics-engine/src/physics/det-math';
 
-import { type CarConfig, GRAVITY_MPS2 } from '../physics/config';
-import { RADPS_TO_RPM } from '../physics/engine';
-import type { CarState, Controls } from '../physics/state';
-import { createState } from '../physics/create-state';
-import { step } from '../physics/step';
-import { stepHeld } from './rig';
+import { type CarConfig, GRAVITY_MPS2 } from '../../packages/car-physics-engine/src/physics/config';
+import { RADPS_TO_RPM } from '../../packages/car-physics-engine/src/physics/engine';
+import type { CarState, Controls } from '../../packages/car-physics-engine/src/physics/state';
+import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
+import { step } from '../../packages/car-physics-engine/src/physics/step';
+import { stepHeld } from '../../packages/car-physics-engine/src/sim/rig';
 
 /** S7.9: the sine's frequency, Hz. */
 export const SWD_FREQUENCY_HZ = 0.7;

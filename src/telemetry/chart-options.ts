@@ -3,8 +3,8 @@
  * and legends, the shared cursor of the time charts, and the draw hooks (./chart-markers).
  */
 import uPlot from './uplot';
-import { WHEEL_NAMES } from '../physics/config';
-import type { CarParams } from '../physics/schema';
+import { WHEEL_NAMES } from '../../packages/car-physics-engine/src/physics/config';
+import type { CarParams } from '../../packages/car-physics-engine/src/physics/schema';
 import { gearLabel } from '../render/labels';
 import { type ChartState, drawMarkers, drawOperatingPoints } from './chart-markers';
 import { linePath } from './line-path';

@@ -7,9 +7,13 @@
  * The ring keeps `historyS` seconds (what the export writes); the charts show the last
  * `windowS` seconds of it (the rolling window, 10 s by default).
  */
-import { CHANNEL_COUNT, channelIndex, writeSample } from '../physics/channels';
-import type { CarState } from '../physics/state';
-import { DEFAULT_DT_S } from '../physics/step';
+import {
+  CHANNEL_COUNT,
+  channelIndex,
+  writeSample,
+} from '../../packages/car-physics-engine/src/physics/channels';
+import type { CarState } from '../../packages/car-physics-engine/src/physics/state';
+import { DEFAULT_DT_S } from '../../packages/car-physics-engine/src/physics/step';
 import { TelemetryWriter } from '../sim/format';
 import { ColumnRing } from './ring-buffer';
 

@@ -9,10 +9,17 @@
  * curves are drawn at the static wheel load: the longitudinal one at the mean of the four
  * wheels, the lateral ones at the front and the rear wheels' static loads.
  */
-import { GRAVITY_MPS2, compileConfig } from '../physics/config';
-import { type MfCurve, loadSensitiveMu, mfShape } from '../physics/magic-formula';
-import type { CarParams } from '../physics/schema';
-import { lateralStiffnessNPerRad, longForceN } from '../physics/tyre';
+import { GRAVITY_MPS2, compileConfig } from '../../packages/car-physics-engine/src/physics/config';
+import {
+  type MfCurve,
+  loadSensitiveMu,
+  mfShape,
+} from '../../packages/car-physics-engine/src/physics/magic-formula';
+import type { CarParams } from '../../packages/car-physics-engine/src/physics/schema';
+import {
+  lateralStiffnessNPerRad,
+  longForceN,
+} from '../../packages/car-physics-engine/src/physics/tyre';
 
 /** Degrees per radian. */
 export const DEG_PER_RAD = 180 / Math.PI;

@@ -9,9 +9,17 @@
  * the pickers' <select> values hold it; `resolveLabSetup` turns it into a setup to run.
  */
 import type { LabJobSetup } from '../lab/lab-job';
-import { MODEL_CHAPTERS, PRESETS, findPreset, presetParams } from '../physics/presets';
-import { type CarParams, listParams } from '../physics/schema';
-import { applyPatch, parseParamPatch } from '../physics/validate';
+import {
+  MODEL_CHAPTERS,
+  PRESETS,
+  findPreset,
+  presetParams,
+} from '../../packages/car-physics-engine/src/physics/presets';
+import { type CarParams, listParams } from '../../packages/car-physics-engine/src/physics/schema';
+import {
+  applyPatch,
+  parseParamPatch,
+} from '../../packages/car-physics-engine/src/physics/validate';
 import { changedNames } from './setup-store';
 
 /** What the lab reads of the page's setup (the SetupStore has it). */

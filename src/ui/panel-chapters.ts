@@ -6,8 +6,11 @@
  */
 import type { FunctionController } from 'lil-gui';
 import type GUI from 'lil-gui';
-import { MODEL_CHAPTERS, type ModelChapter } from '../physics/presets';
-import type { CarParams } from '../physics/schema';
+import {
+  MODEL_CHAPTERS,
+  type ModelChapter,
+} from '../../packages/car-physics-engine/src/physics/presets';
+import type { CarParams } from '../../packages/car-physics-engine/src/physics/schema';
 import type { PanelHost } from './panel-format';
 import { valueAt } from './param-values';
 

@@ -10,7 +10,11 @@
  * itself. The tables below name only the groups and the settings rows depend on.
  */
 import type GUI from 'lil-gui';
-import { type ParamGroup, type ParamSpec, SCHEMA } from '../physics/schema';
+import {
+  type ParamGroup,
+  type ParamSpec,
+  SCHEMA,
+} from '../../packages/car-physics-engine/src/physics/schema';
 import type { PanelHost } from './panel-format';
 import { valueAt } from './param-values';
 import { keyForParam } from './setup-keys';

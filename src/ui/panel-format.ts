@@ -5,8 +5,13 @@
  */
 import type GUI from 'lil-gui';
 import type { NumberController } from 'lil-gui';
-import type { CarParams, ParamGroup, ParamPatch, ParamSpec } from '../physics/schema';
-import type { ValidationError } from '../physics/validate';
+import type {
+  CarParams,
+  ParamGroup,
+  ParamPatch,
+  ParamSpec,
+} from '../../packages/car-physics-engine/src/physics/schema';
+import type { ValidationError } from '../../packages/car-physics-engine/src/physics/validate';
 import type { SetupStore } from './setup-store';
 
 /** How a status line is shown: plain information, the app's note, or a refusal. */

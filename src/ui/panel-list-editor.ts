@@ -4,7 +4,7 @@
  */
 import type GUI from 'lil-gui';
 import type { Controller, NumberController } from 'lil-gui';
-import type { ListSpec, ParamGroup } from '../physics/schema';
+import type { ListSpec, ParamGroup } from '../../packages/car-physics-engine/src/physics/schema';
 import { sameValue, valueAt } from './param-values';
 import { type PanelHost, type Row, errorElement, rangeText, withUnit } from './panel-format';
 

@@ -3,7 +3,7 @@
  * and the setup file's export and import (the scenario format's `preset` and `params`).
  */
 import type GUI from 'lil-gui';
-import { PRESETS, findPreset } from '../physics/presets';
+import { PRESETS, findPreset } from '../../packages/car-physics-engine/src/physics/presets';
 import { downloadText } from '../telemetry/download';
 import type { PanelHost } from './panel-format';
 import {

@@ -20,8 +20,11 @@
  * The panel only builds DOM inside the container it is handed; it reads no URL and no storage.
  */
 import GUI, { type Controller, type NumberController } from 'lil-gui';
-import { type CarConfig, compileConfig } from '../physics/config';
-import { curveTorqueNm } from '../physics/engine';
+import {
+  type CarConfig,
+  compileConfig,
+} from '../../packages/car-physics-engine/src/physics/config';
+import { curveTorqueNm } from '../../packages/car-physics-engine/src/physics/engine';
 import {
   type CarParams,
   type ParamGroup,
@@ -30,8 +33,8 @@ import {
   PARAM_GROUPS,
   SCHEMA,
   cloneParams,
-} from '../physics/schema';
-import { ValidationError } from '../physics/validate';
+} from '../../packages/car-physics-engine/src/physics/schema';
+import { ValidationError } from '../../packages/car-physics-engine/src/physics/validate';
 import { buildChapterControls } from './panel-chapters';
 import { buildCurveEditor } from './panel-curve-editor';
 import { addGroupIntro, describeRow } from './panel-descriptions';

@@ -1,14 +1,14 @@
 /**
  * Reading a recording file for the replay (README, Recording a drive): the text of a scenario
  * file (what "Save recording" and `npm run sim` write and read) checked with the scenario
- * parser (src/sim/scenario.ts) and the setup rules the page applies to links and imports
+ * parser (packages/car-physics-engine/src/sim/scenario.ts) and the setup rules the page applies to links and imports
  * (src/ui/setup-codec.ts), plus what a replay needs: a free drive (no test rig) on the page's
  * step. Every refusal names the field, the value and what is allowed; nothing is applied
  * here. Pure and DOM-free.
  */
-import { DEFAULT_PRESET } from '../physics/presets';
-import { ValidationError, show } from '../physics/validate';
-import { type Scenario, parseScenario } from '../sim/scenario';
+import { DEFAULT_PRESET } from '../../packages/car-physics-engine/src/physics/presets';
+import { ValidationError, show } from '../../packages/car-physics-engine/src/physics/validate';
+import { type Scenario, parseScenario } from '../../packages/car-physics-engine/src/sim/scenario';
 import { type SetupFile, decodeSetupObject, setupOf, setupToObject } from './setup-codec';
 
 /** A recording read and checked, ready for `app.loadRecording(scenario, file)`. */

@@ -17,8 +17,16 @@
  * are read too); choices as their option; lists comma-separated; curves as `x:y` pairs
  * comma-separated. Only changes from the preset are written, in schema order.
  */
-import { type ParamPatch, type ParamSpec, listParams } from '../physics/schema';
-import { isPlainObject, show, specOf } from '../physics/validate';
+import {
+  type ParamPatch,
+  type ParamSpec,
+  listParams,
+} from '../../packages/car-physics-engine/src/physics/schema';
+import {
+  isPlainObject,
+  show,
+  specOf,
+} from '../../packages/car-physics-engine/src/physics/validate';
 import {
   Collector,
   type DecodedSetup,

@@ -3,15 +3,27 @@
  * that every decoder (link, storage, JSON file) feeds, which keeps what checks out and says why
  * it left out the rest. Pure and DOM-free; never throws on what it is given.
  */
-import { DEFAULT_PRESET, PRESETS, findPreset, presetParams } from '../physics/presets';
+import {
+  DEFAULT_PRESET,
+  PRESETS,
+  findPreset,
+  presetParams,
+} from '../../packages/car-physics-engine/src/physics/presets';
 import {
   type CarParams,
   type ParamPatch,
   PARAM_GROUPS,
   SCHEMA,
   listParams,
-} from '../physics/schema';
-import { ValidationError, applyPatch, checkValue, fail, show, specOf } from '../physics/validate';
+} from '../../packages/car-physics-engine/src/physics/schema';
+import {
+  ValidationError,
+  applyPatch,
+  checkValue,
+  fail,
+  show,
+  specOf,
+} from '../../packages/car-physics-engine/src/physics/validate';
 import { cloneValue, sameValue, valueAt } from './param-values';
 
 /** The current setup: a preset and the changes from it. */

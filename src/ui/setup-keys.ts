@@ -8,9 +8,14 @@
  * cannot disagree.
  */
 import { type InputAction, KEY_BINDINGS } from '../input/bindings';
-import { type ParamGroup, type ParamPatch, type ParamSpec, SCHEMA } from '../physics/schema';
-import type { CarParams } from '../physics/schema';
-import { ValidationError } from '../physics/validate';
+import {
+  type ParamGroup,
+  type ParamPatch,
+  type ParamSpec,
+  SCHEMA,
+} from '../../packages/car-physics-engine/src/physics/schema';
+import type { CarParams } from '../../packages/car-physics-engine/src/physics/schema';
+import { ValidationError } from '../../packages/car-physics-engine/src/physics/validate';
 import { valueAt } from './param-values';
 import type { SetupStore } from './setup-store';
 

@@ -24,7 +24,11 @@
  * The encoding and every check of untrusted input are the codec's (./setup-codec); this
  * module never throws on what it reads.
  */
-import { DEFAULT_PRESET, MODEL_CHAPTERS, PRESETS } from '../physics/presets';
+import {
+  DEFAULT_PRESET,
+  MODEL_CHAPTERS,
+  PRESETS,
+} from '../../packages/car-physics-engine/src/physics/presets';
 import {
   type DecodedSetup,
   type Setup,

@@ -9,7 +9,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { LESSONS } from '../../src/lessons/catalogue';
-import { PRESETS, presetParams } from '../../src/physics/presets';
+import { PRESETS, presetParams } from '../../packages/car-physics-engine/src/physics/presets';
 import { sim } from './sim-helpers';
 
 const dir = mkdtempSync(join(tmpdir(), 'lessons-'));

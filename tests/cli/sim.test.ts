@@ -6,9 +6,9 @@ import { existsSync, mkdtempSync, readFileSync, readdirSync, writeFileSync } fro
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { CHANNELS } from '../../src/physics/channels';
-import { PRESETS } from '../../src/physics/presets';
-import { listParams } from '../../src/physics/schema';
+import { CHANNELS } from '../../packages/car-physics-engine/src/physics/channels';
+import { PRESETS } from '../../packages/car-physics-engine/src/physics/presets';
+import { listParams } from '../../packages/car-physics-engine/src/physics/schema';
 import { sim } from './sim-helpers';
 
 const dir = mkdtempSync(join(tmpdir(), 'sim-test-'));

@@ -6,8 +6,8 @@
  * bundle's digests with the same pins.
  */
 import { describe, expect, it } from 'vitest';
-import type { CarState, Controls } from '../../src/physics/state';
-import { createState } from '../../src/physics/create-state';
+import type { CarState, Controls } from '../../packages/car-physics-engine/src/physics/state';
+import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
 import {
   DETERMINISM_DRIVES,
   type DeterminismDrive,

@@ -9,8 +9,8 @@
  */
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { runScenario } from '../../src/sim/runner';
-import { parseScenario } from '../../src/sim/scenario';
+import { runScenario } from '../../packages/car-physics-engine/src/sim/runner';
+import { parseScenario } from '../../packages/car-physics-engine/src/sim/scenario';
 import {
   type Session,
   browserAvailability,

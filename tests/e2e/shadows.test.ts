@@ -8,7 +8,7 @@
  */
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { DEFAULT_PRESET } from '../../src/physics/presets';
+import { DEFAULT_PRESET } from '../../packages/car-physics-engine/src/physics/presets';
 import {
   type Session,
   axeViolations,

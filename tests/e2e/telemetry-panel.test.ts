@@ -15,8 +15,11 @@
 import { readFileSync } from 'node:fs';
 import { type Browser, type Page, chromium } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { CHANNELS } from '../../src/physics/channels';
-import { MODEL_CHAPTERS, presetParams } from '../../src/physics/presets';
+import { CHANNELS } from '../../packages/car-physics-engine/src/physics/channels';
+import {
+  MODEL_CHAPTERS,
+  presetParams,
+} from '../../packages/car-physics-engine/src/physics/presets';
 import { STORAGE_KEY } from '../../src/ui/setup-codec';
 import {
   CHROMIUM_ARGS,

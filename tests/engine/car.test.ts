@@ -1,17 +1,21 @@
 /**
- * The engine's Car (src/engine/car.ts) as a game uses it: snapshots that continue bit for bit,
+ * The engine's Car (packages/car-physics-engine/src/engine/car.ts) as a game uses it: snapshots that continue bit for bit,
  * the surface under each wheel against its friction bound, impulses against momentum's closed
  * forms, the events of a step, and validation that names the field and changes nothing.
  */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { CHANNEL_COUNT } from '../../src/physics/channels';
-import { createState } from '../../src/physics/create-state';
-import { compileConfig } from '../../src/physics/config';
-import { presetParams } from '../../src/physics/presets';
-import { ValidationError } from '../../src/physics/validate';
-import { createCar } from '../../src/engine/car';
-import { SNAPSHOT_FIELDS, SNAPSHOT_LENGTH, SNAPSHOT_VERSION } from '../../src/physics/snapshot';
+import { CHANNEL_COUNT } from '../../packages/car-physics-engine/src/physics/channels';
+import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
+import { compileConfig } from '../../packages/car-physics-engine/src/physics/config';
+import { presetParams } from '../../packages/car-physics-engine/src/physics/presets';
+import { ValidationError } from '../../packages/car-physics-engine/src/physics/validate';
+import { createCar } from '../../packages/car-physics-engine/src/engine/car';
+import {
+  SNAPSHOT_FIELDS,
+  SNAPSHOT_LENGTH,
+  SNAPSHOT_VERSION,
+} from '../../packages/car-physics-engine/src/physics/snapshot';
 
 const row = (car: ReturnType<typeof createCar>): number[] => {
   const out = new Float64Array(CHANNEL_COUNT);
@@ -131,7 +135,7 @@ describe('the surface under each wheel', () => {
   });
 
   it('a scale of 0.5 halves that wheel’s grip limit, and no other’s', async () => {
-    const { lastStepContext } = await import('../../src/physics/step');
+    const { lastStepContext } = await import('../../packages/car-physics-engine/src/physics/step');
     for (const tyre of ['lecture', 'magicFormula'] as const) {
       const car = createCar({ params: { model: { tyre }, tyres: { loadSensitivity: 0 } } });
       car.step(0.001, controls(0, 0, 0));
@@ -288,8 +292,8 @@ describe('validation', () => {
 
 describe('a scenario that starts from a snapshot', () => {
   it('continues the drive exactly, wheel spins and yaw included', async () => {
-    const { parseScenario } = await import('../../src/sim/scenario');
-    const { runScenario } = await import('../../src/sim/runner');
+    const { parseScenario } = await import('../../packages/car-physics-engine/src/sim/scenario');
+    const { runScenario } = await import('../../packages/car-physics-engine/src/sim/runner');
     const car = createCar({
       params: { model: { tyre: 'magicFormula' } },
       initial: { speedMps: 12, gear: 2 },

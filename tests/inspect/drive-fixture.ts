@@ -3,11 +3,17 @@
  * recording's position), for the inspector's page-side tests. The car may have driven before the
  * recording started (a setup change mid-drive restarts the recording, not the car's clock).
  */
-import { type CarConfig, compileConfig } from '../../src/physics/config';
-import { presetParams } from '../../src/physics/presets';
-import { type CarState, neutralControls } from '../../src/physics/state';
-import { createState } from '../../src/physics/create-state';
-import { step } from '../../src/physics/step';
+import {
+  type CarConfig,
+  compileConfig,
+} from '../../packages/car-physics-engine/src/physics/config';
+import { presetParams } from '../../packages/car-physics-engine/src/physics/presets';
+import {
+  type CarState,
+  neutralControls,
+} from '../../packages/car-physics-engine/src/physics/state';
+import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
+import { step } from '../../packages/car-physics-engine/src/physics/step';
 import { DriveRecording } from '../../src/sim/drive-recording';
 import { Keyframes } from '../../src/sim/keyframes';
 

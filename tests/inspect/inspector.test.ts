@@ -14,9 +14,13 @@
  */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { CHANNELS, channelIndex, writeSample } from '../../src/physics/channels';
-import { shiftTo } from '../../src/physics/gearbox';
-import { step } from '../../src/physics/step';
+import {
+  CHANNELS,
+  channelIndex,
+  writeSample,
+} from '../../packages/car-physics-engine/src/physics/channels';
+import { shiftTo } from '../../packages/car-physics-engine/src/physics/gearbox';
+import { step } from '../../packages/car-physics-engine/src/physics/step';
 import { inspectStep } from '../../src/inspect/moment';
 import { paramValue } from '../../src/inspect/terms';
 import type { InspectMoment } from '../../src/inspect/types';

@@ -6,11 +6,15 @@
  * last moment's car, and every moment equals recordedMoment's, bit for bit.
  */
 import { describe, expect, it } from 'vitest';
-import { CHANNELS, channelIndex, writeSample } from '../../src/physics/channels';
-import { compileConfig } from '../../src/physics/config';
+import {
+  CHANNELS,
+  channelIndex,
+  writeSample,
+} from '../../packages/car-physics-engine/src/physics/channels';
+import { compileConfig } from '../../packages/car-physics-engine/src/physics/config';
 import { MomentFollower } from '../../src/inspect/moment-follower';
 import { recordedMoment } from '../../src/inspect/recorded-moment';
-import { createState } from '../../src/physics/create-state';
+import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
 import type { InspectMoment } from '../../src/inspect/types';
 import { recordedDrive } from './drive-fixture';
 

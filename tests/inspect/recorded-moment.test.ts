@@ -4,11 +4,14 @@
  * live car just before its step n, and the step nearest a time is found on the recording's clock.
  */
 import { describe, expect, it } from 'vitest';
-import { compileConfig } from '../../src/physics/config';
-import { presetParams } from '../../src/physics/presets';
-import { type CarState, neutralControls } from '../../src/physics/state';
-import { createState } from '../../src/physics/create-state';
-import { step } from '../../src/physics/step';
+import { compileConfig } from '../../packages/car-physics-engine/src/physics/config';
+import { presetParams } from '../../packages/car-physics-engine/src/physics/presets';
+import {
+  type CarState,
+  neutralControls,
+} from '../../packages/car-physics-engine/src/physics/state';
+import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
+import { step } from '../../packages/car-physics-engine/src/physics/step';
 import { DriveRecording } from '../../src/sim/drive-recording';
 import { Keyframes } from '../../src/sim/keyframes';
 import { inspectStep } from '../../src/inspect/moment';

@@ -1,10 +1,13 @@
 /** Shared helpers of the lab tests: a setup from a preset and a patch, and a scenario of it. */
-import { compileConfig } from '../../src/physics/config';
-import { presetParams } from '../../src/physics/presets';
-import type { ParamPatch } from '../../src/physics/schema';
-import { applyPatch, parseParamPatch } from '../../src/physics/validate';
+import { compileConfig } from '../../packages/car-physics-engine/src/physics/config';
+import { presetParams } from '../../packages/car-physics-engine/src/physics/presets';
+import type { ParamPatch } from '../../packages/car-physics-engine/src/physics/schema';
+import {
+  applyPatch,
+  parseParamPatch,
+} from '../../packages/car-physics-engine/src/physics/validate';
 import type { LabSetup } from '../../src/lab/types';
-import type { ControlEvent, Scenario } from '../../src/sim/scenario';
+import type { ControlEvent, Scenario } from '../../packages/car-physics-engine/src/sim/scenario';
 
 /** A lab setup: a preset with a patch on top, at `dtS` (1 ms by default). */
 export function labSetup(preset: string, patch: ParamPatch = {}, dtS = 0.001): LabSetup {

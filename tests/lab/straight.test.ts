@@ -1,6 +1,6 @@
 /**
  * The straight-line tests of the lab against independent expectations: acceleration and
- * braking against a plain scenario run of the same inputs (src/sim/runner.ts), the coast-down's
+ * braking against a plain scenario run of the same inputs (packages/car-physics-engine/src/sim/runner.ts), the coast-down's
  * fit against the road loads the model is given (aero.*), the top speed against the balance of
  * drive force and road load.
  */
@@ -15,9 +15,9 @@ import { runBraking } from '../../src/lab/braking';
 import { runCoastDown } from '../../src/lab/coast-down';
 import { runTest, LabError } from '../../src/lab/lab';
 import { runTopSpeed } from '../../src/lab/top-speed';
-import { channelIndex } from '../../src/physics/channels';
-import { GRAVITY_MPS2 } from '../../src/physics/config';
-import { runScenario } from '../../src/sim/runner';
+import { channelIndex } from '../../packages/car-physics-engine/src/physics/channels';
+import { GRAVITY_MPS2 } from '../../packages/car-physics-engine/src/physics/config';
+import { runScenario } from '../../packages/car-physics-engine/src/sim/runner';
 import { cfgOf, labSetup, straightScenario } from './helpers';
 
 const T = channelIndex('t');

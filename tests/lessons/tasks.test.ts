@@ -6,10 +6,10 @@ import { describe, expect, it } from 'vitest';
 import { findLesson } from '../../src/lessons/catalogue';
 import { lessonScenario } from '../../src/lessons/run';
 import { TelemetryTable } from '../../src/lessons/table';
-import { compileConfig } from '../../src/physics/config';
-import { presetParams } from '../../src/physics/presets';
-import { runScenario } from '../../src/sim/runner';
-import type { ControlEvent } from '../../src/sim/scenario';
+import { compileConfig } from '../../packages/car-physics-engine/src/physics/config';
+import { presetParams } from '../../packages/car-physics-engine/src/physics/presets';
+import { runScenario } from '../../packages/car-physics-engine/src/sim/runner';
+import type { ControlEvent } from '../../packages/car-physics-engine/src/sim/scenario';
 
 function drive(
   id: string,
@@ -65,7 +65,7 @@ describe('lesson tasks', () => {
 describe('lesson data', () => {
   it('each "try changing" names a parameter of the schema with a value in its range', async () => {
     const { LESSONS } = await import('../../src/lessons/catalogue');
-    const { applyPatch } = await import('../../src/physics/validate');
+    const { applyPatch } = await import('../../packages/car-physics-engine/src/physics/validate');
     for (const l of LESSONS) {
       const [group, key] = l.tryChanging.key.split('.') as [string, string];
       const patch = { [group]: { [key]: l.tryChanging.value } };

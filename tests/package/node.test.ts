@@ -9,8 +9,8 @@ import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
-import { createCar } from '../../src/engine/car';
-import { CHANNEL_COUNT } from '../../src/physics/channels';
+import { createCar } from '../../packages/car-physics-engine/src/engine/car';
+import { CHANNEL_COUNT } from '../../packages/car-physics-engine/src/physics/channels';
 
 const root = resolve(import.meta.dirname, '../..');
 const sim = (...args: string[]): string =>

@@ -1,5 +1,5 @@
 /**
- * src/physics/abs.ts against hand-computed brake limits (issue 26, mutation testing; see
+ * packages/car-physics-engine/src/physics/abs.ts against hand-computed brake limits (issue 26, mutation testing; see
  * README, Mutation testing).
  *
  * writeBrakeLimit and stageAbs are called directly with a step context written by hand, on the
@@ -14,10 +14,18 @@
  * τ_net = 900·(−16/3) − 0.3·3200 = −4800 − 960 = −5760 N·m, so τ_limit = τ_drive + 5760.
  */
 import { describe, expect, it } from 'vitest';
-import { ABS_MIN_SPEED_MPS, brakeLimitNm, stageAbs, writeBrakeLimit } from '../../src/physics/abs';
-import type { CarConfig } from '../../src/physics/config';
-import type { CarState } from '../../src/physics/state';
-import { type StepContext, createStepContext } from '../../src/physics/step-context';
+import {
+  ABS_MIN_SPEED_MPS,
+  brakeLimitNm,
+  stageAbs,
+  writeBrakeLimit,
+} from '../../packages/car-physics-engine/src/physics/abs';
+import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
+import type { CarState } from '../../packages/car-physics-engine/src/physics/state';
+import {
+  type StepContext,
+  createStepContext,
+} from '../../packages/car-physics-engine/src/physics/step-context';
 import { car, start } from './helpers';
 
 const R = 0.3;

@@ -1,5 +1,5 @@
 /**
- * The driver's aids (src/physics/aids.ts, abs.ts, tcs.ts, esc.ts) against expectations that do
+ * The driver's aids (packages/car-physics-engine/src/physics/aids.ts, abs.ts, tcs.ts, esc.ts) against expectations that do
  * not come from the controllers:
  *  - the tyres' peak slips from their formulas (μ/C_t for the lecture tyre's clamp(C_t·σ, ±μ);
  *    the Magic Formula curve's maximum found here by a dense scan of sin(C·atan(B·σ −
@@ -14,11 +14,11 @@
  */
 import fc from 'fast-check';
 import { beforeAll, describe, expect, it } from 'vitest';
-import type { CarConfig } from '../../src/physics/config';
-import { loadSensitiveMu } from '../../src/physics/magic-formula';
-import type { ParamPatch } from '../../src/physics/schema';
-import type { CarState, Controls } from '../../src/physics/state';
-import { step } from '../../src/physics/step';
+import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
+import { loadSensitiveMu } from '../../packages/car-physics-engine/src/physics/magic-formula';
+import type { ParamPatch } from '../../packages/car-physics-engine/src/physics/schema';
+import type { CarState, Controls } from '../../packages/car-physics-engine/src/physics/state';
+import { step } from '../../packages/car-physics-engine/src/physics/step';
 import {
   SWD_AMPLITUDE_FACTORS,
   runSineWithDwell,

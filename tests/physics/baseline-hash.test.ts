@@ -24,9 +24,9 @@
  */
 import { createHash } from 'node:crypto';
 import { describe, expect, it } from 'vitest';
-import { CHANNELS } from '../../src/physics/channels';
-import { runScenario } from '../../src/sim/runner';
-import { parseScenario } from '../../src/sim/scenario';
+import { CHANNELS } from '../../packages/car-physics-engine/src/physics/channels';
+import { runScenario } from '../../packages/car-physics-engine/src/sim/runner';
+import { parseScenario } from '../../packages/car-physics-engine/src/sim/scenario';
 
 /** The channel list at d6b45e4, in its order. */
 const BASELINE_CHANNELS = [

@@ -9,12 +9,12 @@
  */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import type { CarConfig } from '../../src/physics/config';
-import { shiftTo } from '../../src/physics/gearbox';
-import { loadSensitiveMu } from '../../src/physics/magic-formula';
-import type { ParamPatch } from '../../src/physics/schema';
-import type { CarState } from '../../src/physics/state';
-import { step } from '../../src/physics/step';
+import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
+import { shiftTo } from '../../packages/car-physics-engine/src/physics/gearbox';
+import { loadSensitiveMu } from '../../packages/car-physics-engine/src/physics/magic-formula';
+import type { ParamPatch } from '../../packages/car-physics-engine/src/physics/schema';
+import type { CarState } from '../../packages/car-physics-engine/src/physics/state';
+import { step } from '../../packages/car-physics-engine/src/physics/step';
 import { car, coastingEnergyGainJ, controls, drive, start, stateNumbers } from './helpers';
 
 type Kind = 'open' | 'locked' | 'limitedSlip';

@@ -9,8 +9,12 @@
  * All of them use the default (lecture) tyre, whose closed forms these are.
  */
 import { describe, expect, it } from 'vitest';
-import { RADPS_TO_RPM, curveTorqueNm, engineTorqueNm } from '../../src/physics/engine';
-import type { Controls, InitialState } from '../../src/physics/state';
+import {
+  RADPS_TO_RPM,
+  curveTorqueNm,
+  engineTorqueNm,
+} from '../../packages/car-physics-engine/src/physics/engine';
+import type { Controls, InitialState } from '../../packages/car-physics-engine/src/physics/state';
 import { G, car, controls, drive, held, start } from './helpers';
 
 const DYNAMIC = { model: { lateral: 'dynamic' as const } };

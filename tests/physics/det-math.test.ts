@@ -1,5 +1,5 @@
 /**
- * The deterministic transcendental functions (src/physics/det-math.ts) against Node's Math.*:
+ * The deterministic transcendental functions (packages/car-physics-engine/src/physics/det-math.ts) against Node's Math.*:
  * millions of seeded inputs over several distributions, fast-check properties that shrink, and
  * the edge cases (±0, ±Infinity, NaN, subnormals, huge arguments, atan2's quadrant table).
  *
@@ -14,7 +14,15 @@
 import { createHash } from 'node:crypto';
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { DET_IO, atan, atan2, cos, hypot, sin, sinCosIO } from '../../src/physics/det-math';
+import {
+  DET_IO,
+  atan,
+  atan2,
+  cos,
+  hypot,
+  sin,
+  sinCosIO,
+} from '../../packages/car-physics-engine/src/physics/det-math';
 
 const X64 = process.arch === 'x64';
 const V8_MAJOR = Number(process.versions.v8.split('.')[0]);

@@ -4,8 +4,8 @@
  */
 import { createHash } from 'node:crypto';
 import { describe, expect, it } from 'vitest';
-import { runScenario } from '../../src/sim/runner';
-import { parseScenario } from '../../src/sim/scenario';
+import { runScenario } from '../../packages/car-physics-engine/src/sim/runner';
+import { parseScenario } from '../../packages/car-physics-engine/src/sim/scenario';
 
 const scenario = {
   preset: 'corvette',

@@ -1,16 +1,16 @@
 /**
- * The engine with inertia and the clutch (src/physics/clutch.ts, engine.inertiaKgM2 > 0),
+ * The engine with inertia and the clutch (packages/car-physics-engine/src/physics/clutch.ts, engine.inertiaKgM2 > 0),
  * against expectations worked out here from the preset's own numbers: free revving by
  * dω/dt = τ/I (the curve integrated by quadrature) and the engine braking's exponential fall,
  * the rev limiter, an automatic launch, a downshift at speed through the clutch, the energy
  * of a coasting car, the rotating-mass factor of a locked engine, and no NaN at the corners.
  */
 import { describe, expect, it } from 'vitest';
-import { RADPS_TO_RPM } from '../../src/physics/engine';
-import { shiftTo } from '../../src/physics/gearbox';
-import type { ParamPatch } from '../../src/physics/schema';
-import { type CarState, kineticEnergyJ } from '../../src/physics/state';
-import { step } from '../../src/physics/step';
+import { RADPS_TO_RPM } from '../../packages/car-physics-engine/src/physics/engine';
+import { shiftTo } from '../../packages/car-physics-engine/src/physics/gearbox';
+import type { ParamPatch } from '../../packages/car-physics-engine/src/physics/schema';
+import { type CarState, kineticEnergyJ } from '../../packages/car-physics-engine/src/physics/state';
+import { step } from '../../packages/car-physics-engine/src/physics/step';
 import { car, controls, start, stateNumbers } from './helpers';
 
 const IE = 0.25;

@@ -1,5 +1,5 @@
 /**
- * src/physics/esc.ts against the linear bicycle model and hand-computed brake torques (issue
+ * packages/car-physics-engine/src/physics/esc.ts against the linear bicycle model and hand-computed brake torques (issue
  * 26, mutation testing; see README, Mutation testing).
  *
  * The yaw reference: the steady state of the linear bicycle model is solved here as its two
@@ -19,12 +19,20 @@
  * locking it) and the grip r·μ·W = 1200 N·m (its activity is the torque over that).
  */
 import { beforeAll, describe, expect, it } from 'vitest';
-import { brakeLimitNm } from '../../src/physics/abs';
-import type { CarConfig } from '../../src/physics/config';
-import { ESC_IO, ESC_MIN_SPEED_MPS, stageEsc, writeYawReference } from '../../src/physics/esc';
-import type { ParamPatch } from '../../src/physics/schema';
-import type { CarState } from '../../src/physics/state';
-import { type StepContext, createStepContext } from '../../src/physics/step-context';
+import { brakeLimitNm } from '../../packages/car-physics-engine/src/physics/abs';
+import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
+import {
+  ESC_IO,
+  ESC_MIN_SPEED_MPS,
+  stageEsc,
+  writeYawReference,
+} from '../../packages/car-physics-engine/src/physics/esc';
+import type { ParamPatch } from '../../packages/car-physics-engine/src/physics/schema';
+import type { CarState } from '../../packages/car-physics-engine/src/physics/state';
+import {
+  type StepContext,
+  createStepContext,
+} from '../../packages/car-physics-engine/src/physics/step-context';
 import { G, car, start } from './helpers';
 
 const R = 0.3;

@@ -13,10 +13,10 @@
  */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { loadSensitiveMu } from '../../src/physics/magic-formula';
-import { shiftTo } from '../../src/physics/gearbox';
-import { MIN_WHEEL_GRIP } from '../../src/physics/state';
-import { step } from '../../src/physics/step';
+import { loadSensitiveMu } from '../../packages/car-physics-engine/src/physics/magic-formula';
+import { shiftTo } from '../../packages/car-physics-engine/src/physics/gearbox';
+import { MIN_WHEEL_GRIP } from '../../packages/car-physics-engine/src/physics/state';
+import { step } from '../../packages/car-physics-engine/src/physics/step';
 import { car, controls, start } from './helpers';
 
 interface Phase {

@@ -1,18 +1,24 @@
 /** Shared helpers for the physics tests: build a car from a preset and a patch, and drive it. */
-import { type CarConfig, compileConfig } from '../../src/physics/config';
-import { presetParams } from '../../src/physics/presets';
-import type { ParamPatch } from '../../src/physics/schema';
+import {
+  type CarConfig,
+  compileConfig,
+} from '../../packages/car-physics-engine/src/physics/config';
+import { presetParams } from '../../packages/car-physics-engine/src/physics/presets';
+import type { ParamPatch } from '../../packages/car-physics-engine/src/physics/schema';
 import {
   type CarState,
   type Controls,
   type InitialState,
   copyState,
   kineticEnergyJ,
-} from '../../src/physics/state';
-import { createState } from '../../src/physics/create-state';
-import { step } from '../../src/physics/step';
-import { stepHeld } from '../../src/sim/rig';
-import { applyPatch, parseParamPatch } from '../../src/physics/validate';
+} from '../../packages/car-physics-engine/src/physics/state';
+import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
+import { step } from '../../packages/car-physics-engine/src/physics/step';
+import { stepHeld } from '../../packages/car-physics-engine/src/sim/rig';
+import {
+  applyPatch,
+  parseParamPatch,
+} from '../../packages/car-physics-engine/src/physics/validate';
 
 export const G = 9.81;
 
@@ -32,7 +38,7 @@ export function controls(c: Partial<Controls> = {}): Controls {
 /** Cars put on the steady-speed rig by `held`, with their held speeds, m/s. */
 const rigged = new WeakMap<CarState, number>();
 
-/** Puts `s` on the steady-speed rig (src/sim/rig.ts) at `speedMps`: `drive` then holds it. */
+/** Puts `s` on the steady-speed rig (packages/car-physics-engine/src/sim/rig.ts) at `speedMps`: `drive` then holds it. */
 export function held(s: CarState, speedMps: number = s.vLongMps): CarState {
   rigged.set(s, speedMps);
   return s;

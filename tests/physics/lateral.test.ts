@@ -3,7 +3,7 @@
  * bicycle model, the friction limit, blending, and left/right mirror symmetry.
  */
 import { describe, expect, it } from 'vitest';
-import type { CarState } from '../../src/physics/state';
+import type { CarState } from '../../packages/car-physics-engine/src/physics/state';
 import { G, car, controls, drive, held, start } from './helpers';
 
 const L = 2.65;

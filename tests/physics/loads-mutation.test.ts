@@ -1,5 +1,5 @@
 /**
- * src/physics/loads.ts against hand-computed loads (issue 26, mutation testing: these tests
+ * packages/car-physics-engine/src/physics/loads.ts against hand-computed loads (issue 26, mutation testing: these tests
  * kill the mutants that survived the rest of tests/physics; see README, Mutation testing).
  *
  * writeLoads and writeFrictionLimits are called directly on a car with round parameters, with
@@ -11,9 +11,12 @@
  *   W_left = W_axle·(1/2 − a_lat·h/(g·t)), clamped to [0, W_axle], W_right = W_axle − W_left.
  */
 import { describe, expect, it } from 'vitest';
-import type { CarConfig } from '../../src/physics/config';
-import { writeFrictionLimits, writeLoads } from '../../src/physics/loads';
-import type { CarState } from '../../src/physics/state';
+import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
+import {
+  writeFrictionLimits,
+  writeLoads,
+} from '../../packages/car-physics-engine/src/physics/loads';
+import type { CarState } from '../../packages/car-physics-engine/src/physics/state';
 import { G, car, start } from './helpers';
 
 const CHASSIS = {

@@ -3,8 +3,8 @@
  * traction-limited launch, axle loads, rpm through the gearbox.
  */
 import { describe, expect, it } from 'vitest';
-import { RADPS_TO_RPM } from '../../src/physics/engine';
-import { shiftTo } from '../../src/physics/gearbox';
+import { RADPS_TO_RPM } from '../../packages/car-physics-engine/src/physics/engine';
+import { shiftTo } from '../../packages/car-physics-engine/src/physics/gearbox';
 import { G, car, controls, drive, start } from './helpers';
 
 const M = 1500;

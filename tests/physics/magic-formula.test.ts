@@ -11,8 +11,8 @@ import {
   loadSensitiveMu,
   mfSecants,
   mfShape,
-} from '../../src/physics/magic-formula';
-import type { CarState } from '../../src/physics/state';
+} from '../../packages/car-physics-engine/src/physics/magic-formula';
+import type { CarState } from '../../packages/car-physics-engine/src/physics/state';
 import { G, car, controls, drive, held, start } from './helpers';
 
 const L = 2.65;

@@ -4,18 +4,18 @@
  */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { compileConfig } from '../../src/physics/config';
+import { compileConfig } from '../../packages/car-physics-engine/src/physics/config';
 import {
   type CarParams,
   type ParamSpec,
   PARAM_GROUPS,
   SCHEMA,
   defaultParams,
-} from '../../src/physics/schema';
-import { shiftTo } from '../../src/physics/gearbox';
-import { createState } from '../../src/physics/create-state';
-import { MAX_DT_S, MIN_DT_S, step } from '../../src/physics/step';
-import { checkParamRelations } from '../../src/physics/validate';
+} from '../../packages/car-physics-engine/src/physics/schema';
+import { shiftTo } from '../../packages/car-physics-engine/src/physics/gearbox';
+import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
+import { MAX_DT_S, MIN_DT_S, step } from '../../packages/car-physics-engine/src/physics/step';
+import { checkParamRelations } from '../../packages/car-physics-engine/src/physics/validate';
 import { stateNumbers } from './helpers';
 
 /** An arbitrary for one parameter, from its schema entry. */

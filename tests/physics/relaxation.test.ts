@@ -5,7 +5,7 @@
  * its carcass deflects and then stands still.
  */
 import { describe, expect, it } from 'vitest';
-import { mfShape } from '../../src/physics/magic-formula';
+import { mfShape } from '../../packages/car-physics-engine/src/physics/magic-formula';
 import { car, controls, drive, held, start } from './helpers';
 
 const L = 2.65;

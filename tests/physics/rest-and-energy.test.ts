@@ -3,9 +3,9 @@
  * makes energy.
  */
 import { describe, expect, it } from 'vitest';
-import type { ModelParams } from '../../src/physics/schema';
-import { kineticEnergyJ } from '../../src/physics/state';
-import { step } from '../../src/physics/step';
+import type { ModelParams } from '../../packages/car-physics-engine/src/physics/schema';
+import { kineticEnergyJ } from '../../packages/car-physics-engine/src/physics/state';
+import { step } from '../../packages/car-physics-engine/src/physics/step';
 import { car, controls, drive, start } from './helpers';
 
 const lateralModes: ModelParams['lateral'][] = ['kinematic', 'dynamic', 'blend'];

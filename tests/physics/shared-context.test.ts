@@ -9,8 +9,8 @@
  */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { CHANNELS, writeSample } from '../../src/physics/channels';
-import { step } from '../../src/physics/step';
+import { CHANNELS, writeSample } from '../../packages/car-physics-engine/src/physics/channels';
+import { step } from '../../packages/car-physics-engine/src/physics/step';
 import { car, controls, start } from './helpers';
 
 const setupArb = fc.record({

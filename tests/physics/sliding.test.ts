@@ -14,12 +14,12 @@
  */
 import { createHash } from 'node:crypto';
 import { describe, expect, it } from 'vitest';
-import { CHANNELS, CHANNEL_COUNT } from '../../src/physics/channels';
-import type { CarConfig } from '../../src/physics/config';
-import type { CarState } from '../../src/physics/state';
-import { step } from '../../src/physics/step';
-import { runScenario } from '../../src/sim/runner';
-import { parseScenario } from '../../src/sim/scenario';
+import { CHANNELS, CHANNEL_COUNT } from '../../packages/car-physics-engine/src/physics/channels';
+import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
+import type { CarState } from '../../packages/car-physics-engine/src/physics/state';
+import { step } from '../../packages/car-physics-engine/src/physics/step';
+import { runScenario } from '../../packages/car-physics-engine/src/sim/runner';
+import { parseScenario } from '../../packages/car-physics-engine/src/sim/scenario';
 import { car, controls, start } from './helpers';
 
 const TYRES = ['lecture', 'magicFormula'] as const;

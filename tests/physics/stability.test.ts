@@ -3,10 +3,10 @@
  * at any dt up to the schema's 1/30 s, at the corners of the parameter ranges too.
  */
 import { describe, expect, it } from 'vitest';
-import type { CarConfig } from '../../src/physics/config';
-import type { ParamPatch } from '../../src/physics/schema';
-import type { CarState } from '../../src/physics/state';
-import { step } from '../../src/physics/step';
+import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
+import type { ParamPatch } from '../../packages/car-physics-engine/src/physics/schema';
+import type { CarState } from '../../packages/car-physics-engine/src/physics/state';
+import { step } from '../../packages/car-physics-engine/src/physics/step';
 import { car, coastingEnergyGainJ, controls, start, stateNumbers } from './helpers';
 
 /**

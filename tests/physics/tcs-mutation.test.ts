@@ -1,5 +1,5 @@
 /**
- * src/physics/tcs.ts against hand-computed drive torques (issue 26, mutation testing; see
+ * packages/car-physics-engine/src/physics/tcs.ts against hand-computed drive torques (issue 26, mutation testing; see
  * README, Mutation testing).
  *
  * stageTcs is called directly with a step context written by hand, on the lecture tyre without
@@ -14,11 +14,14 @@
  * 900·16/3 + 0.3·0.8·W = 4800 + 0.24·W (+ its brake): 5760 N·m at W = 4000 N.
  */
 import { beforeAll, describe, expect, it } from 'vitest';
-import type { CarConfig } from '../../src/physics/config';
-import type { ParamPatch } from '../../src/physics/schema';
-import type { CarState } from '../../src/physics/state';
-import { type StepContext, createStepContext } from '../../src/physics/step-context';
-import { stageTcs } from '../../src/physics/tcs';
+import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
+import type { ParamPatch } from '../../packages/car-physics-engine/src/physics/schema';
+import type { CarState } from '../../packages/car-physics-engine/src/physics/state';
+import {
+  type StepContext,
+  createStepContext,
+} from '../../packages/car-physics-engine/src/physics/step-context';
+import { stageTcs } from '../../packages/car-physics-engine/src/physics/tcs';
 import { car, start } from './helpers';
 
 const R = 0.3;

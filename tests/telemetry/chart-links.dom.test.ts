@@ -7,9 +7,9 @@
  */
 import 'vitest-canvas-mock';
 import { afterEach, beforeEach, describe, expect, it } from 'vitest';
-import { channelIndex } from '../../src/physics/channels';
-import { defaultParams } from '../../src/physics/schema';
-import { ScenarioRun } from '../../src/sim/runner';
+import { channelIndex } from '../../packages/car-physics-engine/src/physics/channels';
+import { defaultParams } from '../../packages/car-physics-engine/src/physics/schema';
+import { ScenarioRun } from '../../packages/car-physics-engine/src/sim/runner';
 import { seriesOfChannel } from '../../src/telemetry/chart-links';
 import { type TelemetryCharts, mountTelemetry } from '../../src/telemetry/charts';
 import { TelemetryRecorder } from '../../src/telemetry/recorder';

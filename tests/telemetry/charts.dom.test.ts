@@ -1,11 +1,14 @@
 // @vitest-environment happy-dom
 import 'vitest-canvas-mock';
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
-import { CHANNELS, channelIndex } from '../../src/physics/channels';
-import { compileConfig } from '../../src/physics/config';
-import { type CarParams, defaultParams } from '../../src/physics/schema';
-import { ScenarioRun } from '../../src/sim/runner';
-import type { Scenario } from '../../src/sim/scenario';
+import { CHANNELS, channelIndex } from '../../packages/car-physics-engine/src/physics/channels';
+import { compileConfig } from '../../packages/car-physics-engine/src/physics/config';
+import {
+  type CarParams,
+  defaultParams,
+} from '../../packages/car-physics-engine/src/physics/schema';
+import { ScenarioRun } from '../../packages/car-physics-engine/src/sim/runner';
+import type { Scenario } from '../../packages/car-physics-engine/src/sim/scenario';
 import { type TelemetryCharts, mountTelemetry } from '../../src/telemetry/charts';
 import { TelemetryRecorder } from '../../src/telemetry/recorder';
 

@@ -6,10 +6,13 @@
  */
 import 'vitest-canvas-mock';
 import { afterEach, beforeEach, describe, expect, it } from 'vitest';
-import { CHANNELS, channelIndex } from '../../src/physics/channels';
-import { type CarParams, defaultParams } from '../../src/physics/schema';
-import { ScenarioRun } from '../../src/sim/runner';
-import type { Scenario } from '../../src/sim/scenario';
+import { CHANNELS, channelIndex } from '../../packages/car-physics-engine/src/physics/channels';
+import {
+  type CarParams,
+  defaultParams,
+} from '../../packages/car-physics-engine/src/physics/schema';
+import { ScenarioRun } from '../../packages/car-physics-engine/src/sim/runner';
+import type { Scenario } from '../../packages/car-physics-engine/src/sim/scenario';
 import { AID_SERIES, DEFAULT_CHART_IDS, TORQUE_SERIES } from '../../src/telemetry/chart-series';
 import { type TelemetryCharts, mountTelemetry } from '../../src/telemetry/charts';
 import { TelemetryRecorder } from '../../src/telemetry/recorder';

@@ -1,9 +1,12 @@
 // @vitest-environment happy-dom
 import 'vitest-canvas-mock';
 import { afterEach, beforeEach, describe, expect, it } from 'vitest';
-import { presetParams } from '../../src/physics/presets';
-import { type CarParams, defaultParams } from '../../src/physics/schema';
-import { ScenarioRun } from '../../src/sim/runner';
+import { presetParams } from '../../packages/car-physics-engine/src/physics/presets';
+import {
+  type CarParams,
+  defaultParams,
+} from '../../packages/car-physics-engine/src/physics/schema';
+import { ScenarioRun } from '../../packages/car-physics-engine/src/sim/runner';
 import { GgDiagram, gripCircleG } from '../../src/telemetry/gg-diagram';
 import { TelemetryRecorder } from '../../src/telemetry/recorder';
 

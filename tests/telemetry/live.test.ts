@@ -2,7 +2,7 @@
 import 'vitest-canvas-mock';
 import { afterEach, describe, expect, it } from 'vitest';
 import { App } from '../../src/app';
-import { channelIndex } from '../../src/physics/channels';
+import { channelIndex } from '../../packages/car-physics-engine/src/physics/channels';
 import { mountTelemetry } from '../../src/telemetry/charts';
 import { LiveTelemetry } from '../../src/telemetry/live';
 

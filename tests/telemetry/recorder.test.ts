@@ -1,12 +1,16 @@
 import { describe, expect, it } from 'vitest';
-import { CHANNELS, CHANNEL_COUNT, channelIndex } from '../../src/physics/channels';
-import { compileConfig } from '../../src/physics/config';
-import { defaultParams } from '../../src/physics/schema';
-import type { CarState } from '../../src/physics/state';
-import { createState } from '../../src/physics/create-state';
+import {
+  CHANNELS,
+  CHANNEL_COUNT,
+  channelIndex,
+} from '../../packages/car-physics-engine/src/physics/channels';
+import { compileConfig } from '../../packages/car-physics-engine/src/physics/config';
+import { defaultParams } from '../../packages/car-physics-engine/src/physics/schema';
+import type { CarState } from '../../packages/car-physics-engine/src/physics/state';
+import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
 import { TelemetryWriter } from '../../src/sim/format';
-import { ScenarioRun, runScenario } from '../../src/sim/runner';
-import type { Scenario } from '../../src/sim/scenario';
+import { ScenarioRun, runScenario } from '../../packages/car-physics-engine/src/sim/runner';
+import type { Scenario } from '../../packages/car-physics-engine/src/sim/scenario';
 import { TelemetryRecorder } from '../../src/telemetry/recorder';
 
 const T = channelIndex('t');

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { compileConfig } from '../../src/physics/config';
-import { loadSensitiveMu } from '../../src/physics/magic-formula';
-import { defaultParams } from '../../src/physics/schema';
+import { compileConfig } from '../../packages/car-physics-engine/src/physics/config';
+import { loadSensitiveMu } from '../../packages/car-physics-engine/src/physics/magic-formula';
+import { defaultParams } from '../../packages/car-physics-engine/src/physics/schema';
 import {
   DEG_PER_RAD,
   chartReference,

@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
-import { compileConfig } from '../../src/physics/config';
-import { defaultParams } from '../../src/physics/schema';
-import { createState } from '../../src/physics/create-state';
+import { compileConfig } from '../../packages/car-physics-engine/src/physics/config';
+import { defaultParams } from '../../packages/car-physics-engine/src/physics/schema';
+import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
 import { TelemetryRecorder } from '../../src/telemetry/recorder';
 import { WindowReader } from '../../src/telemetry/window-reader';
 

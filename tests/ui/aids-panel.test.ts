@@ -6,7 +6,7 @@
  * go to the store, and bad input keeps the old value with a message.
  */
 import { afterEach, beforeEach, describe, expect, test } from 'vitest';
-import { SCHEMA, type ParamSpec } from '../../src/physics/schema';
+import { SCHEMA, type ParamSpec } from '../../packages/car-physics-engine/src/physics/schema';
 import { type Panel, mountPanel } from '../../src/ui/panel';
 import { appliesWhen } from '../../src/ui/panel-descriptions';
 import { SetupStore, type SetupChange } from '../../src/ui/setup-store';

@@ -12,7 +12,11 @@
  *    shape keeps the DOM.
  */
 import { describe, expect, it } from 'vitest';
-import { CHANNELS, channelIndex, writeSample } from '../../src/physics/channels';
+import {
+  CHANNELS,
+  channelIndex,
+  writeSample,
+} from '../../packages/car-physics-engine/src/physics/channels';
 import type { InputAction } from '../../src/input/bindings';
 import type { InspectMoment } from '../../src/inspect/types';
 import {

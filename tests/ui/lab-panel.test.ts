@@ -10,7 +10,7 @@ import {
   runLabJob,
   warmLab,
 } from '../../src/lab/lab-job';
-import { presetParams } from '../../src/physics/presets';
+import { presetParams } from '../../packages/car-physics-engine/src/physics/presets';
 import { labExportCsv, labExportJson } from '../../src/ui/lab-export';
 import { LabPanel } from '../../src/ui/lab-panel';
 import { availablePlots, plotPoints } from '../../src/ui/lab-plots';

@@ -6,7 +6,7 @@ import { CONE_BASE_M, labCones } from '../../src/lab/lab-scenery';
 import { laneChangeTrack } from '../../src/lab/lane-change';
 import { runOne } from '../../src/lab/lab-job';
 import type { LabTrajectory } from '../../src/lab/run-hooks';
-import { presetParams } from '../../src/physics/presets';
+import { presetParams } from '../../packages/car-physics-engine/src/physics/presets';
 import { Camera } from '../../src/render/camera';
 import type { ViewLayer } from '../../src/render/view-layer';
 import {

@@ -1,7 +1,16 @@
 // @vitest-environment happy-dom
 import { afterEach, beforeEach, describe, expect, test, vi } from 'vitest';
-import { MODEL_CHAPTERS, PRESETS, presetParams } from '../../src/physics/presets';
-import { type CarParams, PARAM_GROUPS, defaultParams, listParams } from '../../src/physics/schema';
+import {
+  MODEL_CHAPTERS,
+  PRESETS,
+  presetParams,
+} from '../../packages/car-physics-engine/src/physics/presets';
+import {
+  type CarParams,
+  PARAM_GROUPS,
+  defaultParams,
+  listParams,
+} from '../../packages/car-physics-engine/src/physics/schema';
 import { type Panel, type PanelOptions, mountPanel } from '../../src/ui/panel';
 import { type Setup, decodeSetupObject, setupToObject } from '../../src/ui/setup-codec';
 import { SetupStore } from '../../src/ui/setup-store';

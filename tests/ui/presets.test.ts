@@ -1,11 +1,20 @@
 import { describe, expect, test } from 'vitest';
-import { compileConfig } from '../../src/physics/config';
-import { curveTorqueNm } from '../../src/physics/engine';
-import { MODEL_CHAPTERS, PRESETS, findPreset, presetParams } from '../../src/physics/presets';
-import { defaultParams } from '../../src/physics/schema';
-import { applyPatch, checkParamRelations, parseParamPatch } from '../../src/physics/validate';
-import { ScenarioRun } from '../../src/sim/runner';
-import { parseScenario } from '../../src/sim/scenario';
+import { compileConfig } from '../../packages/car-physics-engine/src/physics/config';
+import { curveTorqueNm } from '../../packages/car-physics-engine/src/physics/engine';
+import {
+  MODEL_CHAPTERS,
+  PRESETS,
+  findPreset,
+  presetParams,
+} from '../../packages/car-physics-engine/src/physics/presets';
+import { defaultParams } from '../../packages/car-physics-engine/src/physics/schema';
+import {
+  applyPatch,
+  checkParamRelations,
+  parseParamPatch,
+} from '../../packages/car-physics-engine/src/physics/validate';
+import { ScenarioRun } from '../../packages/car-physics-engine/src/sim/runner';
+import { parseScenario } from '../../packages/car-physics-engine/src/sim/scenario';
 
 const RPM_TO_RADPS = (2 * Math.PI) / 60;
 

@@ -1,15 +1,19 @@
 import fc from 'fast-check';
 import { describe, expect, test } from 'vitest';
-import { PRESETS, presetParams } from '../../src/physics/presets';
+import { PRESETS, presetParams } from '../../packages/car-physics-engine/src/physics/presets';
 import {
   type CarParams,
   type ParamPatch,
   type ParamSpec,
   defaultParams,
   listParams,
-} from '../../src/physics/schema';
-import { applyPatch, checkParamRelations, parseParamPatch } from '../../src/physics/validate';
-import { parseScenario } from '../../src/sim/scenario';
+} from '../../packages/car-physics-engine/src/physics/schema';
+import {
+  applyPatch,
+  checkParamRelations,
+  parseParamPatch,
+} from '../../packages/car-physics-engine/src/physics/validate';
+import { parseScenario } from '../../packages/car-physics-engine/src/sim/scenario';
 import {
   type DecodedSetup,
   type Setup,

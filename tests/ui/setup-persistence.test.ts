@@ -1,5 +1,5 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
-import { presetParams } from '../../src/physics/presets';
+import { presetParams } from '../../packages/car-physics-engine/src/physics/presets';
 import { STORAGE_KEY, type Setup } from '../../src/ui/setup-codec';
 import { SetupPersistence, type SetupStoreEnv, fragmentOf } from '../../src/ui/setup-persistence';
 

@@ -2,7 +2,10 @@
 import 'vitest-canvas-mock';
 import { afterEach, describe, expect, it } from 'vitest';
 import { App } from '../../src/app';
-import { DEFAULT_PRESET, MODEL_CHAPTERS } from '../../src/physics/presets';
+import {
+  DEFAULT_PRESET,
+  MODEL_CHAPTERS,
+} from '../../packages/car-physics-engine/src/physics/presets';
 import { mountCompareCharts } from '../../src/telemetry/compare-charts';
 import { ShadowCars } from '../../src/ui/shadow-cars';
 import { mountShadowPanel } from '../../src/ui/shadow-panel';

@@ -8,7 +8,7 @@
 import 'vitest-canvas-mock';
 import { afterEach, describe, expect, it } from 'vitest';
 import { KEY_BINDINGS } from '../../src/input/bindings';
-import { defaultParams } from '../../src/physics/schema';
+import { defaultParams } from '../../packages/car-physics-engine/src/physics/schema';
 import { createTestHook } from '../../src/page-hook';
 import { SETUP_KEYS, nextValue, setupKeyPatch } from '../../src/ui/setup-keys';
 import { type SetupChange, SetupStore } from '../../src/ui/setup-store';

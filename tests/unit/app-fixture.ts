@@ -4,7 +4,7 @@
  * disposes every App made and empties the body.
  */
 import { App } from '../../src/app';
-import { DEFAULT_PRESET } from '../../src/physics/presets';
+import { DEFAULT_PRESET } from '../../packages/car-physics-engine/src/physics/presets';
 import { SetupStore } from '../../src/ui/setup-store';
 
 const apps: App[] = [];

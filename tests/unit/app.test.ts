@@ -5,7 +5,7 @@ import { App, START } from '../../src/app';
 import { createTestHook } from '../../src/page-hook';
 import { PAD } from '../../src/input/bindings';
 import type { PadLike } from '../../src/input/gamepad';
-import { ValidationError } from '../../src/physics/validate';
+import { ValidationError } from '../../packages/car-physics-engine/src/physics/validate';
 
 const apps: App[] = [];
 afterEach(() => {

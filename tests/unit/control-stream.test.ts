@@ -6,7 +6,10 @@
  */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { NO_GEAR_REQUEST, neutralControls } from '../../src/physics/state';
+import {
+  NO_GEAR_REQUEST,
+  neutralControls,
+} from '../../packages/car-physics-engine/src/physics/state';
 import {
   CONTROL_GRID,
   ControlCursor,

@@ -6,14 +6,17 @@
  */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { compileConfig } from '../../src/physics/config';
-import { presetParams } from '../../src/physics/presets';
-import { NO_GEAR_REQUEST, neutralControls } from '../../src/physics/state';
-import { createState } from '../../src/physics/create-state';
-import { step } from '../../src/physics/step';
+import { compileConfig } from '../../packages/car-physics-engine/src/physics/config';
+import { presetParams } from '../../packages/car-physics-engine/src/physics/presets';
+import {
+  NO_GEAR_REQUEST,
+  neutralControls,
+} from '../../packages/car-physics-engine/src/physics/state';
+import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
+import { step } from '../../packages/car-physics-engine/src/physics/step';
 import { DriveRecording } from '../../src/sim/drive-recording';
-import { runScenario } from '../../src/sim/runner';
-import { parseScenario } from '../../src/sim/scenario';
+import { runScenario } from '../../packages/car-physics-engine/src/sim/runner';
+import { parseScenario } from '../../packages/car-physics-engine/src/sim/scenario';
 import { stateNumbers } from '../physics/helpers';
 
 const tenth = (min: number, max: number) =>
@@ -80,7 +83,8 @@ describe('a drive recording', () => {
 
 describe('a recording started from a moving car', () => {
   it('carries the whole state (initial.snapshot), so that its file replays exactly', async () => {
-    const { writeSnapshot } = await import('../../src/physics/snapshot');
+    const { writeSnapshot } =
+      await import('../../packages/car-physics-engine/src/physics/snapshot');
     const params = presetParams('corvette');
     const cfg = compileConfig(params);
     const s = createState(cfg, { speedMps: 15, gear: 2 });

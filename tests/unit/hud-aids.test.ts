@@ -6,10 +6,10 @@
  */
 import 'vitest-canvas-mock';
 import { describe, expect, it } from 'vitest';
-import { CHANNELS } from '../../src/physics/channels';
-import { compileConfig } from '../../src/physics/config';
-import { defaultParams } from '../../src/physics/schema';
-import { createState } from '../../src/physics/create-state';
+import { CHANNELS } from '../../packages/car-physics-engine/src/physics/channels';
+import { compileConfig } from '../../packages/car-physics-engine/src/physics/config';
+import { defaultParams } from '../../packages/car-physics-engine/src/physics/schema';
+import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
 import { AID_CHIPS, AidActivity, HOLD_S, differentialLabel } from '../../src/render/aid-activity';
 import { Hud, type HudInfo } from '../../src/render/hud';
 import type { HudAidsInfo } from '../../src/render/hud-aids';

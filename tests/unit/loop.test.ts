@@ -1,6 +1,11 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { FixedStepLoop, FrameStats, defaultLoopOptions, percentile } from '../../src/sim/loop';
+import {
+  FixedStepLoop,
+  FrameStats,
+  defaultLoopOptions,
+  percentile,
+} from '../../packages/car-physics-engine/src/sim/loop';
 
 /** A fake clock: frames at given intervals, counting the steps and the simulated time. */
 function drive(loop: FixedStepLoop, intervalsMs: readonly number[], startMs = 1000) {

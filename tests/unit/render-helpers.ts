@@ -4,7 +4,7 @@
  * a canvas whose 2-D context records what is stroked (ground-cache.test.ts,
  * track-map.test.ts).
  */
-import { defaultParams } from '../../src/physics/schema';
+import { defaultParams } from '../../packages/car-physics-engine/src/physics/schema';
 import type { HudInfo } from '../../src/render/hud';
 
 /** A HUD snapshot: 20 m/s in third at 5000 rpm, full throttle, every field set; `over` wins. */

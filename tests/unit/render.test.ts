@@ -1,9 +1,12 @@
 // @vitest-environment happy-dom
 import 'vitest-canvas-mock';
 import { describe, expect, it, vi } from 'vitest';
-import { compileConfig } from '../../src/physics/config';
-import { DEFAULT_PRESET, presetParams } from '../../src/physics/presets';
-import { createState } from '../../src/physics/create-state';
+import { compileConfig } from '../../packages/car-physics-engine/src/physics/config';
+import {
+  DEFAULT_PRESET,
+  presetParams,
+} from '../../packages/car-physics-engine/src/physics/presets';
+import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
 import { Camera, MAX_PX_PER_M, MIN_PX_PER_M } from '../../src/render/camera';
 import { carDims } from '../../src/render/car-view';
 import { forceScaleMPerN } from '../../src/render/debug-overlay';

@@ -11,10 +11,10 @@
  */
 import 'vitest-canvas-mock';
 import { afterEach, describe, expect, it } from 'vitest';
-import type { CarState } from '../../src/physics/state';
+import type { CarState } from '../../packages/car-physics-engine/src/physics/state';
 import type { App } from '../../src/app';
-import { runScenario } from '../../src/sim/runner';
-import { parseScenario } from '../../src/sim/scenario';
+import { runScenario } from '../../packages/car-physics-engine/src/sim/runner';
+import { parseScenario } from '../../packages/car-physics-engine/src/sim/scenario';
 import { stateNumbers } from '../physics/helpers';
 import { disposeApps, makeApp } from './app-fixture';
 

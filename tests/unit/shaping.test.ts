@@ -10,7 +10,10 @@ import {
   steerRefSpeedMps,
   steerScale,
 } from '../../src/input/shaping';
-import { NO_GEAR_REQUEST, neutralControls } from '../../src/physics/state';
+import {
+  NO_GEAR_REQUEST,
+  neutralControls,
+} from '../../packages/car-physics-engine/src/physics/state';
 
 const DT = 0.001;
 

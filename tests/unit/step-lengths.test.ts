@@ -5,10 +5,10 @@
  */
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
-import { neutralControls } from '../../src/physics/state';
+import { neutralControls } from '../../packages/car-physics-engine/src/physics/state';
 import { DriveRecording } from '../../src/sim/drive-recording';
 import { StepLengths } from '../../src/sim/replay';
-import { parseScenario } from '../../src/sim/scenario';
+import { parseScenario } from '../../packages/car-physics-engine/src/sim/scenario';
 
 const START = { speedMps: 0, gear: 1, xM: 0, yM: 0, headingRad: 0 };
 

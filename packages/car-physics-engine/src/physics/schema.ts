@@ -32,7 +32,7 @@ export { LS1_TORQUE_CURVE } from './schema-powertrain';
 /**
  * Every parameter, grouped. Ranges are wide enough for test rigs as well as cars; the lower
  * bounds on car mass and yaw inertia against the upper bound on wheel mass keep the
- * semi-implicit step stable at any dt up to 1/30 s (see docs in src/physics/step.ts).
+ * semi-implicit step stable at any dt up to 1/30 s (see docs in packages/car-physics-engine/src/physics/step.ts).
  */
 export const SCHEMA = {
   ...BODY_GROUPS,

@@ -158,7 +158,7 @@ export function createCar(options: CreateCarOptions = {}): Car {
   let params = presetParams(preset);
   if (options.params !== undefined) params = applyPatch(params, parseParamPatch(options.params));
   const initial = options.initial ?? {};
-  // The start's numbers, checked as a scenario's are (src/sim/scenario.ts).
+  // The start's numbers, checked as a scenario's are (packages/car-physics-engine/src/sim/scenario.ts).
   const ranges = {
     speedMps: [-MAX_INITIAL_SPEED_MPS, MAX_INITIAL_SPEED_MPS, 'm/s'],
     xM: [-MAX_POSITION_M, MAX_POSITION_M, 'm'],

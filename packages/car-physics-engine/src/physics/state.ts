@@ -21,7 +21,7 @@ export interface Controls {
    * A gear the driver selects (−1 R, 0 N, 1…n; clamped to the gearbox), or NO_GEAR_REQUEST
    * (or absent) for none. The step applies it at its end, after the automatic (gearbox.ts,
    * the one writer of the gear). A request is for one step: whoever sets it clears it after
-   * that step (src/sim/runner.ts, the App).
+   * that step (packages/car-physics-engine/src/sim/runner.ts, the App).
    */
   gearRequest?: number;
 }
