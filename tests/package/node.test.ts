@@ -5,38 +5,19 @@
  * The package's car gives the same rows as the sandbox's own physics.
  */
 import { execFileSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join, resolve } from 'node:path';
+import { readFileSync, writeFileSync } from 'node:fs';
+import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { createCar } from '../../packages/car-physics-engine/src/engine/car';
 import { CHANNEL_COUNT } from '../../packages/car-physics-engine/src/physics/channels';
+import { ROOT as root, packEngine, projectWith, simEnd } from './helpers';
 
-const root = resolve(import.meta.dirname, '../..');
-const sim = (...args: string[]): string =>
-  execFileSync(process.execPath, ['--import', 'tsx', 'src/cli/sim.ts', ...args], {
-    cwd: root,
-    encoding: 'utf8',
-    maxBuffer: 64 * 1024 * 1024,
-  });
 let tarball = '';
 let project = '';
 
 beforeAll(() => {
-  const dest = mkdtempSync(join(tmpdir(), 'engine-pack-'));
-  const out = execFileSync('npm', ['run', '-s', 'pack:engine', '--', dest], {
-    cwd: root,
-    encoding: 'utf8',
-  });
-  tarball = out.trim().split('\n').pop()!;
-  project = mkdtempSync(join(tmpdir(), 'engine-user-'));
-  writeFileSync(
-    join(project, 'package.json'),
-    JSON.stringify({ name: 'a-game', private: true, type: 'module' }),
-  );
-  execFileSync('npm', ['install', '--offline', '--no-audit', '--no-fund', '--silent', tarball], {
-    cwd: project,
-  });
+  tarball = packEngine();
+  project = projectWith(tarball, 'a-game');
 }, 180_000);
 
 describe('the car-physics-engine package', () => {
@@ -69,13 +50,7 @@ describe('the car-physics-engine package', () => {
         encoding: 'utf8',
       }),
     );
-    const cli = JSON.parse(sim(scenario, '--format', 'json')) as {
-      channels: { name: string }[];
-      rows: number[][];
-    };
-    const last = cli.rows[cli.rows.length - 1]!;
-    const col = (n: string) => last[cli.channels.findIndex((c) => c.name === n)];
-    expect(got).toEqual({ x: col('x'), y: col('y'), heading: col('heading') });
+    expect(got).toEqual(simEnd(scenario));
     expect(Math.abs(got.x)).toBeGreaterThan(10);
   });
 
