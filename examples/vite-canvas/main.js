@@ -13,8 +13,8 @@ import {
 const canvas = document.getElementById('view');
 const ctx = canvas.getContext('2d');
 const hud = document.getElementById('hud');
-const help = hud.textContent;
-const PX_PER_M = 12;
+const help = hud.textContent.trim();
+const PX_PER_M = 16; // the view's scale
 
 const car = createCar({ preset: 'corvette' });
 const loop = new FixedStepLoop({ dtS: 0.001 });
@@ -83,26 +83,22 @@ function draw(pose) {
     ctx.lineTo(x1, y);
   }
   ctx.stroke();
-  // The car: a body around its axles and four wheels, the front ones steered.
+  // The car: four wheels (the front ones steered) under a body around the axles.
   const { wheelXM, wheelYM } = car.config;
+  const [front, rear, half] = [wheelXM[0], wheelXM[2], wheelYM[0]];
   const r = car.params.wheels.radiusM;
   ctx.translate(pose.xM, pose.yM);
   ctx.rotate(pose.headingRad);
-  ctx.fillStyle = '#c22';
-  ctx.fillRect(
-    wheelXM[2] - 0.8,
-    wheelYM[1] - 0.15,
-    wheelXM[0] - wheelXM[2] + 1.7,
-    wheelYM[0] - wheelYM[1] + 0.3,
-  );
   ctx.fillStyle = '#111';
   for (let k = 0; k < 4; k++) {
     ctx.save();
     ctx.translate(wheelXM[k], wheelYM[k]);
     if (k < 2) ctx.rotate(pose.steerAngleRad);
-    ctx.fillRect(-r, -0.12, 2 * r, 0.24);
+    ctx.fillRect(-r, -0.13, 2 * r, 0.26);
     ctx.restore();
   }
+  ctx.fillStyle = '#c22';
+  ctx.fillRect(rear - 0.8, 0.12 - half, front - rear + 1.7, 2 * half - 0.24);
 }
 
 function frame(nowMs) {
