@@ -36,8 +36,8 @@ function velocity({ state: { vLongMps: u, vLatMps: v, headingRad: h } }) {
 }
 
 // Two circles that touch and close: an impulse j along the line between the centres, at the
-// point between them, +j on one car and −j on the other (momentum kept, some energy lost).
-// Returns whether they touched.
+// point between them, +j on one car and −j on the other (momentum kept, some energy lost; the
+// closing speed is the centres', the cars' yaw left out for brevity). Returns whether it pushed.
 function collide(a, b, t) {
   const [dx, dy] = [b.state.xM - a.state.xM, b.state.yM - a.state.yM];
   const d = Math.hypot(dx, dy);
