@@ -68,7 +68,12 @@ export default tseslint.config(
   },
   {
     // uPlot is loaded in one place, with the charts' pixel-ratio cap (src/telemetry/uplot.ts).
+    // The engine package is imported by name, through its entries (`car-physics-engine`,
+    // `/schema`, `/model`): the page, the CLI and the lab run what a game gets, no file of it
+    // reached into. The determinism drives are the package's own test fixture, built for other
+    // engines from its source (tests/determinism/drive-bundle.ts).
     files: ['src/**/*.ts'],
+    ignores: ['src/sim/determinism-drives.ts'],
     rules: {
       '@typescript-eslint/no-restricted-imports': [
         'error',
@@ -78,6 +83,13 @@ export default tseslint.config(
               name: 'uplot',
               message: "Import uPlot from src/telemetry/uplot.ts (the charts' pixel-ratio cap).",
               allowTypeImports: true,
+            },
+          ],
+          patterns: [
+            {
+              group: ['**/packages/car-physics-engine/**', 'car-physics-engine/*/**'],
+              message:
+                "Import the engine by name: 'car-physics-engine', 'car-physics-engine/schema' or 'car-physics-engine/model'.",
             },
           ],
         },

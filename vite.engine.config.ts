@@ -1,8 +1,8 @@
 import { defineConfig } from 'vite';
 
-// The engine package (packages/car-physics-engine, `npm run pack:engine`): packages/car-physics-engine/src/engine built as
-// an ES library, one file per entry point, for Node and browsers. Its declarations come from
-// tsconfig.engine.json.
+// The engine package (packages/car-physics-engine, `npm run pack:engine`): its three entries
+// (packages/car-physics-engine/source-entries.json) built as an ES library, one file per entry
+// point and shared chunks, for Node and browsers. Its declarations come from tsconfig.engine.json.
 export default defineConfig({
   publicDir: false,
   build: {
@@ -15,6 +15,7 @@ export default defineConfig({
       entry: {
         index: 'packages/car-physics-engine/src/engine/index.ts',
         schema: 'packages/car-physics-engine/src/engine/schema.ts',
+        model: 'packages/car-physics-engine/src/engine/model.ts',
       },
       formats: ['es'],
     },

@@ -1,9 +1,12 @@
 import { configDefaults, defineConfig } from 'vitest/config';
+import { engineAliases } from './packages/car-physics-engine/source-alias.ts';
 
 // Two projects: everything under tests/ in Node, then the browser tests on their own (group
 // order 1 runs after group 0), so that the speed figures they measure do not compete with
 // the other test files for the CPU.
 export default defineConfig({
+  // The engine package by name, from its source, as the page imports it (vite.config.ts).
+  resolve: { alias: engineAliases() },
   test: {
     testTimeout: 60_000,
     projects: [

@@ -20,7 +20,12 @@ function files(dir) {
 
 const IMPORT = /^\s*(?:import|export)\s[^;]*?from\s*'([^']+)'|^\s*import\s*'([^']+)'/gm;
 
+// The engine package's entries, imported by name (packages/car-physics-engine/source-entries.json).
+const pkg = join(root, 'packages', 'car-physics-engine');
+const entries = JSON.parse(readFileSync(join(pkg, 'source-entries.json'), 'utf8'));
+
 function resolveImport(from, spec) {
+  if (Object.hasOwn(entries, spec)) return join(pkg, entries[spec]);
   if (!spec.startsWith('.')) return null;
   const base = resolve(dirname(from), spec);
   for (const p of [base, `${base}.ts`, join(base, 'index.ts')]) {
@@ -60,4 +65,6 @@ if (circles.length > 0) {
     console.error(`import circle: ${c.map((f) => relative(src, f)).join(' → ')}`);
   process.exit(1);
 }
-console.log(`no import circle among ${graph.size} modules under src/ and packages/car-physics-engine/src/`);
+console.log(
+  `no import circle among ${graph.size} modules under src/ and packages/car-physics-engine/src/`,
+);

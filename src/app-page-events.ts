@@ -9,7 +9,7 @@ import type { TouchInput } from './input/touch';
 import { attachWheelZoom } from './input/wheel-zoom';
 import { fitCanvas } from './render/canvas-fit';
 import type { Renderer } from './render/renderer';
-import type { FixedStepLoop, FrameStats } from '../packages/car-physics-engine/src/sim/loop';
+import type { FixedStepLoop, FrameStats } from 'car-physics-engine';
 
 /** What the hooks act on: the App's own parts. */
 export interface PageEventTargets {

@@ -5,13 +5,8 @@
 import type { AudioContextFactory } from './audio/engine-sound';
 import type { PadSource } from './input/gamepad';
 import type { TouchInput } from './input/touch';
-import type { CarConfig } from '../packages/car-physics-engine/src/physics/config';
-import type {
-  CarState,
-  Controls,
-  InitialState,
-} from '../packages/car-physics-engine/src/physics/state';
-import type { LoopOptions } from '../packages/car-physics-engine/src/sim/loop';
+import type { CarState, Controls, LoopOptions } from 'car-physics-engine';
+import type { CarConfig, InitialState } from 'car-physics-engine/model';
 import type { HelpStorage } from './ui/help-overlay';
 import type { SetupStore } from './ui/setup-store';
 

@@ -35,35 +35,40 @@ import { GamepadInput } from './input/gamepad';
 import { KeyboardInput } from './input/keyboard';
 import { steerRefSpeedMps } from './input/shaping';
 import type { TouchInput } from './input/touch';
-import { type CarConfig, compileConfig } from '../packages/car-physics-engine/src/physics/config';
-import { LIMITER_BAND_RPM } from '../packages/car-physics-engine/src/physics/engine';
-import { DEFAULT_PRESET } from '../packages/car-physics-engine/src/physics/presets';
-import { writeSnapshot } from '../packages/car-physics-engine/src/physics/snapshot';
-import type { CarParams } from '../packages/car-physics-engine/src/physics/schema';
 import {
+  type CarParams,
   type CarState,
   type Controls,
-  type InitialState,
-  copyState,
+  DEFAULT_DT_S,
+  DEFAULT_PRESET,
+  FixedStepLoop,
+  FrameStats,
   NO_GEAR_REQUEST,
+  type Scenario,
+} from 'car-physics-engine';
+import {
+  type CarConfig,
+  compileConfig,
+  copyState,
+  createState,
+  type InitialState,
+  LIMITER_BAND_RPM,
   neutralControls,
-} from '../packages/car-physics-engine/src/physics/state';
-import { createState } from '../packages/car-physics-engine/src/physics/create-state';
-import { DEFAULT_DT_S, step } from '../packages/car-physics-engine/src/physics/step';
+  ScenarioRun,
+  step,
+  writeSnapshot,
+} from 'car-physics-engine/model';
 import { DEFAULT_PX_PER_M } from './render/camera';
 import { FrameBusyProbe } from './render/frame-busy';
 import { FrameView } from './render/frame-view';
 import { AdaptiveRenderScale } from './render/render-scale';
 import type { SpeedUnit } from './render/hud';
 import { Renderer } from './render/renderer';
-import { FixedStepLoop, FrameStats } from '../packages/car-physics-engine/src/sim/loop';
 import { ACTIONS } from './ui/actions';
 import { HelpOverlay } from './ui/help-overlay';
 import { type SetupChange, SetupStore } from './ui/setup-store';
 import { DriveRecording } from './sim/drive-recording';
 import { Replay } from './sim/replay';
-import { ScenarioRun } from '../packages/car-physics-engine/src/sim/runner';
-import type { Scenario } from '../packages/car-physics-engine/src/sim/scenario';
 import { quantizeControls } from './sim/control-stream';
 import { type SetupFile, setupToObject } from './ui/setup-codec';
 import { setupOf } from './ui/setup-core';

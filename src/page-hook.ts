@@ -11,12 +11,8 @@
  */
 import type { App } from './app';
 import type { InspectMoment } from './inspect/types';
-import {
-  CHANNELS,
-  channelIndex,
-  writeSample,
-} from '../packages/car-physics-engine/src/physics/channels';
-import type { CarParams } from '../packages/car-physics-engine/src/physics/schema';
+import { type CarParams, channelIndex, CHANNELS } from 'car-physics-engine';
+import { writeSample } from 'car-physics-engine/model';
 import type { RecordedScenario } from './sim/drive-recording';
 import type { Rect } from './render/hud';
 import { CHART_IDS } from './telemetry/chart-series';

@@ -13,18 +13,19 @@ import { closeSync, openSync, readFileSync, renameSync, rmSync, writeSync } from
 import { LAB_TESTS, LabError, type LabReport, labCsv, runAll, runTest } from '../lab/lab';
 import { LESSONS } from '../lessons/catalogue';
 import { runLesson } from '../lessons/run';
-import { CHANNELS } from '../../packages/car-physics-engine/src/physics/channels';
 import {
+  DEFAULT_DT_S,
   DEFAULT_PRESET,
+  listParams,
+  parseScenario,
   PRESETS,
-  presetParams,
-} from '../../packages/car-physics-engine/src/physics/presets';
-import { type ParamSpec, listParams } from '../../packages/car-physics-engine/src/physics/schema';
-import { DEFAULT_DT_S } from '../../packages/car-physics-engine/src/physics/step';
-import { ValidationError } from '../../packages/car-physics-engine/src/physics/validate';
+  runScenario,
+  type Scenario,
+  ValidationError,
+} from 'car-physics-engine';
+import { type ParamSpec, presetParams } from 'car-physics-engine/schema';
+import { describedChannels, paramDescription, presetNotes } from 'car-physics-engine/schema';
 import { type TelemetryFormat, TELEMETRY_FORMATS, TelemetryWriter } from '../sim/format';
-import { runScenario } from '../../packages/car-physics-engine/src/sim/runner';
-import { type Scenario, parseScenario } from '../../packages/car-physics-engine/src/sim/scenario';
 
 const USAGE = `usage: npm run sim -- SCENARIO.json [--format csv|json] [--out FILE] [--every N]
        npm run sim -- --test NAME|all [SETUP.json] [--format json|csv] [--out FILE]
@@ -177,19 +178,26 @@ function listText(what: 'params' | 'channels' | 'presets' | 'tests' | 'lessons')
     const rows = [['parameter', 'unit', 'default', 'range', 'description']];
     for (const { group, key, spec } of listParams()) {
       const d = describeSpec(spec);
-      rows.push([`${group}.${key}`, spec.unit || '-', d.default, d.range, spec.description]);
+      rows.push([
+        `${group}.${key}`,
+        spec.unit || '-',
+        d.default,
+        d.range,
+        paramDescription(group, key),
+      ]);
     }
     return table(rows);
   }
   if (what === 'channels') {
     return table([
       ['channel', 'unit', 'description'],
-      ...CHANNELS.map((c) => [c.name, c.unit || '-', c.description]),
+      ...describedChannels().map((c) => [c.name, c.unit || '-', c.description]),
     ]);
   }
-  return PRESETS.map((p) => `${p.id}\n  ${p.name}: ${p.description}\n  source: ${p.source}`).join(
-    '\n',
-  );
+  return PRESETS.map((p) => {
+    const notes = presetNotes(p.id);
+    return `${p.id}\n  ${p.name}: ${notes.description}\n  source: ${notes.source}`;
+  }).join('\n');
 }
 
 function readScenario(path: string): unknown {

@@ -7,7 +7,7 @@
  * The intent is sampled once per frame (`sample`); `stepControls` runs every physics step, so
  * the ramps advance with simulated time (and stand still while the simulation is paused).
  */
-import type { Controls } from '../../packages/car-physics-engine/src/physics/state';
+import type { Controls } from 'car-physics-engine';
 import type { InputAction } from './bindings';
 import { DriveAssist, type DriveAssistOptions } from './drive-assist';
 import type { GamepadInput } from './gamepad';

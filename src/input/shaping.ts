@@ -13,7 +13,7 @@
  * This lives in the input layer, not in the physics: switched off (`enabled: false`), the
  * physics sees exactly what the driver does, which is what the lecture's model is about.
  */
-import type { Controls } from '../../packages/car-physics-engine/src/physics/state';
+import type { Controls } from 'car-physics-engine';
 
 /** Parameters of the shaper. Times are for the full range 0 → 1 (or centre → full lock). */
 export interface ShapingOptions {

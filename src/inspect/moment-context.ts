@@ -3,10 +3,8 @@
  * step, the step's working record right after it (physics/step.ts lastStepContext), the
  * telemetry rows before and after, and the controls it ran with.
  */
-import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
-import type { CarParams } from '../../packages/car-physics-engine/src/physics/schema';
-import type { CarState, Controls } from '../../packages/car-physics-engine/src/physics/state';
-import type { StepContext } from '../../packages/car-physics-engine/src/physics/step-context';
+import type { CarParams, CarState, Controls } from 'car-physics-engine';
+import type { CarConfig, StepContext } from 'car-physics-engine/model';
 
 export interface MomentContext {
   readonly cfg: CarConfig;

@@ -9,13 +9,8 @@
  * moving forward in time goes on from the copy where the last moment left it instead of from the
  * keyframe (the same steps from the same state: the same numbers, bit for bit). DOM-free.
  */
-import { type CarConfig } from '../../packages/car-physics-engine/src/physics/config';
-import {
-  type CarState,
-  neutralControls,
-} from '../../packages/car-physics-engine/src/physics/state';
-import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
-import { step } from '../../packages/car-physics-engine/src/physics/step';
+import type { CarState } from 'car-physics-engine';
+import { type CarConfig, createState, neutralControls, step } from 'car-physics-engine/model';
 import type { DriveRecording } from '../sim/drive-recording';
 import type { Keyframes } from '../sim/keyframes';
 import { inspectStep } from './moment';

@@ -5,18 +5,14 @@
  * Nothing here computes the physics a second time: the formulas show how the step's numbers
  * follow from each other, and tests/inspect checks that they do.
  */
+import { type CarState, channelIndex, CHANNELS, type Controls } from 'car-physics-engine';
 import {
-  CHANNELS,
-  channelIndex,
-  writeSample,
-} from '../../packages/car-physics-engine/src/physics/channels';
-import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
-import {
-  type CarState,
-  type Controls,
+  type CarConfig,
   copyState,
-} from '../../packages/car-physics-engine/src/physics/state';
-import { lastStepContext, step } from '../../packages/car-physics-engine/src/physics/step';
+  lastStepContext,
+  step,
+  writeSample,
+} from 'car-physics-engine/model';
 import type { MomentContext } from './moment-context';
 import { bodyStage, frictionStage, loadsStage, resistanceStage } from './stages-chassis';
 import { aidsStage, brakesStage } from './stages-brakes';

@@ -4,13 +4,8 @@
  * lengths to step n − 1 on a copy (the driver's car is not touched), and step n inspected
  * (moment.ts). The replay is bit-exact, so the numbers are those of the drive as it was driven.
  */
-import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
-import {
-  type CarState,
-  type Controls,
-  neutralControls,
-} from '../../packages/car-physics-engine/src/physics/state';
-import { step } from '../../packages/car-physics-engine/src/physics/step';
+import type { CarState, Controls } from 'car-physics-engine';
+import { type CarConfig, neutralControls, step } from 'car-physics-engine/model';
 import type { DriveRecording } from '../sim/drive-recording';
 import type { Keyframes } from '../sim/keyframes';
 import { inspectStep } from './moment';

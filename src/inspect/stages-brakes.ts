@@ -2,7 +2,7 @@
  * The inspector's stages of the brakes (lecture chapter 1's constant force, or torques on the
  * wheels) and of what the driver's aids changed.
  */
-import { RL } from '../../packages/car-physics-engine/src/physics/config';
+import { RL } from 'car-physics-engine/model';
 import type { MomentContext } from './moment-context';
 import { WHEELS } from './moment-context';
 import { driveChanges } from './stages-drive';

@@ -3,8 +3,7 @@
  * limit, drag and rolling resistance, and the body's sums (F = m·a, M = I·ψ̈) with the new
  * velocities, yaw rate and pose.
  */
-import { GRAVITY_MPS2, RL } from '../../packages/car-physics-engine/src/physics/config';
-import { loadSensitiveMu } from '../../packages/car-physics-engine/src/physics/magic-formula';
+import { GRAVITY_MPS2, loadSensitiveMu, RL } from 'car-physics-engine/model';
 import type { MomentContext } from './moment-context';
 import { WHEELS } from './moment-context';
 import { derived } from './formula';

@@ -3,10 +3,7 @@
  * final drive and efficiency (lecture chapter 3) or the constant force (chapter 1), the brakes,
  * what the aids and differentials changed, and the engine rpm and gear at the step's end.
  */
-import {
-  LIMITER_BAND_RPM,
-  RADPS_TO_RPM,
-} from '../../packages/car-physics-engine/src/physics/engine';
+import { LIMITER_BAND_RPM, RADPS_TO_RPM } from 'car-physics-engine/model';
 import type { MomentContext } from './moment-context';
 import { WHEELS } from './moment-context';
 import { derived } from './formula';

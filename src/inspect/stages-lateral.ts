@@ -2,8 +2,7 @@
  * The inspector's stages of the tyres across the wheel: the lateral forces and the friction
  * circle (lecture chapters 5 and 6), and the Magic Formula's coefficients (chapter 7).
  */
-import { RL } from '../../packages/car-physics-engine/src/physics/config';
-import { mfPureForceN } from '../../packages/car-physics-engine/src/physics/magic-formula';
+import { mfPureForceN, RL } from 'car-physics-engine/model';
 import type { MomentContext } from './moment-context';
 import { WHEELS } from './moment-context';
 import { termsFor } from './terms';

@@ -3,7 +3,7 @@
  * ratio and longitudinal force (chapter 4); the lateral forces and the Magic Formula are in
  * stages-lateral.ts.
  */
-import { RL } from '../../packages/car-physics-engine/src/physics/config';
+import { RL } from 'car-physics-engine/model';
 import type { MomentContext } from './moment-context';
 import { WHEELS } from './moment-context';
 import { as, termsFor } from './terms';

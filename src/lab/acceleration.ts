@@ -4,13 +4,8 @@
  * magazines time them). Measured: 0–100 km/h, 0–60 mph, the standing quarter mile
  * (402.336 m) and the speed there (the trap speed), each interpolated between steps.
  */
-import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
-import {
-  type Controls,
-  neutralControls,
-} from '../../packages/car-physics-engine/src/physics/state';
-import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
-import { step } from '../../packages/car-physics-engine/src/physics/step';
+import type { Controls } from 'car-physics-engine';
+import { type CarConfig, createState, neutralControls, step } from 'car-physics-engine/model';
 import { SeriesRecorder, crossing, finiteOrNull, lerp, stepsPer } from './fit';
 import { type LabRunHooks, NO_HOOKS } from './run-hooks';
 import { LabError, type LabOutcome, type LabSetup } from './types';

@@ -6,13 +6,14 @@
  * resistance shorten the real stop a little; a locked wheel on the Magic Formula tyre gives
  * less than its peak, and the brake balance may lock one axle before the other reaches μ.
  */
-import { type CarConfig, GRAVITY_MPS2 } from '../../packages/car-physics-engine/src/physics/config';
+import type { Controls } from 'car-physics-engine';
 import {
-  type Controls,
+  type CarConfig,
+  createState,
+  GRAVITY_MPS2,
   neutralControls,
-} from '../../packages/car-physics-engine/src/physics/state';
-import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
-import { step } from '../../packages/car-physics-engine/src/physics/step';
+  step,
+} from 'car-physics-engine/model';
 import { KMH_100_MPS } from './acceleration';
 import { SeriesRecorder, finiteOrNull, stepsPer } from './fit';
 import { brakeCapacityG } from './theory';

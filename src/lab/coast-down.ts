@@ -11,13 +11,8 @@
  * grade and no scatter, so one run suffices. What the fit should recover: A = 0,
  * B = aero.rollingResistance (C_rr), C = aero.dragCoefficient (C_drag) (theory.ts).
  */
-import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
-import {
-  type Controls,
-  neutralControls,
-} from '../../packages/car-physics-engine/src/physics/state';
-import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
-import { step } from '../../packages/car-physics-engine/src/physics/step';
+import type { Controls } from 'car-physics-engine';
+import { type CarConfig, createState, neutralControls, step } from 'car-physics-engine/model';
 import { polyFit, round, stepsPer } from './fit';
 import { equivalentMassKg, roadLoadCoefficients } from './theory';
 import { type LabRunHooks, NO_HOOKS } from './run-hooks';

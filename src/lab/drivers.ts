@@ -3,10 +3,8 @@
  * that holds a speed (the step steer's approach), and the steering gear's assumed ratio.
  * Each works on the car's state through the controls only, as a human driver would.
  */
-import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
-import { RADPS_TO_RPM } from '../../packages/car-physics-engine/src/physics/engine';
-import type { CarState, Controls } from '../../packages/car-physics-engine/src/physics/state';
-import { atan2 as detAtan2, hypot } from '../../packages/car-physics-engine/src/physics/det-math';
+import type { CarState, Controls } from 'car-physics-engine';
+import { atan2 as detAtan2, type CarConfig, hypot, RADPS_TO_RPM } from 'car-physics-engine/model';
 
 /**
  * The steering ratio assumed where a standard states steering-wheel rates or angles (ISO 7401,

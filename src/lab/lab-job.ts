@@ -20,7 +20,7 @@
  * dialog opens). Nothing is posted back. Cancelling is the page's: it terminates
  * the worker (the runs are short, a tenth of a second each; there is nothing to clean up).
  */
-import { compileConfig } from '../../packages/car-physics-engine/src/physics/config';
+import { compileConfig } from 'car-physics-engine/model';
 import {
   LabError,
   type LabReport,

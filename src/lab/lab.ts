@@ -17,10 +17,7 @@
  * Deterministic: the same setup gives the same numbers (every run starts from createState and
  * uses only the setup; nothing depends on time or chance).
  */
-import {
-  type CarConfig,
-  compileConfig,
-} from '../../packages/car-physics-engine/src/physics/config';
+import { type CarConfig, compileConfig } from 'car-physics-engine/model';
 import { cannotDrive, runAcceleration } from './acceleration';
 import { cannotBrake, runBraking } from './braking';
 import { cannotCoast, runCoastDown } from './coast-down';

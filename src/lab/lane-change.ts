@@ -38,26 +38,23 @@
  * What the model lacks: its length. The outline is taken as w wide and from 0.8 m behind the
  * rear axle to 0.8 m ahead of the front axle (assumed overhangs of a passenger car).
  */
-import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
+import type { CarState, Controls } from 'car-physics-engine';
 import {
-  type CarState,
-  type Controls,
+  atan2 as detAtan2,
+  type CarConfig,
+  cos as detCos,
+  createState,
+  hypot,
   neutralControls,
-} from '../../packages/car-physics-engine/src/physics/state';
-import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
-import { step } from '../../packages/car-physics-engine/src/physics/step';
+  sin as detSin,
+  step,
+} from 'car-physics-engine/model';
 import { cruisingGear } from './drivers';
 import { round } from './fit';
 import { cannotCorner } from './skidpad';
 import { understeerGradientRadPerMps2 } from './theory';
 import { type LabRunHooks, NO_HOOKS } from './run-hooks';
 import { LabError, type LabOutcome, type LabSetup } from './types';
-import {
-  atan2 as detAtan2,
-  cos as detCos,
-  hypot,
-  sin as detSin,
-} from '../../packages/car-physics-engine/src/physics/det-math';
 
 /** A coned lane: from x0 to x1 along the track, between its right and left edges (+ left), m. */
 export interface Lane {

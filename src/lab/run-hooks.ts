@@ -5,7 +5,7 @@
  * optional: the CLI passes none, the page's worker both (src/lab/lab-job.ts). Neither changes
  * a result: a test does the same steps with or without them.
  */
-import type { CarState } from '../../packages/car-physics-engine/src/physics/state';
+import type { CarState } from 'car-physics-engine';
 
 /** A test's progress: `fraction` in [0, 1], non-decreasing over the run. */
 export type LabProgress = (fraction: number) => void;

@@ -13,14 +13,14 @@
  * and 20 %) and, from 5·A, the 1.83 m displacement; `steerADeg`, A itself.
  * Theory: A from the bicycle model, 0.3·g·(L/v² + K).
  */
-import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
-import { GRAVITY_MPS2 } from '../../packages/car-physics-engine/src/physics/config';
+import type { Controls } from 'car-physics-engine';
 import {
-  type Controls,
+  type CarConfig,
+  createState,
+  GRAVITY_MPS2,
   neutralControls,
-} from '../../packages/car-physics-engine/src/physics/state';
-import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
-import { step } from '../../packages/car-physics-engine/src/physics/step';
+  step,
+} from 'car-physics-engine/model';
 import {
   SIS_FIT_BAND_G,
   SWD_AMPLITUDE_FACTORS,

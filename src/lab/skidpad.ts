@@ -24,13 +24,15 @@
  *  - steerAtLimitDeg: the road-wheel angle (smoothed) at the highest lateral acceleration.
  * Theory (theory.ts): K of the bicycle model, μ·g, and δ = L/R + K·μ·g at the limit.
  */
-import { type CarConfig, GRAVITY_MPS2 } from '../../packages/car-physics-engine/src/physics/config';
+import type { Controls } from 'car-physics-engine';
 import {
-  type Controls,
+  atan2 as detAtan2,
+  type CarConfig,
+  createState,
+  GRAVITY_MPS2,
   neutralControls,
-} from '../../packages/car-physics-engine/src/physics/state';
-import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
-import { stepHeld } from '../../packages/car-physics-engine/src/sim/rig';
+  stepHeld,
+} from 'car-physics-engine/model';
 import { CircleDriver } from './drivers';
 import { lineFit, round, stepsPer } from './fit';
 import {
@@ -41,7 +43,6 @@ import {
 } from './theory';
 import { type LabRunHooks, NO_HOOKS } from './run-hooks';
 import { LabError, type LabOutcome, type LabSetup } from './types';
-import { atan2 as detAtan2 } from '../../packages/car-physics-engine/src/physics/det-math';
 
 /** ISO 4138: the radius, m. */
 export const SKIDPAD_RADIUS_M = 40;

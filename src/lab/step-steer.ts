@@ -18,13 +18,14 @@
  * same steer ramp at the same speed (theory.ts bicycleSteerResponse: two linear states, the
  * tyres' cornering stiffness at the static loads).
  */
-import { type CarConfig, GRAVITY_MPS2 } from '../../packages/car-physics-engine/src/physics/config';
+import type { Controls } from 'car-physics-engine';
 import {
-  type Controls,
+  type CarConfig,
+  createState,
+  GRAVITY_MPS2,
   neutralControls,
-} from '../../packages/car-physics-engine/src/physics/state';
-import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
-import { step } from '../../packages/car-physics-engine/src/physics/step';
+  step,
+} from 'car-physics-engine/model';
 import { STEERING_RATIO, SpeedHolder, cruisingGear } from './drivers';
 import { SeriesRecorder, finiteOrNull, stepsPer } from './fit';
 import { cannotCorner } from './skidpad';

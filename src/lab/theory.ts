@@ -17,9 +17,13 @@
  *  - Grip: a tyre gives at most μ times its load, so lateral and braking accelerations are at
  *    most μ·g (less when the brakes cannot lock the wheels).
  */
-import { type CarConfig, GRAVITY_MPS2 } from '../../packages/car-physics-engine/src/physics/config';
-import { engineTorqueNm, RADPS_TO_RPM } from '../../packages/car-physics-engine/src/physics/engine';
-import { loadSensitiveMu } from '../../packages/car-physics-engine/src/physics/magic-formula';
+import {
+  type CarConfig,
+  engineTorqueNm,
+  GRAVITY_MPS2,
+  loadSensitiveMu,
+  RADPS_TO_RPM,
+} from 'car-physics-engine/model';
 
 /** Radians to degrees. */
 export const DEG = 180 / Math.PI;

@@ -15,13 +15,8 @@
  * change of speed down to the 0.1 km/h that ends the run (the change falls roughly
  * exponentially, so the bar moves at a roughly even pace).
  */
-import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
-import {
-  type Controls,
-  neutralControls,
-} from '../../packages/car-physics-engine/src/physics/state';
-import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
-import { step } from '../../packages/car-physics-engine/src/physics/step';
+import type { Controls } from 'car-physics-engine';
+import { type CarConfig, createState, neutralControls, step } from 'car-physics-engine/model';
 import { cannotDrive } from './acceleration';
 import { SeriesRecorder } from './fit';
 import { theoreticalTopSpeed } from './theory';

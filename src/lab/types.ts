@@ -2,7 +2,7 @@
  * The test-track lab's shared shapes: what a manoeuvre is given (a setup) and what it hands
  * back (results, theory and series, as the CLI prints them and the page plots them).
  */
-import type { CarParams } from '../../packages/car-physics-engine/src/physics/schema';
+import type { CarParams } from 'car-physics-engine';
 import type { LabTrajectory } from './run-hooks';
 
 /** The names of the lab's tests (a public contract: `--test NAME`, the JSON's `test`). */

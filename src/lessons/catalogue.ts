@@ -4,10 +4,8 @@
  * demonstration's parameters (the learner's setup with the lesson's switches), never fixed text;
  * each tolerance says which of the formula's assumptions the step does not make.
  */
-import { GRAVITY_MPS2, RL } from '../../packages/car-physics-engine/src/physics/config';
-import { mfShape } from '../../packages/car-physics-engine/src/physics/magic-formula';
-import { MODEL_CHAPTERS } from '../../packages/car-physics-engine/src/physics/presets';
-import type { ModelParams } from '../../packages/car-physics-engine/src/physics/schema';
+import { GRAVITY_MPS2, mfShape, RL } from 'car-physics-engine/model';
+import { MODEL_CHAPTERS, type ModelParams } from 'car-physics-engine/schema';
 import type { TelemetryTable } from './table';
 import type { Lesson } from './types';
 

@@ -3,13 +3,9 @@
  * scripted drive through the same runner as `npm run sim`, its measurement beside its prediction
  * (`npm run sim -- --lesson <id> [SETUP.json]`; the page plays the same drive through the replay).
  */
-import { compileConfig } from '../../packages/car-physics-engine/src/physics/config';
-import type { CarParams } from '../../packages/car-physics-engine/src/physics/schema';
-import { DEFAULT_INITIAL } from '../../packages/car-physics-engine/src/physics/state';
-import { DEFAULT_DT_S } from '../../packages/car-physics-engine/src/physics/step';
-import { applyPatch } from '../../packages/car-physics-engine/src/physics/validate';
-import { runScenario } from '../../packages/car-physics-engine/src/sim/runner';
-import type { Scenario } from '../../packages/car-physics-engine/src/sim/scenario';
+import { type CarParams, DEFAULT_DT_S, runScenario, type Scenario } from 'car-physics-engine';
+import { compileConfig, DEFAULT_INITIAL } from 'car-physics-engine/model';
+import { applyPatch } from 'car-physics-engine/schema';
 import { TelemetryTable } from './table';
 import type { Lesson, Prediction, Quantity } from './types';
 

@@ -3,7 +3,7 @@
  * the few readings a lesson takes from it: a channel where another crosses a value, the mean
  * or extreme of a channel over a time window.
  */
-import { CHANNELS, channelIndex } from '../../packages/car-physics-engine/src/physics/channels';
+import { channelIndex, CHANNELS } from 'car-physics-engine';
 
 export class TelemetryTable {
   private readonly rows: Float64Array[] = [];

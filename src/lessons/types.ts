@@ -4,9 +4,8 @@
  * data: its text, its setup (the chapter's switches and a few parameters), its script, the
  * quantity it measures and the formula of its prediction.
  */
-import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
-import type { CarParams, ParamPatch } from '../../packages/car-physics-engine/src/physics/schema';
-import type { ControlEvent } from '../../packages/car-physics-engine/src/sim/scenario';
+import type { CarParams, ParamPatch } from 'car-physics-engine';
+import type { CarConfig, ControlEvent } from 'car-physics-engine/model';
 import type { TelemetryTable } from './table';
 
 /** A number with its unit. */

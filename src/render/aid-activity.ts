@@ -9,9 +9,8 @@
  * `HOLD_S` of simulated time after the aid last acted, long enough to see. Paused, it stays
  * as it was. Nothing here allocates per step or per frame.
  */
-import { CHANNELS } from '../../packages/car-physics-engine/src/physics/channels';
-import { SCHEMA } from '../../packages/car-physics-engine/src/physics/schema';
-import type { CarState } from '../../packages/car-physics-engine/src/physics/state';
+import { type CarState, CHANNELS } from 'car-physics-engine';
+import { SCHEMA } from 'car-physics-engine/schema';
 
 /** One aid's chip: the switch (`aids.<key>`), its label and the state field of its activity. */
 export interface AidChipSpec {

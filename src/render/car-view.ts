@@ -7,8 +7,8 @@
  * handbrake, reversing lights the reverse gear, and tread lines on the tyres turn with the
  * wheel's spin (so wheelspin and lock-up are visible).
  */
-import { WHEEL_COUNT, type CarConfig } from '../../packages/car-physics-engine/src/physics/config';
-import type { CarState } from '../../packages/car-physics-engine/src/physics/state';
+import type { CarState } from 'car-physics-engine';
+import { type CarConfig, WHEEL_COUNT } from 'car-physics-engine/model';
 
 /** Where and how the car is drawn (interpolated between two steps). */
 export interface CarPose {

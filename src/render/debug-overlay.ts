@@ -6,12 +6,8 @@
  * CG velocity shows as a cyan arrow. A text panel lists per-wheel load, slip and demand and
  * the frame statistics.
  */
-import {
-  WHEEL_COUNT,
-  WHEEL_NAMES,
-  type CarConfig,
-} from '../../packages/car-physics-engine/src/physics/config';
-import type { CarState } from '../../packages/car-physics-engine/src/physics/state';
+import type { CarState } from 'car-physics-engine';
+import { type CarConfig, WHEEL_COUNT, WHEEL_NAMES } from 'car-physics-engine/model';
 import type { CarPose } from './car-view';
 
 /** Frame figures for the debug panel. */

@@ -4,8 +4,8 @@
  * aids' activity sampled on every step: ./aid-activity) and the debug panel's. The renderer draws the `frame` record; the App keeps one FrameView for
  * its life and fills it once per frame.
  */
-import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
-import type { CarState } from '../../packages/car-physics-engine/src/physics/state';
+import type { CarState } from 'car-physics-engine';
+import type { CarConfig } from 'car-physics-engine/model';
 import { AidActivity } from './aid-activity';
 import type { CarPose } from './car-view';
 import type { DebugFrameInfo } from './debug-overlay';

@@ -2,7 +2,7 @@
  * What the HUD shows (its input, filled by the frame view), apart from the HUD that draws it, so
  * that the HUD's parts (hud-chips.ts, hud-aids.ts) can read it without importing the HUD.
  */
-import type { ModelParams } from '../../packages/car-physics-engine/src/physics/schema';
+import type { ModelParams } from 'car-physics-engine/schema';
 import type { CameraMode } from './camera';
 import type { HudAidsInfo } from './hud-aids';
 

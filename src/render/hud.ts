@@ -15,7 +15,7 @@
  * chips leave the top right corner to the Help button. Nothing the HUD draws overlaps
  * another of its parts or a touch button.
  */
-import type { ModelParams } from '../../packages/car-physics-engine/src/physics/schema';
+import type { ModelParams } from 'car-physics-engine/schema';
 import { HudAids } from './hud-aids';
 import type { HudInfo, SpeedUnit } from './hud-types';
 import type { Rect } from './rect';

@@ -8,8 +8,8 @@
  * or the pixel ratio changes, never per frame. `setRenderScale` draws at a fraction of that
  * (dynamic resolution, ./render-scale.ts), which the browser scales up to the element.
  */
-import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
-import type { CarState } from '../../packages/car-physics-engine/src/physics/state';
+import type { CarState } from 'car-physics-engine';
+import type { CarConfig } from 'car-physics-engine/model';
 import { Camera } from './camera';
 import { type CarPose, CarView, carDims } from './car-view';
 import { type DebugFrameInfo, DebugOverlay } from './debug-overlay';

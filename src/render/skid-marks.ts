@@ -8,9 +8,8 @@
  * oldest first, once per wheel, joining each wheel's consecutive segments into polylines, and
  * strokes one path per wheel and fade level: a few dozen strokes for thousands of segments.
  */
-import { WHEEL_COUNT } from '../../packages/car-physics-engine/src/physics/config';
-import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
-import type { CarState } from '../../packages/car-physics-engine/src/physics/state';
+import type { CarState } from 'car-physics-engine';
+import { type CarConfig, WHEEL_COUNT } from 'car-physics-engine/model';
 
 /** Floats per segment: x0, y0, x1, y1 (m), birth time (s), wheel index. */
 const STRIDE = 6;

@@ -3,9 +3,8 @@
  * transfer chapter): puffs from a fixed pool, so memory is bounded; when the pool is full the
  * oldest puff is reused. Puffs grow, drift and fade over their life in simulated time.
  */
-import { WHEEL_COUNT } from '../../packages/car-physics-engine/src/physics/config';
-import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
-import type { CarState } from '../../packages/car-physics-engine/src/physics/state';
+import type { CarState } from 'car-physics-engine';
+import { type CarConfig, WHEEL_COUNT } from 'car-physics-engine/model';
 import { wheelWorld } from './skid-marks';
 
 /** Options of the smoke. */

@@ -16,10 +16,7 @@
  * binary search over checkpoints kept every 256 records (the values and the byte offset there),
  * decoding at most 255 records from one.
  */
-import {
-  type Controls,
-  NO_GEAR_REQUEST,
-} from '../../packages/car-physics-engine/src/physics/state';
+import { type Controls, NO_GEAR_REQUEST } from 'car-physics-engine';
 
 /** Grid of the controls the page records, 1/65536 (steer: 9 µrad at 0.6 rad full lock). */
 export const CONTROL_GRID = 65536;

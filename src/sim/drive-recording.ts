@@ -17,15 +17,9 @@
  * goes on recording. A scenario file can be loaded (`load`): its events become records at the
  * steps the runner applies them on, so that replaying it takes the runner's steps.
  */
-import type { Controls, InitialState } from '../../packages/car-physics-engine/src/physics/state';
-import { NO_GEAR_REQUEST } from '../../packages/car-physics-engine/src/physics/state';
-import type { ParamPatch } from '../../packages/car-physics-engine/src/physics/schema';
+import { type Controls, NO_GEAR_REQUEST, type ParamPatch, type Scenario } from 'car-physics-engine';
+import { type ControlEvent, type InitialState, MAX_DURATION_S } from 'car-physics-engine/model';
 import { BRAKE, ControlCursor, ControlStream, HANDBRAKE, STEER, THROTTLE } from './control-stream';
-import {
-  MAX_DURATION_S,
-  type ControlEvent,
-  type Scenario,
-} from '../../packages/car-physics-engine/src/sim/scenario';
 
 /** A recording in the scenario file's shape (what `npm run sim` reads). */
 export interface RecordedScenario {

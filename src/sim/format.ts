@@ -3,7 +3,8 @@
  * (the channels with their units, then the rows). Numbers are written in the shortest form
  * that reads back to the same double, so the text is lossless and bit-identical across runs.
  */
-import { CHANNELS } from '../../packages/car-physics-engine/src/physics/channels';
+import { CHANNELS } from 'car-physics-engine';
+import { describedChannels } from 'car-physics-engine/schema';
 
 export type TelemetryFormat = 'csv' | 'json';
 export const TELEMETRY_FORMATS: readonly TelemetryFormat[] = ['csv', 'json'];
@@ -25,7 +26,7 @@ export class TelemetryWriter {
     } else {
       const head = {
         ...meta,
-        channels: CHANNELS.map((c) => ({ name: c.name, unit: c.unit, description: c.description })),
+        channels: describedChannels(),
       };
       const text = JSON.stringify(head, null, 1);
       // Open the object again to append the rows.

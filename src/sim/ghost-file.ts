@@ -10,7 +10,7 @@
  * with n = floor(lapTimeS / sampleDtS) + 1 samples (sample k at lap time k·sampleDtS), x and y
  * in m to the millimetre, heading in rad to 1e-4.
  */
-import { findPreset } from '../../packages/car-physics-engine/src/physics/presets';
+import { findPreset } from 'car-physics-engine/schema';
 import { MAX_TRACE_S, type PoseTrace, TRACE_DT_S } from './pose-trace';
 
 /** The `format` field of a ghost file. */

@@ -14,7 +14,7 @@
  * later snapshots (a replay re-simulates the same steps, so they stay true); a drive taken over
  * at a step forgets those after it with `truncate`.
  */
-import type { CarState } from '../../packages/car-physics-engine/src/physics/state';
+import type { CarState } from 'car-physics-engine';
 
 /** Where a state's numbers go in a snapshot: each field, with its length (0: a number). */
 interface Layout {

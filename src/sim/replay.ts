@@ -15,7 +15,7 @@
  * allocates nothing per step: each step's length reaches the host's step as a number kept
  * boxed (`StepLengths`).
  */
-import type { CarState, Controls } from '../../packages/car-physics-engine/src/physics/state';
+import type { CarState, Controls } from 'car-physics-engine';
 import type { ControlCursor } from './control-stream';
 import type { DriveRecording } from './drive-recording';
 import { Keyframes } from './keyframes';

@@ -13,20 +13,17 @@
  * Pure and DOM-free. `step` allocates nothing (a keyframe's first save clones one state, once
  * per 1000 steps per car; ./keyframes).
  */
+import type { CarParams, CarState, Controls } from 'car-physics-engine';
 import {
   type CarConfig,
   compileConfig,
-} from '../../packages/car-physics-engine/src/physics/config';
-import { type CarParams, cloneParams } from '../../packages/car-physics-engine/src/physics/schema';
-import {
-  type CarState,
-  type Controls,
-  type InitialState,
   copyState,
+  createState,
+  type InitialState,
   neutralControls,
-} from '../../packages/car-physics-engine/src/physics/state';
-import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
-import { step } from '../../packages/car-physics-engine/src/physics/step';
+  step,
+} from 'car-physics-engine/model';
+import { cloneParams } from 'car-physics-engine/schema';
 import { Keyframes } from './keyframes';
 
 /** Most shadow cars at once. */

@@ -36,14 +36,16 @@
  *
  * Outside the physics: it allocates its records freely (once per run).
  */
-import { sin as detSin } from '../../packages/car-physics-engine/src/physics/det-math';
-
-import { type CarConfig, GRAVITY_MPS2 } from '../../packages/car-physics-engine/src/physics/config';
-import { RADPS_TO_RPM } from '../../packages/car-physics-engine/src/physics/engine';
-import type { CarState, Controls } from '../../packages/car-physics-engine/src/physics/state';
-import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
-import { step } from '../../packages/car-physics-engine/src/physics/step';
-import { stepHeld } from '../../packages/car-physics-engine/src/sim/rig';
+import type { CarState, Controls } from 'car-physics-engine';
+import {
+  type CarConfig,
+  createState,
+  GRAVITY_MPS2,
+  RADPS_TO_RPM,
+  sin as detSin,
+  step,
+  stepHeld,
+} from 'car-physics-engine/model';
 
 /** S7.9: the sine's frequency, Hz. */
 export const SWD_FREQUENCY_HZ = 0.7;

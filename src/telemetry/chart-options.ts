@@ -3,8 +3,8 @@
  * and legends, the shared cursor of the time charts, and the draw hooks (./chart-markers).
  */
 import uPlot from './uplot';
-import { WHEEL_NAMES } from '../../packages/car-physics-engine/src/physics/config';
-import type { CarParams } from '../../packages/car-physics-engine/src/physics/schema';
+import type { CarParams } from 'car-physics-engine';
+import { WHEEL_NAMES } from 'car-physics-engine/model';
 import { gearLabel } from '../render/labels';
 import { type ChartState, drawMarkers, drawOperatingPoints } from './chart-markers';
 import { linePath } from './line-path';

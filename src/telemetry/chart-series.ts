@@ -3,8 +3,8 @@
  * format) and the shared palette. The drivetrain's charts (torques at the wheels, the aids)
  * take their series from the channel list, so channels added there appear by themselves. Plain data, no DOM: the benchmark reads the same columns.
  */
-import { CHANNELS } from '../../packages/car-physics-engine/src/physics/channels';
-import { GRAVITY_MPS2, WHEEL_NAMES } from '../../packages/car-physics-engine/src/physics/config';
+import { CHANNELS } from 'car-physics-engine';
+import { GRAVITY_MPS2, WHEEL_NAMES } from 'car-physics-engine/model';
 import { DEG_PER_RAD } from './reference';
 import type { ColumnSpec } from './window-reader';
 

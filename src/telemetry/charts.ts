@@ -34,7 +34,7 @@
 import uPlot from './uplot';
 import 'uplot/dist/uPlot.min.css';
 import './telemetry.css';
-import type { CarParams } from '../../packages/car-physics-engine/src/physics/schema';
+import type { CarParams } from 'car-physics-engine';
 import { ChartLinks, seriesOfChannel } from './chart-links';
 import { type ChartState, applyReference } from './chart-markers';
 import {

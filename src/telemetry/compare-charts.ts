@@ -13,7 +13,7 @@
  */
 import uPlot from './uplot';
 import 'uplot/dist/uPlot.min.css';
-import { CHANNELS, channelIndex } from '../../packages/car-physics-engine/src/physics/channels';
+import { channelIndex, CHANNELS } from 'car-physics-engine';
 import { fmt, hairlineCss } from './chart-options';
 import { type CompareRecorder, DELTA_M_COLUMN, DELTA_S_COLUMN } from './compare-recorder';
 import { OnScreen } from './on-screen';

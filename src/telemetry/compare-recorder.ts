@@ -8,8 +8,8 @@
  *
  * Pure and DOM-free; `record` allocates nothing.
  */
-import { CHANNEL_COUNT, writeSample } from '../../packages/car-physics-engine/src/physics/channels';
-import type { CarState } from '../../packages/car-physics-engine/src/physics/state';
+import { type CarState, CHANNEL_COUNT } from 'car-physics-engine';
+import { writeSample } from 'car-physics-engine/model';
 import { type PathDelta, PathTrail, pathDelta } from '../sim/path-delta';
 import { MAX_SHADOWS } from '../sim/shadow-fleet';
 import { ColumnRing } from './ring-buffer';

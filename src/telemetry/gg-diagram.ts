@@ -18,11 +18,9 @@
  * the trail is drawn as TRAIL_BANDS paths, older ones fainter; labels are built on a
  * parameter change.
  */
-import { GRAVITY_MPS2 } from '../../packages/car-physics-engine/src/physics/config';
-import { channelIndex } from '../../packages/car-physics-engine/src/physics/channels';
-import { loadSensitiveMu } from '../../packages/car-physics-engine/src/physics/magic-formula';
+import { type CarParams, channelIndex } from 'car-physics-engine';
+import { GRAVITY_MPS2, loadSensitiveMu } from 'car-physics-engine/model';
 import { MAX_PIXEL_RATIO } from '../render/canvas-fit';
-import type { CarParams } from '../../packages/car-physics-engine/src/physics/schema';
 import { TIME_CHANNEL, type TelemetryRecorder } from './recorder';
 import { chartReference } from './reference';
 import { OnScreen } from './on-screen';

@@ -17,9 +17,8 @@
  * by `mount`, which the page calls once uPlot has loaded, after its first frame, and then
  * show everything recorded since the start. Nothing here allocates per step or per frame.
  */
-import type { CarParams } from '../../packages/car-physics-engine/src/physics/schema';
-import { cloneParams } from '../../packages/car-physics-engine/src/physics/schema';
-import type { CarState } from '../../packages/car-physics-engine/src/physics/state';
+import type { CarParams, CarState } from 'car-physics-engine';
+import { cloneParams } from 'car-physics-engine/schema';
 import type { TelemetryCharts, TelemetryOptions, mountTelemetry } from './charts';
 import { GgDiagram } from './gg-diagram';
 import { type RecorderOptions, TelemetryRecorder } from './recorder';

@@ -7,13 +7,8 @@
  * The ring keeps `historyS` seconds (what the export writes); the charts show the last
  * `windowS` seconds of it (the rolling window, 10 s by default).
  */
-import {
-  CHANNEL_COUNT,
-  channelIndex,
-  writeSample,
-} from '../../packages/car-physics-engine/src/physics/channels';
-import type { CarState } from '../../packages/car-physics-engine/src/physics/state';
-import { DEFAULT_DT_S } from '../../packages/car-physics-engine/src/physics/step';
+import { type CarState, CHANNEL_COUNT, channelIndex, DEFAULT_DT_S } from 'car-physics-engine';
+import { writeSample } from 'car-physics-engine/model';
 import { TelemetryWriter } from '../sim/format';
 import { ColumnRing } from './ring-buffer';
 

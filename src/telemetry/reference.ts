@@ -9,17 +9,16 @@
  * curves are drawn at the static wheel load: the longitudinal one at the mean of the four
  * wheels, the lateral ones at the front and the rear wheels' static loads.
  */
-import { GRAVITY_MPS2, compileConfig } from '../../packages/car-physics-engine/src/physics/config';
+import type { CarParams } from 'car-physics-engine';
 import {
-  type MfCurve,
-  loadSensitiveMu,
-  mfShape,
-} from '../../packages/car-physics-engine/src/physics/magic-formula';
-import type { CarParams } from '../../packages/car-physics-engine/src/physics/schema';
-import {
+  compileConfig,
+  GRAVITY_MPS2,
   lateralStiffnessNPerRad,
+  loadSensitiveMu,
   longForceN,
-} from '../../packages/car-physics-engine/src/physics/tyre';
+  type MfCurve,
+  mfShape,
+} from 'car-physics-engine/model';
 
 /** Degrees per radian. */
 export const DEG_PER_RAD = 180 / Math.PI;

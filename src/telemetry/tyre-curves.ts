@@ -5,9 +5,8 @@
  * parameter change) and `readOperatingPoints` (per redraw) allocate nothing.
  */
 import type uPlot from 'uplot';
-import { channelIndex } from '../../packages/car-physics-engine/src/physics/channels';
-import { WHEEL_NAMES } from '../../packages/car-physics-engine/src/physics/config';
-import type { CarParams } from '../../packages/car-physics-engine/src/physics/schema';
+import { type CarParams, channelIndex } from 'car-physics-engine';
+import { WHEEL_NAMES } from 'car-physics-engine/model';
 import { type ChartReference, DEG_PER_RAD, sampleTyreCurves } from './reference';
 import type { ColumnRing } from './ring-buffer';
 

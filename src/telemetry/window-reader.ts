@@ -20,7 +20,7 @@
  * alternates between neighbours). In steady state `read` allocates nothing and hands uPlot
  * the same arrays every time.
  */
-import { channelIndex } from '../../packages/car-physics-engine/src/physics/channels';
+import { channelIndex } from 'car-physics-engine';
 import { TIME_CHANNEL, type TelemetryRecorder } from './recorder';
 
 /** One column of a group: a channel and the factor into its display unit. */

@@ -5,7 +5,7 @@
  * through ./setup-keys), time to the loop's owner.
  */
 import type { InputAction } from '../input/bindings';
-import type { CarParams } from '../../packages/car-physics-engine/src/physics/schema';
+import type { CarParams } from 'car-physics-engine';
 import type { SpeedUnit } from '../render/hud-types';
 import { runSetupKey } from './setup-keys';
 import type { SetupStore } from './setup-store';

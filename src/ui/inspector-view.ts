@@ -18,7 +18,7 @@
  * view follows the charts' cursor. (Without an IntersectionObserver, `show` typesets them all.)
  */
 import type { InspectFormula, InspectMoment, InspectStage, InspectTerm } from '../inspect/types';
-import { MODEL_CHAPTERS } from '../../packages/car-physics-engine/src/physics/presets';
+import { MODEL_CHAPTERS } from 'car-physics-engine/schema';
 
 /** What the view needs from the panel. */
 export interface MomentViewOptions {

@@ -9,17 +9,14 @@
  * the pickers' <select> values hold it; `resolveLabSetup` turns it into a setup to run.
  */
 import type { LabJobSetup } from '../lab/lab-job';
-import {
-  MODEL_CHAPTERS,
-  PRESETS,
-  findPreset,
-  presetParams,
-} from '../../packages/car-physics-engine/src/physics/presets';
-import { type CarParams, listParams } from '../../packages/car-physics-engine/src/physics/schema';
+import { type CarParams, listParams, PRESETS } from 'car-physics-engine';
 import {
   applyPatch,
+  findPreset,
+  MODEL_CHAPTERS,
   parseParamPatch,
-} from '../../packages/car-physics-engine/src/physics/validate';
+  presetParams,
+} from 'car-physics-engine/schema';
 import { changedNames } from './setup-store';
 
 /** What the lab reads of the page's setup (the SetupStore has it). */

@@ -13,7 +13,7 @@
 import { labCones } from '../lab/lab-scenery';
 import type { LabTrajectory } from '../lab/run-hooks';
 import type { LabReport } from '../lab/types';
-import { compileConfig } from '../../packages/car-physics-engine/src/physics/config';
+import { compileConfig } from 'car-physics-engine/model';
 import type { Camera, CameraFollow } from '../render/camera';
 import { carDims } from '../render/car-view';
 import { ConeLayer } from '../render/cone-layer';

@@ -13,8 +13,8 @@
  * was driven on another preset (or there is none). Clearing or importing replaces it.
  */
 import type { App } from '../app';
-import { compileConfig } from '../../packages/car-physics-engine/src/physics/config';
-import { presetParams } from '../../packages/car-physics-engine/src/physics/presets';
+import { compileConfig } from 'car-physics-engine/model';
+import { presetParams } from 'car-physics-engine/schema';
 import { carDims } from '../render/car-view';
 import { type GhostCar, GhostCarsLayer, ghostCar } from '../render/ghost-cars';
 import {

@@ -19,15 +19,18 @@
  *  - try changing: a shadow car on the lesson's setup with one parameter changed
  *    (`change:group.key=value`), from the start of the demonstration.
  */
-import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
-import { CHANNEL_COUNT, writeSample } from '../../packages/car-physics-engine/src/physics/channels';
-import type { CarParams } from '../../packages/car-physics-engine/src/physics/schema';
-import type { CarState, Controls } from '../../packages/car-physics-engine/src/physics/state';
+import {
+  type CarParams,
+  type CarState,
+  CHANNEL_COUNT,
+  type Controls,
+  type Scenario,
+} from 'car-physics-engine';
+import { type CarConfig, writeSample } from 'car-physics-engine/model';
 import { LESSONS, findLesson } from '../lessons/catalogue';
 import { type LessonResult, lessonScenario, runLesson } from '../lessons/run';
 import { TelemetryTable } from '../lessons/table';
 import type { Lesson, Quantity } from '../lessons/types';
-import type { Scenario } from '../../packages/car-physics-engine/src/sim/scenario';
 import { type SetupFile, setupToObject } from './setup-codec';
 import { setupOf } from './setup-core';
 import type { SetupStore } from './setup-store';

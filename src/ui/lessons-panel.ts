@@ -15,7 +15,7 @@
  * part of the screen, clear of the driving view and its touch buttons (lessons.css).
  */
 import { LESSONS } from '../lessons/catalogue';
-import { MODEL_CHAPTERS } from '../../packages/car-physics-engine/src/physics/presets';
+import { MODEL_CHAPTERS } from 'car-physics-engine/schema';
 import type { Lesson, Quantity } from '../lessons/types';
 import {
   CHART_IDS,

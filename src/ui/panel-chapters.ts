@@ -6,11 +6,8 @@
  */
 import type { FunctionController } from 'lil-gui';
 import type GUI from 'lil-gui';
-import {
-  MODEL_CHAPTERS,
-  type ModelChapter,
-} from '../../packages/car-physics-engine/src/physics/presets';
-import type { CarParams } from '../../packages/car-physics-engine/src/physics/schema';
+import type { CarParams } from 'car-physics-engine';
+import { MODEL_CHAPTERS, type ModelChapter } from 'car-physics-engine/schema';
 import type { PanelHost } from './panel-format';
 import { valueAt } from './param-values';
 

@@ -3,11 +3,8 @@
  * the live engine rpm marked, and a table of points to edit, add and remove.
  */
 import type GUI from 'lil-gui';
-import type {
-  CarParams,
-  CurveSpec,
-  ParamGroup,
-} from '../../packages/car-physics-engine/src/physics/schema';
+import type { CarParams } from 'car-physics-engine';
+import type { CurveSpec, ParamGroup } from 'car-physics-engine/schema';
 import { sameValue, valueAt } from './param-values';
 import { type PanelHost, type Row, errorElement } from './panel-format';
 import { MAX_PIXEL_RATIO } from '../render/canvas-fit';

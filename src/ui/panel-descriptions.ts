@@ -10,11 +10,8 @@
  * itself. The tables below name only the groups and the settings rows depend on.
  */
 import type GUI from 'lil-gui';
-import {
-  type ParamGroup,
-  type ParamSpec,
-  SCHEMA,
-} from '../../packages/car-physics-engine/src/physics/schema';
+import { type ParamGroup, type ParamSpec, SCHEMA } from 'car-physics-engine/schema';
+import { paramDescription } from 'car-physics-engine/schema';
 import type { PanelHost } from './panel-format';
 import { valueAt } from './param-values';
 import { keyForParam } from './setup-keys';
@@ -100,14 +97,13 @@ export function describeRow(
   after: HTMLElement,
   group: ParamGroup,
   key: string,
-  spec: ParamSpec,
 ): void {
   if (!isDescribedGroup(group)) return;
   const doc = host.doc;
   const desc = doc.createElement('p');
   desc.className = 'cp-desc';
   desc.id = `cp-desc-${group}-${key}-${++descriptionIds}`;
-  desc.textContent = spec.description;
+  desc.textContent = paramDescription(group, key);
   const keyLabel = keyForParam(group, key);
   if (keyLabel) {
     const kbd = doc.createElement('kbd');

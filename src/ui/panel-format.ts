@@ -5,13 +5,8 @@
  */
 import type GUI from 'lil-gui';
 import type { NumberController } from 'lil-gui';
-import type {
-  CarParams,
-  ParamGroup,
-  ParamPatch,
-  ParamSpec,
-} from '../../packages/car-physics-engine/src/physics/schema';
-import type { ValidationError } from '../../packages/car-physics-engine/src/physics/validate';
+import type { CarParams, ParamPatch, ValidationError } from 'car-physics-engine';
+import type { ParamGroup, ParamSpec } from 'car-physics-engine/schema';
 import type { SetupStore } from './setup-store';
 
 /** How a status line is shown: plain information, the app's note, or a refusal. */

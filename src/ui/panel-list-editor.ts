@@ -4,7 +4,8 @@
  */
 import type GUI from 'lil-gui';
 import type { Controller, NumberController } from 'lil-gui';
-import type { ListSpec, ParamGroup } from '../../packages/car-physics-engine/src/physics/schema';
+import type { ListSpec, ParamGroup } from 'car-physics-engine/schema';
+import { paramDescription } from 'car-physics-engine/schema';
 import { sameValue, valueAt } from './param-values';
 import { type PanelHost, type Row, errorElement, rangeText, withUnit } from './panel-format';
 
@@ -61,7 +62,7 @@ export function buildListEditor(
         .add(view, k, spec.min, spec.max, 0.01)
         .name(`${item} ${i + 1}`) as NumberController;
       c.domElement.dataset.index = String(i);
-      c.domElement.title = `${item} ${i + 1}: ${spec.description} ${rangeText(spec)}`;
+      c.domElement.title = `${item} ${i + 1}: ${paramDescription(group, key)} ${rangeText(spec)}`;
       const set = (x: number | string): boolean => {
         const next: unknown[] = [...list()];
         next[i] = x;

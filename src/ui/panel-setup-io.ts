@@ -3,7 +3,9 @@
  * and the setup file's export and import (the scenario format's `preset` and `params`).
  */
 import type GUI from 'lil-gui';
-import { PRESETS, findPreset } from '../../packages/car-physics-engine/src/physics/presets';
+import { PRESETS } from 'car-physics-engine';
+import { findPreset } from 'car-physics-engine/schema';
+import { presetNotes } from 'car-physics-engine/schema';
 import { downloadText } from '../telemetry/download';
 import type { PanelHost } from './panel-format';
 import {
@@ -139,7 +141,8 @@ export function buildSetupFolder(
     view.preset = host.presetId;
     chooser.updateDisplay();
     const preset = findPreset(host.presetId);
-    chooser.domElement.title = preset ? `${preset.description}\n\nSource: ${preset.source}` : '';
+    const notes = preset ? presetNotes(preset.id) : null;
+    chooser.domElement.title = notes ? `${notes.description}\n\nSource: ${notes.source}` : '';
     const paths = changedPaths(host.store.setup);
     const labels = paths.map((p) => host.labelOf(p));
     changes.textContent =

@@ -20,21 +20,16 @@
  * The panel only builds DOM inside the container it is handed; it reads no URL and no storage.
  */
 import GUI, { type Controller, type NumberController } from 'lil-gui';
+import { type CarParams, type ParamPatch, ValidationError } from 'car-physics-engine';
+import { type CarConfig, compileConfig, curveTorqueNm } from 'car-physics-engine/model';
 import {
-  type CarConfig,
-  compileConfig,
-} from '../../packages/car-physics-engine/src/physics/config';
-import { curveTorqueNm } from '../../packages/car-physics-engine/src/physics/engine';
-import {
-  type CarParams,
-  type ParamGroup,
-  type ParamPatch,
-  type ParamSpec,
-  PARAM_GROUPS,
-  SCHEMA,
   cloneParams,
-} from '../../packages/car-physics-engine/src/physics/schema';
-import { ValidationError } from '../../packages/car-physics-engine/src/physics/validate';
+  PARAM_GROUPS,
+  type ParamGroup,
+  type ParamSpec,
+  SCHEMA,
+} from 'car-physics-engine/schema';
+import { paramDescription } from 'car-physics-engine/schema';
 import { buildChapterControls } from './panel-chapters';
 import { buildCurveEditor } from './panel-curve-editor';
 import { addGroupIntro, describeRow } from './panel-descriptions';
@@ -288,7 +283,7 @@ class ParamPanel implements Panel, PanelHost {
 
   tooltip(group: ParamGroup, key: string, spec: ParamSpec): string {
     const preset = showValue(spec, valueAt(this.presetParams, group, key));
-    return `${withUnit(spec.label, spec.unit)} (${group}.${key})\n${spec.description}\n${rangeText(spec)}\nPreset value: ${preset}.`;
+    return `${withUnit(spec.label, spec.unit)} (${group}.${key})\n${paramDescription(group, key)}\n${rangeText(spec)}\nPreset value: ${preset}.`;
   }
 
   setStatus(lines: readonly string[], kind: NoteKind): void {
@@ -427,7 +422,7 @@ class ParamPanel implements Panel, PanelHost {
     c.domElement.appendChild(reset);
     const error = errorElement(this.doc);
     c.domElement.after(error);
-    describeRow(this, c.domElement, error, group, key, spec);
+    describeRow(this, c.domElement, error, group, key);
 
     const name = `${group}.${key}`;
     const row: Row = {

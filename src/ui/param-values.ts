@@ -2,7 +2,7 @@
  * Small helpers over parameter values shared by the setup codec, the store and the panel:
  * a value is a number, boolean or string, a list of numbers, or a curve of [x, y] points.
  */
-import type { CarParams } from '../../packages/car-physics-engine/src/physics/schema';
+import type { CarParams } from 'car-physics-engine';
 
 /** A deep copy of a parameter value (arrays copied, scalars as they are). */
 export function cloneValue<T>(v: T): T {

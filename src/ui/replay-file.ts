@@ -6,9 +6,8 @@
  * step. Every refusal names the field, the value and what is allowed; nothing is applied
  * here. Pure and DOM-free.
  */
-import { DEFAULT_PRESET } from '../../packages/car-physics-engine/src/physics/presets';
-import { ValidationError, show } from '../../packages/car-physics-engine/src/physics/validate';
-import { type Scenario, parseScenario } from '../../packages/car-physics-engine/src/sim/scenario';
+import { DEFAULT_PRESET, parseScenario, type Scenario, ValidationError } from 'car-physics-engine';
+import { show } from 'car-physics-engine/schema';
 import { type SetupFile, decodeSetupObject, setupOf, setupToObject } from './setup-codec';
 
 /** A recording read and checked, ready for `app.loadRecording(scenario, file)`. */

@@ -17,16 +17,8 @@
  * are read too); choices as their option; lists comma-separated; curves as `x:y` pairs
  * comma-separated. Only changes from the preset are written, in schema order.
  */
-import {
-  type ParamPatch,
-  type ParamSpec,
-  listParams,
-} from '../../packages/car-physics-engine/src/physics/schema';
-import {
-  isPlainObject,
-  show,
-  specOf,
-} from '../../packages/car-physics-engine/src/physics/validate';
+import { listParams, type ParamPatch } from 'car-physics-engine';
+import { isPlainObject, type ParamSpec, show, specOf } from 'car-physics-engine/schema';
 import {
   Collector,
   type DecodedSetup,

@@ -4,26 +4,24 @@
  * it left out the rest. Pure and DOM-free; never throws on what it is given.
  */
 import {
-  DEFAULT_PRESET,
-  PRESETS,
-  findPreset,
-  presetParams,
-} from '../../packages/car-physics-engine/src/physics/presets';
-import {
   type CarParams,
-  type ParamPatch,
-  PARAM_GROUPS,
-  SCHEMA,
+  DEFAULT_PRESET,
   listParams,
-} from '../../packages/car-physics-engine/src/physics/schema';
-import {
+  type ParamPatch,
+  PRESETS,
   ValidationError,
+} from 'car-physics-engine';
+import {
   applyPatch,
   checkValue,
   fail,
+  findPreset,
+  PARAM_GROUPS,
+  presetParams,
+  SCHEMA,
   show,
   specOf,
-} from '../../packages/car-physics-engine/src/physics/validate';
+} from 'car-physics-engine/schema';
 import { cloneValue, sameValue, valueAt } from './param-values';
 
 /** The current setup: a preset and the changes from it. */

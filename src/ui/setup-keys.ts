@@ -8,14 +8,8 @@
  * cannot disagree.
  */
 import { type InputAction, KEY_BINDINGS } from '../input/bindings';
-import {
-  type ParamGroup,
-  type ParamPatch,
-  type ParamSpec,
-  SCHEMA,
-} from '../../packages/car-physics-engine/src/physics/schema';
-import type { CarParams } from '../../packages/car-physics-engine/src/physics/schema';
-import { ValidationError } from '../../packages/car-physics-engine/src/physics/validate';
+import { type CarParams, type ParamPatch, ValidationError } from 'car-physics-engine';
+import { type ParamGroup, type ParamSpec, SCHEMA } from 'car-physics-engine/schema';
 import { valueAt } from './param-values';
 import type { SetupStore } from './setup-store';
 

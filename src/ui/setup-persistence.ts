@@ -24,11 +24,8 @@
  * The encoding and every check of untrusted input are the codec's (./setup-codec); this
  * module never throws on what it reads.
  */
-import {
-  DEFAULT_PRESET,
-  MODEL_CHAPTERS,
-  PRESETS,
-} from '../../packages/car-physics-engine/src/physics/presets';
+import { DEFAULT_PRESET, PRESETS } from 'car-physics-engine';
+import { MODEL_CHAPTERS } from 'car-physics-engine/schema';
 import {
   type DecodedSetup,
   type Setup,

@@ -14,17 +14,8 @@
  * leaves every parameter and the preset as they were is still announced (a reset to the
  * preset the user is on says so), but with `changed` empty.
  */
-import { presetParams } from '../../packages/car-physics-engine/src/physics/presets';
-import {
-  type CarParams,
-  type ParamPatch,
-  cloneParams,
-  listParams,
-} from '../../packages/car-physics-engine/src/physics/schema';
-import {
-  applyPatch,
-  parseParamPatch,
-} from '../../packages/car-physics-engine/src/physics/validate';
+import { type CarParams, listParams, type ParamPatch } from 'car-physics-engine';
+import { applyPatch, cloneParams, parseParamPatch, presetParams } from 'car-physics-engine/schema';
 import { sameValue, valueAt } from './param-values';
 import { type DecodedSetup, type IgnoredPart, type Setup, setupOf } from './setup-core';
 

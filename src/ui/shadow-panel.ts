@@ -9,7 +9,8 @@
  * changed (a parameter and a value); the choices are the lab's (./lab-setups). At most
  * MAX_SHADOWS: the button then disables and the line under it says why.
  */
-import { MODEL_CHAPTERS, PRESETS } from '../../packages/car-physics-engine/src/physics/presets';
+import { PRESETS } from 'car-physics-engine';
+import { MODEL_CHAPTERS } from 'car-physics-engine/schema';
 import { MAX_SHADOWS } from '../sim/shadow-fleet';
 import { type LabSetupSource, changeChoiceId, labNumberParams, shortName } from './lab-setups';
 import { chapterIndex } from './panel-chapters';

@@ -27,8 +27,8 @@ describe('the car-physics-engine package', () => {
       readFileSync(join(project, 'node_modules/car-physics-engine/package.json'), 'utf8'),
     );
     expect(pkg.sideEffects).toBe(false);
-    expect(Object.keys(pkg.exports)).toEqual(['.', './schema', './package.json']);
-    for (const entry of ['.', './schema']) {
+    expect(Object.keys(pkg.exports)).toEqual(['.', './schema', './model', './package.json']);
+    for (const entry of ['.', './schema', './model']) {
       const e = pkg.exports[entry];
       expect(
         readFileSync(join(project, 'node_modules/car-physics-engine', e.types), 'utf8'),

@@ -4,12 +4,11 @@
  * node16 and nodenext (the declarations' own imports must resolve under each).
  */
 import { execFileSync } from 'node:child_process';
-import { mkdtempSync, writeFileSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join, resolve } from 'node:path';
+import { writeFileSync } from 'node:fs';
+import { join } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
+import { ROOT, packEngine, projectWith } from './helpers';
 
-const root = resolve(import.meta.dirname, '../..');
 let project = '';
 
 const GAME = `import { createCar, CHANNELS, lerpPose, createPose, poseOf, type Controls } from 'car-physics-engine';
@@ -31,20 +30,8 @@ export const out = [pose.xM, row[0], locked, n];
 `;
 
 beforeAll(() => {
-  const dest = mkdtempSync(join(tmpdir(), 'engine-types-pack-'));
-  const out = execFileSync('npm', ['run', '-s', 'pack:engine', '--', dest], {
-    cwd: root,
-    encoding: 'utf8',
-  });
-  const tarball = out.trim().split('\n').pop()!;
-  project = mkdtempSync(join(tmpdir(), 'engine-types-'));
-  writeFileSync(
-    join(project, 'package.json'),
-    JSON.stringify({ name: 'a-ts-game', private: true, type: 'module' }),
-  );
-  execFileSync('npm', ['install', '--offline', '--no-audit', '--no-fund', '--silent', tarball], {
-    cwd: project,
-  });
+  // Packed once for every package test file (./helpers.ts): pack:engine empties the dist folder.
+  project = projectWith(packEngine(), 'a-ts-game');
   writeFileSync(join(project, 'game.ts'), GAME);
 }, 180_000);
 
@@ -72,7 +59,7 @@ describe('the package’s types', () => {
       writeFileSync(join(project, `tsconfig.${resolution}.json`), JSON.stringify(config));
       let output = '';
       try {
-        execFileSync(join(root, 'node_modules/.bin/tsc'), ['-p', `tsconfig.${resolution}.json`], {
+        execFileSync(join(ROOT, 'node_modules/.bin/tsc'), ['-p', `tsconfig.${resolution}.json`], {
           cwd: project,
           encoding: 'utf8',
         });

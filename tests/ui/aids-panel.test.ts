@@ -6,7 +6,8 @@
  * go to the store, and bad input keeps the old value with a message.
  */
 import { afterEach, beforeEach, describe, expect, test } from 'vitest';
-import { SCHEMA, type ParamSpec } from '../../packages/car-physics-engine/src/physics/schema';
+import { SCHEMA } from '../../packages/car-physics-engine/src/physics/schema';
+import { paramDescription } from '../../packages/car-physics-engine/src/physics/schema-text';
 import { type Panel, mountPanel } from '../../src/ui/panel';
 import { appliesWhen } from '../../src/ui/panel-descriptions';
 import { SetupStore, type SetupChange } from '../../src/ui/setup-store';
@@ -66,10 +67,10 @@ describe('the aids group', () => {
   });
 
   test('shows every parameter’s description under its row, tied to its control', () => {
-    for (const [key, spec] of Object.entries(SCHEMA.aids) as [string, ParamSpec][]) {
+    for (const key of Object.keys(SCHEMA.aids)) {
       const name = `aids.${key}`;
       const desc = descriptionOf(name);
-      expect(desc.textContent, name).toContain(spec.description);
+      expect(desc.textContent, name).toContain(paramDescription('aids', key));
       const control = row(name).querySelector('input, select')!;
       expect(control.getAttribute('aria-describedby'), name).toBe(desc.id);
       expect(container.querySelectorAll(`[id="${desc.id}"]`)).toHaveLength(1);

@@ -11,6 +11,7 @@ import {
   defaultParams,
   listParams,
 } from '../../packages/car-physics-engine/src/physics/schema';
+import { paramDescription } from '../../packages/car-physics-engine/src/physics/schema-text';
 import { type Panel, type PanelOptions, mountPanel } from '../../src/ui/panel';
 import { type Setup, decodeSetupObject, setupToObject } from '../../src/ui/setup-codec';
 import { SetupStore } from '../../src/ui/setup-store';
@@ -151,7 +152,7 @@ describe('built from the schema', () => {
           : el.querySelector('.lil-name')!.textContent;
       expect(shown).toContain(spec.label);
       if (spec.kind !== 'curve') expect(shown).toContain(label);
-      expect(title).toContain(spec.description);
+      expect(title).toContain(paramDescription(group, key));
       if (spec.kind === 'number') {
         expect(title).toContain(`Range ${spec.min} to ${spec.max}`);
         expect(title).toContain(`Preset value: ${String(spec.default)}`);

@@ -8,6 +8,7 @@ import {
   presetParams,
 } from '../../packages/car-physics-engine/src/physics/presets';
 import { defaultParams } from '../../packages/car-physics-engine/src/physics/schema';
+import { presetNotes } from '../../packages/car-physics-engine/src/physics/preset-text';
 import {
   applyPatch,
   checkParamRelations,
@@ -71,8 +72,8 @@ describe('presets', () => {
     }
     for (const p of PRESETS) {
       expect(p.name.length).toBeGreaterThan(0);
-      expect(p.description.length).toBeGreaterThan(20);
-      expect(p.source.length).toBeGreaterThan(40);
+      expect(presetNotes(p.id).description.length).toBeGreaterThan(20);
+      expect(presetNotes(p.id).source.length).toBeGreaterThan(40);
     }
   });
 

@@ -110,9 +110,7 @@ describe('aid keys', () => {
 
 describe('setup key patches', () => {
   it('a boolean flips, a choice steps round its options', () => {
-    expect(
-      nextValue({ kind: 'boolean', label: '', unit: '', description: '', default: false }, false),
-    ).toBe(true);
+    expect(nextValue({ kind: 'boolean', label: '', unit: '', default: false }, false)).toBe(true);
     const p = defaultParams();
     const diff = SETUP_KEYS.find((k) => k.key === 'differential')!;
     p.drivetrain.differential = 'limitedSlip';

@@ -13,6 +13,6 @@ export type { CarParams, ParamPatch } from '../physics/schema';
 export { type CarState, type Controls, MIN_WHEEL_GRIP, NO_GEAR_REQUEST } from '../physics/state';
 export { DEFAULT_DT_S, MAX_DT_S, MIN_DT_S } from '../physics/step';
 export { ValidationError } from '../physics/validate';
-export { FixedStepLoop, type LoopOptions, defaultLoopOptions } from '../sim/loop';
+export { FixedStepLoop, FrameStats, type LoopOptions, defaultLoopOptions } from '../sim/loop';
 export { runScenario } from '../sim/runner';
 export { type Scenario, parseScenario } from '../sim/scenario';

@@ -1,66 +1,60 @@
 /**
- * Telemetry channels: the names, units and meanings shared by the CLI's CSV/JSON and the
- * page's graphs. Names are a public contract (scenario users read these columns).
+ * Telemetry channels: the names and units shared by the CLI's CSV/JSON and the page's graphs.
+ * Names are a public contract (scenario users read these columns). What each one means, in
+ * words, is in ./channel-text.ts (kept apart so that a program stepping a car does not carry
+ * the text).
  */
 import { FL, FR, RL, RR } from './config';
 import type { CarState } from './state';
 
+/** A channel: its name (a column of the CLI's CSV) and its unit ('' for a pure number). */
 export interface ChannelSpec {
   readonly name: string;
   readonly unit: string;
-  readonly description: string;
 }
 
-const ch = (name: string, unit: string, description: string): ChannelSpec => ({
-  name,
-  unit,
-  description,
-});
+const ch = (name: string, unit: string): ChannelSpec => ({ name, unit });
 
-const perWheel = (prefix: string, unit: string, what: string): ChannelSpec[] =>
-  (['FL', 'FR', 'RL', 'RR'] as const).map((w) => ch(`${prefix}${w}`, unit, `${what}, ${w}`));
+const perWheel = (prefix: string, unit: string): ChannelSpec[] =>
+  (['FL', 'FR', 'RL', 'RR'] as const).map((w) => ch(`${prefix}${w}`, unit));
 
 /** Every channel, in column order. `writeSample` writes them in exactly this order. */
 export const CHANNELS: readonly ChannelSpec[] = [
-  ch('t', 's', 'simulated time'),
-  ch('x', 'm', 'position east'),
-  ch('y', 'm', 'position north'),
-  ch('heading', 'rad', 'heading, counter-clockwise from east (not wrapped)'),
-  ch('vLong', 'm/s', 'forward velocity (body frame)'),
-  ch('vLat', 'm/s', 'leftward velocity (body frame)'),
-  ch('speed', 'm/s', 'speed |v|'),
-  ch('yawRate', 'rad/s', 'yaw rate, counter-clockwise positive'),
-  ch('accelLong', 'm/s²', 'forward acceleration of the CG, dvLong/dt − vLat·r'),
-  ch('accelLat', 'm/s²', 'leftward acceleration of the CG, dvLat/dt + vLong·r'),
-  ch('steerAngle', 'rad', 'front wheel angle δ, + left'),
-  ch('throttle', '', 'throttle as applied, 0…1'),
-  ch('brake', '', 'brake as applied, 0…1'),
-  ch('handbrake', '', 'handbrake as applied, 0…1'),
-  ch('gear', '', 'gear: −1 reverse, 0 neutral, 1…n'),
-  ch('engineRpm', 'rpm', 'engine speed'),
-  ...perWheel('load', 'N', 'vertical load'),
-  ch('loadFront', 'N', 'front axle load'),
-  ch('loadRear', 'N', 'rear axle load'),
-  ...perWheel('slipRatio', '', 'slip ratio (ω·r − v)/max(|v|, floor)'),
-  ch('slipAngleFront', 'rad', 'front axle slip angle'),
-  ch('slipAngleRear', 'rad', 'rear axle slip angle'),
-  ...perWheel('wheelOmega', 'rad/s', 'wheel spin'),
-  ...perWheel('forceLong', 'N', 'tyre force along the wheel'),
-  ...perWheel('forceLat', 'N', 'tyre force across the wheel, + left'),
-  ...perWheel('grip', '', 'tyre demand as a fraction of μ·W (> 1: sliding)'),
-  ch('driveForce', 'N', 'total drive force at the contact patches before the grip limit'),
-  ch('dragForce', 'N', 'aerodynamic drag along the body x axis'),
-  ch('rollingForce', 'N', 'rolling resistance along the body x axis'),
-  ...perWheel('brakeTorque', 'N·m', 'brake torque after the aids'),
-  ...perWheel('driveTorque', 'N·m', 'drive torque after the aids and differentials'),
-  ch('absActive', '', 'how much ABS acts, 0…1'),
-  ch('tcsActive', '', 'how much traction control acts, 0…1'),
-  ch('escActive', '', 'how much stability control acts, 0…1'),
-  ch(
-    'clutchSlipRpm',
-    'rpm',
-    'engine rpm − gearbox input rpm (0 locked, in neutral, or without engine inertia)',
-  ),
+  ch('t', 's'),
+  ch('x', 'm'),
+  ch('y', 'm'),
+  ch('heading', 'rad'),
+  ch('vLong', 'm/s'),
+  ch('vLat', 'm/s'),
+  ch('speed', 'm/s'),
+  ch('yawRate', 'rad/s'),
+  ch('accelLong', 'm/s²'),
+  ch('accelLat', 'm/s²'),
+  ch('steerAngle', 'rad'),
+  ch('throttle', ''),
+  ch('brake', ''),
+  ch('handbrake', ''),
+  ch('gear', ''),
+  ch('engineRpm', 'rpm'),
+  ...perWheel('load', 'N'),
+  ch('loadFront', 'N'),
+  ch('loadRear', 'N'),
+  ...perWheel('slipRatio', ''),
+  ch('slipAngleFront', 'rad'),
+  ch('slipAngleRear', 'rad'),
+  ...perWheel('wheelOmega', 'rad/s'),
+  ...perWheel('forceLong', 'N'),
+  ...perWheel('forceLat', 'N'),
+  ...perWheel('grip', ''),
+  ch('driveForce', 'N'),
+  ch('dragForce', 'N'),
+  ch('rollingForce', 'N'),
+  ...perWheel('brakeTorque', 'N·m'),
+  ...perWheel('driveTorque', 'N·m'),
+  ch('absActive', ''),
+  ch('tcsActive', ''),
+  ch('escActive', ''),
+  ch('clutchSlipRpm', 'rpm'),
 ];
 
 /** Number of channels (the width of one sample). */

@@ -1,6 +1,7 @@
 /**
  * The kinds of parameter the schema holds (schema.ts), and their constructors. Every spec
- * carries its label, unit, default, range, UI step and a description.
+ * carries its label, unit, default, range and UI step; its description, in words, is in
+ * ./schema-text.ts (kept apart so that a program stepping a car does not carry the text).
  */
 
 /** A number with a unit, a closed range and a UI step. */
@@ -8,7 +9,6 @@ export interface NumberSpec {
   readonly kind: 'number';
   readonly label: string;
   readonly unit: string;
-  readonly description: string;
   readonly default: number;
   readonly min: number;
   readonly max: number;
@@ -20,7 +20,6 @@ export interface BooleanSpec {
   readonly kind: 'boolean';
   readonly label: string;
   readonly unit: '';
-  readonly description: string;
   readonly default: boolean;
 }
 
@@ -29,7 +28,6 @@ export interface ChoiceSpec<T extends string = string> {
   readonly kind: 'choice';
   readonly label: string;
   readonly unit: '';
-  readonly description: string;
   readonly options: readonly T[];
   readonly default: T;
 }
@@ -39,7 +37,6 @@ export interface ListSpec {
   readonly kind: 'list';
   readonly label: string;
   readonly unit: string;
-  readonly description: string;
   readonly default: readonly number[];
   readonly min: number;
   readonly max: number;
@@ -54,7 +51,6 @@ export interface CurveSpec {
   readonly unit: string;
   readonly xUnit: string;
   readonly yUnit: string;
-  readonly description: string;
   readonly default: readonly (readonly [number, number])[];
   readonly xMin: number;
   readonly xMax: number;
@@ -73,20 +69,17 @@ export const num = (
   min: number,
   max: number,
   step: number,
-  description: string,
-): NumberSpec => ({ kind: 'number', label, unit, default: dflt, min, max, step, description });
+): NumberSpec => ({ kind: 'number', label, unit, default: dflt, min, max, step });
 
-export const bool = (label: string, dflt: boolean, description: string): BooleanSpec => ({
+export const bool = (label: string, dflt: boolean): BooleanSpec => ({
   kind: 'boolean',
   label,
   unit: '',
   default: dflt,
-  description,
 });
 
 export const choice = <T extends string>(
   label: string,
   options: readonly T[],
   dflt: NoInfer<T>,
-  description: string,
-): ChoiceSpec<T> => ({ kind: 'choice', label, unit: '', options, default: dflt, description });
+): ChoiceSpec<T> => ({ kind: 'choice', label, unit: '', options, default: dflt });
