@@ -97,7 +97,8 @@ export default tseslint.config(
     },
   },
   {
-    // The physics is pure: no DOM, no clock, no randomness (README, Architecture: packages/car-physics-engine/src/physics/).
+    // The physics is pure: no DOM, no clock, no randomness (docs/architecture.md:
+    // packages/car-physics-engine/src/physics/).
     // The sine with dwell's steering is a control the step reads, so it is held to the same rule,
     // and so are the determinism drives' scripts and hash, which every engine must compute alike,
     // and the engine package's car (packages/car-physics-engine/src/engine), whose impulses and events a game's replay needs
@@ -117,7 +118,7 @@ export default tseslint.config(
         { object: 'performance', property: 'now', message: 'The physics has no clock.' },
         // Bit-identical in every engine and on every CPU: ECMAScript leaves these functions
         // implementation-approximated; det-math.ts has atan, atan2, sin and cos in plain
-        // arithmetic (README, Determinism).
+        // arithmetic (docs/model.md#determinism).
         ...NO_APPROXIMATED_MATH,
       ],
       'no-restricted-syntax': ['error', NO_POWER],
@@ -125,7 +126,7 @@ export default tseslint.config(
   },
   {
     // The lab's drivers write the controls the step reads, so they are held to the physics'
-    // determinism rule too (README, Determinism); its scenery only draws cones.
+    // determinism rule too (docs/model.md#determinism); its scenery only draws cones.
     files: ['src/lab/**/*.ts'],
     ignores: ['src/lab/lab-scenery.ts'],
     rules: {

@@ -367,14 +367,14 @@ export interface PageHook extends SandboxHook {
   /** The shadow cars now, in order (empty with none). */
   readonly shadows: readonly ShadowHookEntry[];
   /**
-   * The equation inspector's open moment (README, "The equation inspector") as a plain object,
+   * The equation inspector's open moment (docs/page.md#the-equation-inspector) as a plain object,
    * `{ timeS, dtS, stages: [{ id, chapter, chapterNumber, title, active, note?, formulas:
    * [{ tex, expr, result, terms, note? }] }] }` with `result` and `terms` `{ symbol, tex, key,
    * value, unit, label }`; null when the inspector is closed (or loading) or has no step.
    */
   inspect(): InspectMoment | null;
   /**
-   * The lessons (README, Lessons): `list()`, `open(id)`, `play()` (as fast as the page can) and
+   * The lessons (docs/lessons.md): `list()`, `open(id)`, `play()` (as fast as the page can) and
    * `state()` → `{ id, step, prediction, measured, tolerance, passed, done, open }`; null without.
    * Unlike the rest of the hook, `open` and `play` act (as the lessons' buttons do).
    */

@@ -23,8 +23,13 @@ import {
   type Scenario,
   ValidationError,
 } from 'car-physics-engine';
-import { type ParamSpec, presetParams } from 'car-physics-engine/schema';
-import { describedChannels, paramDescription, presetNotes } from 'car-physics-engine/schema';
+import {
+  describedChannels,
+  type ParamSpec,
+  paramDescription,
+  presetNotes,
+  presetParams,
+} from 'car-physics-engine/schema';
 import { type TelemetryFormat, TELEMETRY_FORMATS, TelemetryWriter } from '../sim/format';
 
 const USAGE = `usage: npm run sim -- SCENARIO.json [--format csv|json] [--out FILE] [--every N]

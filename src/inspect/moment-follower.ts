@@ -1,6 +1,7 @@
 /**
- * Which moment the equation inspector shows, and the last one it computed (README, "The equation
- * inspector"). The step is the car's (`recording.stepCount`: the last step driven when paused
+ * Which moment the equation inspector shows, and the last one it computed
+ * (docs/page.md#the-equation-inspector). The step is the car's (`recording.stepCount`: the last
+ * step driven when paused
  * live, the replay's position in a replay) or, while the charts' time cursor is on a sample, the
  * step of the recording that ends nearest that sample's time. Its moment is re-simulated from the
  * replay's keyframes as ./recorded-moment.ts does (the last keyframe before the step, then the

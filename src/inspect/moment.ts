@@ -1,5 +1,5 @@
 /**
- * The equation inspector's moment (README, "The equation inspector"): steps a copy of the car
+ * The equation inspector's moment (docs/page.md#the-equation-inspector): steps a copy of the car
  * once, from the state before the moment, with the controls and step length of the moment, and
  * reads the numbers of every stage from the step's own working record and the car after it.
  * Nothing here computes the physics a second time: the formulas show how the step's numbers

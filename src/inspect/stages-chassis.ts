@@ -65,7 +65,7 @@ export function loadsStage(m: MomentContext): InspectStage {
     loadF,
     'min(max(c / L * W - h / L * m * a_x, 0), W)',
     [c, T.of(L), T.of(W), h, mass, ax],
-    'Lecture eq. 9, with the previous step’s acceleration (README, Model notes, erratum 9); kept in [0, W].',
+    'Lecture eq. 9, with the previous step’s acceleration (docs/model.md#errata-and-sources, erratum 9); kept in [0, W].',
   );
   const Wr = f(loadR, 'W - W_f', [T.of(W), T.of(Wf)], 'Lecture eq. 10: the rest of the weight.');
   const lam = f(
@@ -428,7 +428,7 @@ export function bodyStage(m: MomentContext): InspectStage {
       T.step('M_z', 'M_z', 'yawMoment', 0, 'N·m', 'yaw moment about the CG'),
       `${moment}${pullM}`,
       [...fx, ...fy, delta, b, c, half, ...pullTerms],
-      'τ = x·F_y − y·F_x at each contact patch (README, Model notes, erratum 6).',
+      'τ = x·F_y − y·F_x at each contact patch (docs/model.md#errata-and-sources, erratum 6).',
     );
     const fromForces = derived(
       T.step(

@@ -103,7 +103,7 @@ export function driveStage(m: MomentContext): InspectStage {
       chapterNumber: 3,
       title: 'Engine and drive torque',
       active: true,
-      note: 'The engine spins on its own behind a clutch (engine inertia > 0, beyond the lecture): its torque is integrated with its inertia and the clutch’s slip (README, clutch). The differentials stage shows what each wheel got.',
+      note: 'The engine spins on its own behind a clutch (engine inertia > 0, beyond the lecture): its torque is integrated with its inertia and the clutch’s slip (docs/model.md#engine-inertia-and-the-clutch). The differentials stage shows what each wheel got.',
       formulas: [
         f(T.chan('F_d', 'F_{drive}', 'driveForce', 'N', 'drive force'), 'T_d / R', [Tgot, rr]),
       ],
@@ -232,7 +232,7 @@ function askedFormulas(m: MomentContext, gear: number): InspectFormula[] {
     T.step('n_c', 'n_c', 'coupledRpm', e.coupledRpm, 'rpm', 'crank speed the wheels impose'),
     'omega_d * x * K',
     [T.of(om), T.of(ratio), K],
-    'Lecture: rpm = ω_wheel·x_g·x_d·60/2π (README, Model notes, erratum 3: the lecture lacks the 60/2π).',
+    'Lecture: rpm = ω_wheel·x_g·x_d·60/2π (docs/model.md#errata-and-sources, erratum 3: the lecture lacks the 60/2π).',
   );
   const idle = T.param('n_idle', 'n_{idle}', 'engine.idleRpm', 'rpm', 'idle');
   const red = T.param('n_red', 'n_{red}', 'engine.redlineRpm', 'rpm', 'redline');
@@ -339,7 +339,7 @@ export function differentialsStage(m: MomentContext): InspectStage {
     title: 'Differentials and clutch',
     active: on,
     note: on
-      ? `Axle differential: ${d.differential}; layout ${d.layout}${d.layout === 'awd' ? `, centre ${d.centreDifferential}` : ''}${x.spinning ? '; an engine with inertia behind a clutch' : ''}. A locked or limited-slip differential moves torque between its wheels to hold them together (README, differentials).`
+      ? `Axle differential: ${d.differential}; layout ${d.layout}${d.layout === 'awd' ? `, centre ${d.centreDifferential}` : ''}${x.spinning ? '; an engine with inertia behind a clutch' : ''}. A locked or limited-slip differential moves torque between its wheels to hold them together (docs/model.md#differentials).`
       : 'Open differentials: each driven wheel gets its share of the drive torque, whatever its grip.',
     formulas,
   };

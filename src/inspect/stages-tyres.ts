@@ -110,7 +110,7 @@ export function slipAnglesStage(m: MomentContext): InspectStage {
         aF0,
         'atan2(v_af, max(abs(v_lf), v_0))',
         [T.of(across), T.of(along), floor],
-        'The angle between the wheel’s heading and its velocity (README, Model notes, erratum 5: atan2(v_y + r·b, |v_x|) − δ, in the wheel’s frame).',
+        'The angle between the wheel’s heading and its velocity (docs/model.md#errata-and-sources, erratum 5: atan2(v_y + r·b, |v_x|) − δ, in the wheel’s frame).',
       ),
       f(aR0, 'atan2(v_ar, max(abs(v_x), v_0))', [T.of(acrossR), vx, floor]),
     );
@@ -313,7 +313,7 @@ export function wheelsStage(m: MomentContext): InspectStage {
         ),
         'C_t / (max(abs(v), v_0) * (mu * g)) * (omega_s * R - v)',
         [ct, v, floor, mu, g, om, rr],
-        'The slip ratio (ω·r − v)/max(|v|, v_0) times the traction stiffness C_t, as a fraction of μ·W (README, Model notes, errata 1, 2).',
+        'The slip ratio (ω·r − v)/max(|v|, v_0) times the traction stiffness C_t, as a fraction of μ·W (docs/model.md#errata-and-sources, errata 1, 2).',
       );
       formulas.push(sx);
       if (circle) {
@@ -343,7 +343,7 @@ export function wheelsStage(m: MomentContext): InspectStage {
             Fs,
             'mu * g * W * min(max(s_x, -1), 1)',
             [mu, g, load, T.of(sx)],
-            'Lecture: F_long = C_t·σ·W, clamped at μ·W (README, Model notes, erratum 1).',
+            'Lecture: F_long = C_t·σ·W, clamped at μ·W (docs/model.md#errata-and-sources, erratum 1).',
           ),
         );
       }

@@ -1,6 +1,6 @@
 /**
  * The equation inspector's moment: one physics step, stage by stage in the order the step runs,
- * each formula with every symbol's number (docs: README, "The equation inspector").
+ * each formula with every symbol's number (docs: docs/page.md#the-equation-inspector).
  *
  * A formula's `expr` is a small machine-readable form of its right-hand side (expr.ts): numbers,
  * the terms' symbols, + − × ÷ (written + - * /), parentheses, and the functions sqrt, abs, min,

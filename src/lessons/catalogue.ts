@@ -1,6 +1,6 @@
 /**
  * The lessons, one per chapter of the lecture (1–7) and one each for the differentials and the
- * driver's aids (README, "Lessons"). Each prediction is the chapter's formula evaluated for the
+ * driver's aids (docs/lessons.md). Each prediction is the chapter's formula evaluated for the
  * demonstration's parameters (the learner's setup with the lesson's switches), never fixed text;
  * each tolerance says which of the formula's assumptions the step does not make.
  */
@@ -115,7 +115,7 @@ export const LESSONS: readonly Lesson[] = [
     },
     tolerance: {
       relative: 0.005,
-      why: 'The loads take the acceleration of the step before (README, erratum 9), when the speed and so the drag were a step’s worth higher.',
+      why: 'The loads take the acceleration of the step before (docs/model.md#errata-and-sources, erratum 9), when the speed and so the drag were a step’s worth higher.',
     },
     task: {
       text: 'Brake from above 15 m/s to a stop: watch the front load rise by the predicted amount.',

@@ -1,5 +1,5 @@
 /**
- * A guided lesson (README, "Lessons"): one chapter of the lecture, with a scripted drive whose
+ * A guided lesson (docs/lessons.md): one chapter of the lecture, with a scripted drive whose
  * measurement stands beside the chapter's formula evaluated for the current setup. A lesson is
  * data: its text, its setup (the chapter's switches and a few parameters), its script, the
  * quantity it measures and the formula of its prediction.

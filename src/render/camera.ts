@@ -1,6 +1,6 @@
 /**
- * The camera: which part of the world the canvas shows. World x east, y north (README, "The
- * model", coordinates); the canvas's y grows downwards, so the world-to-canvas transform flips y.
+ * The camera: which part of the world the canvas shows. World x east, y north (docs/model.md,
+ * coordinates); the canvas's y grows downwards, so the world-to-canvas transform flips y.
  *
  * With k = pixels per metre × devicePixelRatio and φ the screen rotation,
  *   canvas = R(φ)·diag(k, −k)·(world − camera) + centre,

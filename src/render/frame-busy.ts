@@ -3,7 +3,7 @@
  * callback to the first task after it. That task runs once the browser has finished the
  * frame's rendering (style, layout, paint, and the 2-D canvases' software raster), which the
  * callback's own clock does not see: at 4× CPU throttling the rendering is most of the
- * frame (README, Benchmarks). The quality ladder (./render-scale.ts) reads it to judge
+ * frame (docs/tests.md#benchmarks). The quality ladder (./render-scale.ts) reads it to judge
  * whether a larger view would still fit in a frame.
  *
  * The "first task after" is a message posted to a MessageChannel at the end of the callback

@@ -3,7 +3,7 @@
  * ./skid-marks.ts) drawn once into an offscreen canvas a margin larger than the view, and
  * copied into the view each frame. On a software canvas (no GPU) the ground's paths were
  * about four fifths of the view's raster time: at 4× CPU throttling about 4 ms of every
- * frame (README, "Performance"), where the copy takes a fraction of a millisecond.
+ * frame (docs/tests.md#benchmarks), where the copy takes a fraction of a millisecond.
  *
  * The copy is exact only when the view moves by whole device pixels: in north-up mode the
  * renderer rounds the camera's offset to a pixel (`snapCamera`; the car moves by less than

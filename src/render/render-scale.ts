@@ -5,8 +5,8 @@
  * the telemetry charts' redraw rate (`chartRate`), which the driving view needs more than the
  * charts do. The 2-D canvas is rasterised in software on the page's main thread when there is no
  * GPU (and in part even with one), at a cost that follows the pixel count: at 4× CPU
- * throttling on a 1400 × 900 desktop that raster is about 40 % of the main thread (README,
- * Benchmarks). Drawing at 0.7 of the resolution halves it.
+ * throttling on a 1400 × 900 desktop that raster is about 40 % of the main thread
+ * (docs/tests.md#benchmarks). Drawing at 0.7 of the resolution halves it.
  *
  * The controller watches the intervals between frames (a frame over 25 ms is a long one: a
  * dropped frame at 60 Hz). It steps one level down

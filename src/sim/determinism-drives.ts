@@ -1,5 +1,5 @@
 /**
- * The drives of the cross-engine determinism test (issue 21, README, Determinism): each model
+ * The drives of the cross-engine determinism test (issue 21, docs/model.md#determinism): each model
  * and feature of the step driven through a scripted or seeded drive, and a digest of every
  * number of the car's state after every step. The same module runs in Node, in QuickJS and in
  * the browsers (tests/determinism/), so it keeps to what every engine computes bit for bit:

@@ -1,5 +1,5 @@
 /**
- * The replay of a recorded drive (README, Recording a drive): modes "live" (the driver's input
+ * The replay of a recorded drive (docs/page.md#recording-a-drive): modes "live" (the driver's input
  * drives the car and extends the recording) and "replay" (each physics step takes its controls
  * from the recording, which is not extended; the view, telemetry and step listeners run as
  * usual). The transport: play at 0.1× to 4×, one frame forward or back, jump anywhere.

@@ -1,6 +1,6 @@
 /**
  * Shadow cars: up to three cars that drive the driver's recorded controls live, each on a
- * setup of its own (README, Recording a drive). Each takes `step(state, controls, cfg, dtS)`
+ * setup of its own (docs/page.md#recording-a-drive). Each takes `step(state, controls, cfg, dtS)`
  * with the controls and the exact step length of the driver's step, so a shadow on the
  * driver's own setup takes bit-identically the same steps and never separates from it; a
  * shadow on another setup shows what that setup does with the same driving.

@@ -73,7 +73,7 @@ export interface OptionsContext {
  * The width of the charts' lines: one device pixel, in CSS px (uPlot scales widths by the
  * pixel ratio). Skia rasterises a stroke of at most one device pixel as a hairline, which on
  * a software canvas (no GPU) is about nine times faster than a 1.25 px stroke: the charts'
- * largest cost at 4× CPU throttling (README, "Performance").
+ * largest cost at 4× CPU throttling (docs/tests.md#benchmarks).
  */
 export const hairlineCss = (): number => 1 / (uPlot.pxRatio > 0 ? uPlot.pxRatio : 1);
 

@@ -1,5 +1,5 @@
 /**
- * The comparison charts of the shadow cars (README, Recording a drive), in uPlot like the rest
+ * The comparison charts of the shadow cars (docs/page.md#recording-a-drive), in uPlot like the rest
  * of the telemetry: one chosen channel of the driver's car and of every shadow over the last
  * seconds (a `<select aria-label="Compare channel">` over CHANNELS), a delta chart of how far
  * ahead (+) or behind (−) each shadow is along the driver's path, m (solid), and in time, s

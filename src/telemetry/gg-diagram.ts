@@ -4,14 +4,15 @@
  * tyres can hold, μ·g (how much of the grip the driver uses). A plain square canvas.
  *
  * Data: the recorder's `accelLong` and `accelLat` channels (the body-frame acceleration of the
- * CG, README "The command line", channels), read in place from its ring. Axes: lateral g
+ * CG, docs/cli.md, channels), read in place from its ring. Axes: lateral g
  * across, rightward to the right (so a left turn, accelLat > 0, plots to the left, as it looks
  * from the driver's seat), longitudinal g up (accelerating up, braking down); both to the
  * telemetry's acceleration range (μ + 0.3 g rounded up to a half g, at least 1 g).
  *
  * The circle: with the lecture's tyre, tyres.frictionCoefficient (every wheel grips up to
  * μ·W, so the car up to μ·g); with the Magic Formula tyre, its peak factor μ(F_z) at the
- * static loads (the curve's peak is D = μ(F_z)·F_z, README "Magic Formula"), weighted by the
+ * static loads (the curve's peak is D = μ(F_z)·F_z, docs/model.md#the-magic-formula-tyre),
+ * weighted by the
  * axles' static loads, so that load sensitivity shows as a smaller circle.
  *
  * Drawing is throttled (`redrawHz`, 15 by default, once per new data) and allocates nothing:

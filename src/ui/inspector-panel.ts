@@ -1,5 +1,6 @@
 /**
- * The equation inspector's panel (README, "The equation inspector"), loaded by ./inspector.ts the
+ * The equation inspector's panel (docs/page.md#the-equation-inspector), loaded by ./inspector.ts
+ * the
  * first time the inspector opens, with KaTeX (./inspector-typeset).
  *
  * It shows one moment (src/inspect: one physics step, every stage's formulas with the step's own

@@ -1,5 +1,5 @@
 /**
- * One moment of the equation inspector as DOM (README, "The equation inspector"): the step's
+ * One moment of the equation inspector as DOM (docs/page.md#the-equation-inspector): the step's
  * stages in the order the step runs them, consecutive stages of one lecture chapter under its
  * heading ("2 · Weight transfer"); a stage whose chapter is switched off says so and what the
  * step does instead; each formula typeset (display mode) in a box that scrolls sideways when it

@@ -1,5 +1,5 @@
 /**
- * The equation inspector's switch (README, "The equation inspector"): the Inspect button in the
+ * The equation inspector's switch (docs/page.md#the-equation-inspector): the Inspect button in the
  * replay bar (live only while paused, always in a replay), the X key (and Esc to close), and the
  * panel's empty host on the view. Opening pauses the car and loads the panel (./inspector-panel:
  * KaTeX, its fonts and stylesheet, the inspector's formulas) the first time; until then the page

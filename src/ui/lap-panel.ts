@@ -1,5 +1,5 @@
 /**
- * The "Laps" part of the Compare section (README, Laps and the best-lap ghost): the current
+ * The "Laps" part of the Compare section (docs/page.md#laps-and-the-best-lap-ghost): the current
  * lap's time and the live delta to the ghost, the sector times of the current and the best
  * lap, the track map with its speed legend, the table of laps (the best highlighted, invalid
  * ones with the reason) and Export / Import / Clear of the best lap. It redraws on the lap

@@ -1,5 +1,5 @@
 /**
- * Which lessons the learner has done (README, Lessons), kept in local storage under one key as
+ * Which lessons the learner has done (docs/lessons.md), kept in local storage under one key as
  * a small versioned JSON value: `{ "format": "car-sandbox-lessons", "version": 1, "done":
  * ["basic", …] }`. Storage that cannot be read or written (blocked, private mode, full) falls
  * back to memory without a word to the console: the page goes on, and `storageOk` is false so

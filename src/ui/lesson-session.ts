@@ -1,5 +1,5 @@
 /**
- * A lesson on the page (README, Lessons): the open lesson and where the learner is in it, and
+ * A lesson on the page (docs/lessons.md): the open lesson and where the learner is in it, and
  * what each step asks of the driving session. DOM-free; the panel (./lessons-panel) shows it.
  *
  *     intro ──play──► demo ──the replay reaches its end──► question ──the learner drives──► task
@@ -69,7 +69,7 @@ export interface LessonShadows {
   add(choice: string): string | null;
 }
 
-/** What the hook's `state()` gives (README, Lessons). */
+/** What the hook's `state()` gives (docs/lessons.md). */
 export interface LessonState {
   /** The open lesson's id, or null. */
   readonly id: string | null;
@@ -299,7 +299,7 @@ export class LessonSession {
     this.emit();
   }
 
-  /** The hook's view (README, Lessons); `step` here is the open lesson's or 'list'. */
+  /** The hook's view (docs/lessons.md); `step` here is the open lesson's or 'list'. */
   snapshot(): LessonState {
     const r = this.resultValue;
     const lesson = this.lessonValue;

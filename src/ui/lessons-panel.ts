@@ -1,5 +1,5 @@
 /**
- * The lessons panel (README, Lessons), loaded with its lessons the first time it opens
+ * The lessons panel (docs/lessons.md), loaded with its lessons the first time it opens
  * (./lessons.ts imports it dynamically): the list of lessons with those done, and a lesson's
  * view, which shows what its LessonSession (./lesson-session.ts) says:
  *

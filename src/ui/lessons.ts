@@ -1,5 +1,5 @@
 /**
- * The lessons' switch (README, Lessons): the Lessons buttons in the replay bar (live and in a
+ * The lessons' switch (docs/lessons.md): the Lessons buttons in the replay bar (live and in a
  * replay), the panel's empty host at the top of the side panel, the `#lesson=<id>` link, and
  * the test hook. The panel and the lessons themselves (./lessons-panel: the catalogue, the
  * session, its stylesheet; KaTeX after them) load the first time it opens, by a button or a
@@ -32,7 +32,7 @@ export interface LessonsOptions extends Omit<LessonsPanelOptions, 'setLink' | 'o
   loadPanel?: () => Promise<typeof import('./lessons-panel')>;
 }
 
-/** `window.__sandbox.lessons` (README, Lessons). */
+/** `window.__sandbox.lessons` (docs/lessons.md). */
 export interface LessonsHook {
   /** Every lesson, with whether it is done (loads the lessons the first time). */
   list(): Promise<LessonEntry[]>;

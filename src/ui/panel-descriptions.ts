@@ -10,8 +10,12 @@
  * itself. The tables below name only the groups and the settings rows depend on.
  */
 import type GUI from 'lil-gui';
-import { type ParamGroup, type ParamSpec, SCHEMA } from 'car-physics-engine/schema';
-import { paramDescription } from 'car-physics-engine/schema';
+import {
+  type ParamGroup,
+  type ParamSpec,
+  SCHEMA,
+  paramDescription,
+} from 'car-physics-engine/schema';
 import type { PanelHost } from './panel-format';
 import { valueAt } from './param-values';
 import { keyForParam } from './setup-keys';

@@ -4,8 +4,7 @@
  */
 import type GUI from 'lil-gui';
 import type { Controller, NumberController } from 'lil-gui';
-import type { ListSpec, ParamGroup } from 'car-physics-engine/schema';
-import { paramDescription } from 'car-physics-engine/schema';
+import { type ListSpec, type ParamGroup, paramDescription } from 'car-physics-engine/schema';
 import { sameValue, valueAt } from './param-values';
 import { type PanelHost, type Row, errorElement, rangeText, withUnit } from './panel-format';
 

@@ -4,8 +4,7 @@
  */
 import type GUI from 'lil-gui';
 import { PRESETS } from 'car-physics-engine';
-import { findPreset } from 'car-physics-engine/schema';
-import { presetNotes } from 'car-physics-engine/schema';
+import { findPreset, presetNotes } from 'car-physics-engine/schema';
 import { downloadText } from '../telemetry/download';
 import type { PanelHost } from './panel-format';
 import {

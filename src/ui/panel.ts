@@ -28,8 +28,8 @@ import {
   type ParamGroup,
   type ParamSpec,
   SCHEMA,
+  paramDescription,
 } from 'car-physics-engine/schema';
-import { paramDescription } from 'car-physics-engine/schema';
 import { buildChapterControls } from './panel-chapters';
 import { buildCurveEditor } from './panel-curve-editor';
 import { addGroupIntro, describeRow } from './panel-descriptions';

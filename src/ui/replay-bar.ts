@@ -1,5 +1,5 @@
 /**
- * The replay's transport bar on the driving view (README, Recording a drive):
+ * The replay's transport bar on the driving view (docs/page.md#recording-a-drive):
  *
  *     live:    [Replay] [Load recording] [Save recording]
  *     replay:  [Jump to start] [Step back] [Play/Pause] [Step forward] [Jump to end]

@@ -1,5 +1,5 @@
 /**
- * Reading a recording file for the replay (README, Recording a drive): the text of a scenario
+ * Reading a recording file for the replay (docs/page.md#recording-a-drive): the text of a scenario
  * file (what "Save recording" and `npm run sim` write and read) checked with the scenario
  * parser (packages/car-physics-engine/src/sim/scenario.ts) and the setup rules the page applies to links and imports
  * (src/ui/setup-codec.ts), plus what a replay needs: a free drive (no test rig) on the page's

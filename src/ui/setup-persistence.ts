@@ -11,14 +11,14 @@
  * not a page in the history.
  *
  * The fragment also carries the shadow cars to compare with (`shadow=hatchback`, repeatable;
- * `shadow=current` for the current setup; README, Recording a drive): this module keeps those
+ * `shadow=current` for the current setup; docs/page.md#recording-a-drive): this module keeps those
  * entries apart from the setup (the codec never sees them), checks them (`readShadowEntries`:
  * unknown presets and more than MAX_LINK_SHADOWS are left out with a note), exposes them
  * (`shadows`, `onShadowLinkChange`) and writes them back after the setup whenever it rewrites
  * the address (`setShadows` when the shadows change).
  *
  * It keeps the open lesson apart the same way (`lesson=weight-transfer`, one entry, written last;
- * README, Lessons): `lesson` and `onLessonLinkChange` give it, `setLesson` when a lesson opens
+ * docs/lessons.md): `lesson` and `onLessonLinkChange` give it, `setLesson` when a lesson opens
  * or closes. Which ids are lessons is the lessons' business (src/ui/lessons.ts), not this one's.
  *
  * The encoding and every check of untrusted input are the codec's (./setup-codec); this

@@ -1,5 +1,5 @@
 /**
- * The page's shadow cars (README, Recording a drive): the fleet (src/sim/shadow-fleet.ts)
+ * The page's shadow cars (docs/page.md#recording-a-drive): the fleet (src/sim/shadow-fleet.ts)
  * following the App's steps, seeks and new recordings, its see-through cars on the driving
  * view (a GhostCarsLayer of its own), and the comparison's samples (the compare recorder).
  *

@@ -1,5 +1,5 @@
 /**
- * The "Shadow cars" part of the Compare section (README, Recording a drive): a picker of
+ * The "Shadow cars" part of the Compare section (docs/page.md#recording-a-drive): a picker of
  * setups and an "Add shadow car" button, a row per shadow (its colour, its label, a Remove
  * button), and a place for the comparison charts (src/telemetry/compare-charts.ts, mounted
  * once uPlot has loaded).

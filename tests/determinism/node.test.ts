@@ -1,5 +1,5 @@
 /**
- * The determinism drives in Node (issue 21, README, Determinism): each drive's digest equals
+ * The determinism drives in Node (issue 21, docs/model.md#determinism): each drive's digest equals
  * its pinned one; the drives do what they are there for (each feature acts, the random drive
  * spins); and the digest can fail: one ulp of one control at one step, or one bit of one
  * number, changes it. The other engines' tests (quickjs, chromium, firefox) compare the same

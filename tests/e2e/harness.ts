@@ -1,7 +1,7 @@
 /**
  * End-to-end harness: builds the page with vite's build() API, serves it with vite's
  * preview() API in this process (127.0.0.1, a free port), and drives Debian's Chromium through
- * playwright-core with a fresh profile (README, Tests). Never downloads a browser.
+ * playwright-core with a fresh profile (docs/tests.md). Never downloads a browser.
  */
 import { execFileSync } from 'node:child_process';
 import { existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
@@ -20,7 +20,7 @@ export const RESULTS_DIR = join(ROOT, 'test-results');
 /** The browser: $CHROMIUM_PATH or Debian's. */
 export const CHROMIUM_PATH = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
 
-/** Chromium flags (README, Tests): headless, no sandbox in containers, no network chatter. */
+/** Chromium flags (docs/tests.md): headless, no sandbox in containers, no network chatter. */
 export const CHROMIUM_ARGS = [
   '--headless',
   '--no-sandbox',

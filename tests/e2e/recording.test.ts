@@ -2,7 +2,7 @@
  * A drive on the page is a scenario the simulator reproduces bit for bit: drive with the keys
  * in headless Chromium (throttle, steering both ways, a shift, braking), pause, take the
  * recording from the hook (`run.scenario()`), run it through the runner the CLI uses, and get
- * the page's final position and heading exactly (the same bits: README, Determinism).
+ * the page's final position and heading exactly (the same bits: docs/model.md#determinism).
  */
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';

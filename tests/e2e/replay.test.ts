@@ -151,7 +151,7 @@ describe.skipIf(!available)('the replay', () => {
       return { scenario: h.run.scenario(), x: h.xM, y: h.yM, heading: h.headingRad };
     });
     const run = runScenario(parseScenario(JSON.parse(JSON.stringify(scenario))), 1, () => {});
-    // Exactly: the step is bit-identical in Chromium and Node (README, Determinism).
+    // Exactly: the step is bit-identical in Chromium and Node (docs/model.md#determinism).
     expect(x).toBe(run.state.xM);
     expect(y).toBe(run.state.yM);
     expect(heading).toBe(run.state.headingRad);
@@ -191,7 +191,7 @@ describe.skipIf(!available)('the replay', () => {
     const run = runScenario(parseScenario(good), 1, () => {});
     const p = await pose(page);
     // Exactly, not to 1e-9: the step uses det-math.ts, not the engines' Math, so Chromium and
-    // Node agree to the bit (tests/determinism/, README, Determinism).
+    // Node agree to the bit (tests/determinism/, docs/model.md#determinism).
     expect(p.x).toBe(run.state.xM);
     expect(p.y).toBe(run.state.yM);
     expect(p.heading).toBe(run.state.headingRad);

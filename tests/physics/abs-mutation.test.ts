@@ -1,6 +1,6 @@
 /**
  * packages/car-physics-engine/src/physics/abs.ts against hand-computed brake limits (issue 26, mutation testing; see
- * README, Mutation testing).
+ * docs/tests.md#mutation-testing).
  *
  * writeBrakeLimit and stageAbs are called directly with a step context written by hand, on the
  * lecture tyre without the friction circle, so that the limit of the module's comment,

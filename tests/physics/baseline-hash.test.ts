@@ -12,7 +12,8 @@
  * moment's work, is what the energy tests allow: tests/physics/helpers.ts, trackMomentWorkJ.)
  *
  * Three digests were re-pinned on purpose by the sliding-tyre issue ("a sliding tyre pushes
- * against its slide": README, "A sliding tyre"): the two "dynamic" drives on the Corvette and the
+ * against its slide": docs/model.md#a-sliding-tyre): the two "dynamic" drives on the Corvette and
+ * the
  * hatchback's pass the tyres' peak (the handbrake slide at 5 s, the locked wheels of the
  * braking at 6 s, the spin of the limit-physics issue), where a tyre's force now turns towards
  * its sliding velocity; the lecture's own model of the peak and below is untouched, which the

@@ -1,6 +1,6 @@
 /**
  * packages/car-physics-engine/src/physics/centre-differential.ts against closed forms (issue 26,
- * mutation testing; see README, Mutation testing).
+ * mutation testing; see docs/tests.md#mutation-testing).
  *
  * solveCentre is called directly with axle solvers written here, so that the root it finds can
  * be worked out by hand. A linear axle, each wheel's spin ω_k' = ω_k + m·τ_k, has carriers

@@ -1,6 +1,6 @@
 /**
  * packages/car-physics-engine/src/physics/clutch.ts against hand-computed engine speeds and
- * clutch torques (issue 26, mutation testing; see README, Mutation testing).
+ * clutch torques (issue 26, mutation testing; see docs/tests.md#mutation-testing).
  *
  * The clutch's stages are called in the step's order (stageEngineDrive, clutchBeforeWheels,
  * the wheel solve written here as the driven wheels' end spins, clutchAfterWheels,

@@ -1,6 +1,6 @@
 /**
  * packages/car-physics-engine/src/physics/differential.ts against closed forms (issue 26,
- * mutation testing; see README, Mutation testing).
+ * mutation testing; see docs/tests.md#mutation-testing).
  *
  * solveAxle is called directly with the tyres' coefficients written by hand into the step
  * context (what wheels.ts leaves there), so that the shared spin of a locked axle,

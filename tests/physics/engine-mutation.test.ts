@@ -1,6 +1,6 @@
 /**
  * packages/car-physics-engine/src/physics/engine.ts and torques.ts against hand-computed
- * torques (issue 26, mutation testing; see README, Mutation testing).
+ * torques (issue 26, mutation testing; see docs/tests.md#mutation-testing).
  *
  * A test engine in round numbers: the curve (1000, 300), (3000, 400), (5000, 350),
  * (6000, 300) N·m, idle 1000 rpm, redline 6000 (the limiter's band 5900…6000), engine braking

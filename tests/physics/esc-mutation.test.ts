@@ -1,6 +1,6 @@
 /**
  * packages/car-physics-engine/src/physics/esc.ts against the linear bicycle model and hand-computed brake torques (issue
- * 26, mutation testing; see README, Mutation testing).
+ * 26, mutation testing; see docs/tests.md#mutation-testing).
  *
  * The yaw reference: the steady state of the linear bicycle model is solved here as its two
  * equations (lateral force and yaw moment, small angles),

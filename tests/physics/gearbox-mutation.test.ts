@@ -1,6 +1,6 @@
 /**
  * packages/car-physics-engine/src/physics/gearbox.ts against hand-computed rpm and shifts
- * (issue 26, mutation testing; see README, Mutation testing).
+ * (issue 26, mutation testing; see docs/tests.md#mutation-testing).
  *
  * A test gearbox in round numbers: ratios 3, 2, 1.5, 1, x_d = 3 (overall 9, 6, 4.5, 3), reverse
  * 2.5 (overall −7.5), idle 1000 rpm, upshift 5500, downshift 2500, rear-wheel drive. The engine

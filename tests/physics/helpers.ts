@@ -79,7 +79,7 @@ export function stateNumbers(s: CarState): number[] {
 /**
  * An upper bound on the work the lateral track moment can do in one step, J. The lecture's
  * lateral force is a damper on its axle's slip angle (measured at the axle centre) but acts at
- * each wheel's contact patch (README, Model notes, erratum 6): it does the extra power
+ * each wheel's contact patch (docs/model.md#errata-and-sources, erratum 6): it does the extra power
  * M_trk·r, M_trk = sin δ·Σ_front y_k·F_lat,k, which no integrator can take back. Everything
  * else in the dynamic step only dissipates; an energy test allows exactly this term, from the
  * front lateral forces and yaw rates reported before (`before`, a copy of the state) and after

@@ -1,6 +1,6 @@
 /**
  * packages/car-physics-engine/src/physics/loads.ts against hand-computed loads (issue 26, mutation testing: these tests
- * kill the mutants that survived the rest of tests/physics; see README, Mutation testing).
+ * kill the mutants that survived the rest of tests/physics; see docs/tests.md#mutation-testing).
  *
  * writeLoads and writeFrictionLimits are called directly on a car with round parameters, with
  * the last step's accelerations set by hand, so that every expected value below is worked out

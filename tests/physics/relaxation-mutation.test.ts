@@ -1,6 +1,6 @@
 /**
  * packages/car-physics-engine/src/physics/relaxation.ts, slide.ts and slide-demands.ts against
- * hand-computed values (issue 26, mutation testing; see README, Mutation testing).
+ * hand-computed values (issue 26, mutation testing; see docs/tests.md#mutation-testing).
  *
  * relaxAxle: the backward-Euler step of the contact point's slip, q' = q_c + g·v_across', with
  *   σ_e = σ·g'(α')/(B·C·(1 + q²)), α' = atan q,  den = max(σ_e + dt·|v|, dt·v_floor),

@@ -1,6 +1,6 @@
 /**
- * A sliding tyre pushes against its slide (slide.ts, slide-demands.ts; README, "A sliding
- * tyre"). The expectations are physical, not the code's numbers:
+ * A sliding tyre pushes against its slide (slide.ts, slide-demands.ts;
+ * docs/model.md#a-sliding-tyre). The expectations are physical, not the code's numbers:
  *  - a contact patch in full slide rubs against the road, so its friction force points against
  *    the patch's sliding velocity (Pacejka's brush model in full sliding): a locked wheel's
  *    force opposes the wheel's velocity over the ground, a wheel spinning on ice pushes along

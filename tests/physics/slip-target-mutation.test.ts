@@ -1,6 +1,6 @@
 /**
  * packages/car-physics-engine/src/physics/slip-target.ts against independent expectations
- * (issue 26, mutation testing; see README, Mutation testing).
+ * (issue 26, mutation testing; see docs/tests.md#mutation-testing).
  *
  * netTorqueForSlip is called directly with a step context written by hand. Two kinds of check:
  *

@@ -1,6 +1,6 @@
 /**
  * packages/car-physics-engine/src/physics/tcs.ts against hand-computed drive torques (issue 26, mutation testing; see
- * README, Mutation testing).
+ * docs/tests.md#mutation-testing).
  *
  * stageTcs is called directly with a step context written by hand, on the lecture tyre without
  * the friction circle, so that the module's want,

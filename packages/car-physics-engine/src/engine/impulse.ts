@@ -22,7 +22,7 @@ export function applyImpulse(
   atY: number,
 ): void {
   const c = cfg.params.chassis;
-  // det-math's cos and sin: the same bits in every engine (README, Determinism).
+  // det-math's cos and sin: the same bits in every engine (docs/model.md#determinism).
   const ch = cos(s.headingRad);
   const sh = sin(s.headingRad);
   // J in the body frame: along the heading and to its left.

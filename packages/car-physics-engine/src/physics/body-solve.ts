@@ -1,7 +1,7 @@
 /**
  * Step stage 6: the body's velocity by a linearly implicit step, the end-of-step forces and
  * wheel spins, and the new pose (lecture: basic linear dynamics, curves at low and high speed;
- * README, Model notes, errata 6 and 10).
+ * docs/model.md#errata-and-sources, errata 6 and 10).
  */
 import * as config from './config';
 import type { CarConfig } from './config';
@@ -74,7 +74,8 @@ export function stageBodySolve(s: CarState, cfg: CarConfig, x: StepContext): voi
       const by = fx * sa + fy * ca;
       sumX += bx;
       sumY += by;
-      // τ = x·F_y − y·F_x at each contact patch (README, Model notes, erratum 6: b·cos δ·F_lat,front
+      // τ = x·F_y − y·F_x at each contact patch (docs/model.md#errata-and-sources, erratum 6:
+      // b·cos δ·F_lat,front
       // − c·F_lat,rear, plus the track terms of the wheels' own forces).
       const e2 = wx * sa - wy * ca;
       yawMoment += wx * by - wy * bx;

@@ -41,7 +41,8 @@ export interface CarConfig {
   readonly wheelbaseM: number;
   /** Car weight m·g, N. */
   readonly weightN: number;
-  /** One wheel's spin inertia I_w = m_w·r²/2 (a solid disc; README, Model notes, erratum 4), kg·m². */
+  /** One wheel's spin inertia I_w = m_w·r²/2 (a solid disc; docs/model.md#errata-and-sources,
+   * erratum 4), kg·m². */
   readonly wheelInertiaKgM2: number;
   /** Wheel positions in the body frame (x forward from the CG, y left), m. */
   readonly wheelXM: Float64Array;

@@ -4,7 +4,8 @@
  */
 import type { CarConfig } from './config';
 
-/** rad/s → rpm (README, Model notes, erratum 3: the lecture's rpm formula lacks the factor 60). */
+/** rad/s → rpm (docs/model.md#errata-and-sources, erratum 3: the lecture's rpm formula lacks the
+ * factor 60). */
 export const RADPS_TO_RPM = 60 / (2 * Math.PI);
 
 /** Width of the soft rev limiter below the redline, rpm: torque falls linearly to 0 across it. */

@@ -1,6 +1,7 @@
 /**
  * The gearbox: selecting a gear, the automatic, and the engine rpm the wheels impose through
- * the gear (lecture: engine force; README, Model notes, erratum 3). The only module that writes
+ * the gear (lecture: engine force; docs/model.md#errata-and-sources, erratum 3). The only module
+ * that writes
  * `state.gear`. With engine inertia (clutch.ts) the engine's speed is its own and a shift opens
  * the clutch.
  */

@@ -1,7 +1,7 @@
 /**
  * Step stage 5: the lateral tyre forces as dampers for the body solve (lecture: curves at a
  * high speed), the MF tyre's low-speed carcass damping, drag and rolling resistance, and the
- * blend's kinematic pull (README, "Blend").
+ * blend's kinematic pull (docs/model.md#equations, "Blend").
  */
 import * as config from './config';
 import type { CarConfig } from './config';

@@ -18,7 +18,7 @@ const { loadSensitiveMu } = magicFormula;
  * and per axle, left/right by the roll moment m_axle·a_lat·h = (W_right − W_left)·t/2:
  *   W_left = W_axle/2 − W_axle·a_lat·h/(g·t).
  * Loads are kept in [0, W_axle] (a wheel may lift; the total always equals W). The acceleration
- * is the previous step's (README, Model notes, erratum 9).
+ * is the previous step's (docs/model.md#errata-and-sources, erratum 9).
  */
 export function writeLoads(s: CarState, cfg: CarConfig, out: Float64Array): void {
   const p = cfg.params;

@@ -276,7 +276,7 @@ export function mfSecants(lon: MfCurve, lat: MfCurve, circle: boolean): void {
  * Past the peak (ρ = MF_IO[5] > 1), turns the combined-slip force (G_x·σ, −G_y·α) towards the
  * contact patch's sliding velocity (u, v_across) = (`slipMps`, `w.patchLatMps`) by the weight of
  * slide.ts, keeping its magnitude, and writes the secants that give it into MF_IO[3], MF_IO[4]
- * (README, "A sliding tyre"). A secant stays ≥ 0 (a slip whose sign differs from its sliding
+ * (docs/model.md#a-sliding-tyre). A secant stays ≥ 0 (a slip whose sign differs from its sliding
  * velocity's, as a relaxed slip can, keeps a force of its own sign, or none), so the tyre is a
  * damper still; where a slip is ~0 its secant is left as it was.
  */

@@ -1,6 +1,6 @@
 /**
  * The Magic Formula tyre's relaxation of the slip angle per axle, and its low-speed carcass
- * damping (the model: magic-formula.ts mfWheel; README, "Beyond the lecture").
+ * damping (the model: magic-formula.ts mfWheel; docs/model.md#the-magic-formula-tyre).
  *
  * Numbers go in and out through module records (`relaxIn`, `damping`, the context's latRelax):
  * numbers passed to a call that is not inlined are boxed.

@@ -1,5 +1,5 @@
 /**
- * The direction of a sliding tyre's force (README, "A sliding tyre").
+ * The direction of a sliding tyre's force (docs/model.md#a-sliding-tyre).
  *
  * A contact patch that slides rubs against the road, and friction pushes against the patch's
  * sliding velocity: in Pacejka's brush model ("Tire and Vehicle Dynamics", ch. 3) the whole

@@ -1,7 +1,7 @@
 /**
  * Step stage 2: the contact patches' speeds, the axles' slip angles (with the MF tyre's
  * relaxation when on), and the blend's dynamic share (lecture: curves at a high speed;
- * README, Model notes, errata 5 and 7).
+ * docs/model.md#errata-and-sources, errata 5 and 7).
  */
 import * as config from './config';
 import type { CarConfig } from './config';

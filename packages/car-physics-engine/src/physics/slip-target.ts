@@ -4,7 +4,8 @@
  * wheel. ABS (abs.ts), traction control (tcs.ts) and stability control (esc.ts) use it to
  * turn "keep the slip near the tyre's peak" into a brake or drive torque.
  *
- * The wheel's spin is one backward-Euler step (README, Model notes, errata 2 and 8; tyre.ts):
+ * The wheel's spin is one backward-Euler step (docs/model.md#errata-and-sources, errata 2 and 8;
+ * tyre.ts):
  *
  *   I_w·(ω' − ω)/dt = τ_drive − r·F_x(ω') − τ_brake·Sign(ω'),
  *

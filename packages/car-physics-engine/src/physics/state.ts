@@ -2,7 +2,7 @@
  * The car's state (what the step integrates) and its outputs (what the step computed last,
  * for telemetry), plus the driver's controls.
  *
- * Coordinates (README, The model): world x east, y north, heading counter-clockwise from +x; body x
+ * Coordinates (docs/model.md): world x east, y north, heading counter-clockwise from +x; body x
  * forward, y left; positive steer turns left; positive yaw rate is counter-clockwise.
  */
 import { type CarConfig, WHEEL_COUNT } from './config';

@@ -3,8 +3,8 @@
  *
  * The step is a list of stages over one working record (step-context.ts), each in its own
  * module and each naming the lecture chapter it implements:
- *  1. loads.ts: wheel loads from the previous step's acceleration (weight transfer; README,
- *     Model notes, erratum 9) and each tyre's friction limit at its load.
+ *  1. loads.ts: wheel loads from the previous step's acceleration (weight transfer;
+ * docs/model.md#errata-and-sources, erratum 9) and each tyre's friction limit at its load.
  *  2. slip-angles.ts: the contact patches' speeds and the axles' slip angles (curves at a high
  *     speed; errata 5, 7), relaxed on the MF tyre when that is on; the blend's share.
  *  3. torques.ts: drive torque from the engine curve and gearbox, or a constant force (engine

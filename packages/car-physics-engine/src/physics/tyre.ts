@@ -2,7 +2,8 @@
  * The tyre: longitudinal force from slip ratio, lateral force from slip angle, their
  * combination, and the implicit wheel-spin update.
  *
- * Both forces are linear in slip and saturate at μ·W (README, Model notes, erratum 1: the
+ * Both forces are linear in slip and saturate at μ·W (docs/model.md#errata-and-sources, erratum 1:
+ * the
  * lecture's `max(6000, C·s)` is meant as a clamp that scales with load). With the demands
  * written as fractions of the friction limit,
  *
@@ -117,7 +118,7 @@ export interface WheelSolve {
 }
 
 /**
- * One backward-Euler step of a wheel's spin (README, Model notes, errata 2, 8):
+ * One backward-Euler step of a wheel's spin (docs/model.md#errata-and-sources, errata 2, 8):
  *
  *   I_w·(ω' − ω)/dt = τ_drive − r·F_x(ω') − τ_brake·Sign(ω')
  *

@@ -1,6 +1,7 @@
 /**
  * Step stage 4: the longitudinal tyre forces and the wheels' spin (lecture: wheel angular
- * velocity and slip ratio; README, Model notes, errata 1, 2 and 8), or rolling wheels limited
+ * velocity and slip ratio; docs/model.md#errata-and-sources, errata 1, 2 and 8), or rolling wheels
+ * limited
  * by their grip (lecture: weight transfer).
  */
 import * as config from './config';
