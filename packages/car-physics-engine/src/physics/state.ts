@@ -34,16 +34,25 @@ export function neutralControls(): Controls {
   return { throttle: 0, brake: 0, steer: 0, handbrake: 0, gearRequest: NO_GEAR_REQUEST };
 }
 
+/**
+ * One car's state: what the step integrates (time, pose, velocities, wheel spins, gear, the
+ * tyres' transient slips, the engine's spin), one input the step reads (the surface under each
+ * wheel), and what the last step computed, for telemetry and drawing (loads, slips, forces,
+ * torques, the aids' activity). Created by create-state.ts createState; `step` advances it in
+ * place and allocates nothing; snapshot.ts saves and restores it bit for bit.
+ */
 export interface CarState {
   /** Simulated time, s. */
   timeS: number;
-  /** World position of the centre of gravity, m. */
+  /** World position of the centre of gravity: x (east), m. */
   xM: number;
+  /** World position of the centre of gravity: y (north), m. */
   yM: number;
   /** Heading, rad, counter-clockwise from world +x (not wrapped, so it is continuous). */
   headingRad: number;
-  /** Body-frame velocity of the CG, m/s: forward and left. */
+  /** Body-frame velocity of the CG, m/s: forward (body x; negative going backwards). */
   vLongMps: number;
+  /** Body-frame velocity of the CG, m/s: left (body y); 0 in the kinematic lateral model. */
   vLatMps: number;
   /** Yaw rate, rad/s, counter-clockwise positive. */
   yawRateRadps: number;
@@ -58,6 +67,11 @@ export interface CarState {
    * tangent of the transient slip angle of the front and rear axle (0 when the lag is off).
    */
   relaxedSlipRatio: Float64Array;
+  /**
+   * The tangent of the transient slip angle, q = tan α', of the front [0] and rear [1] axle
+   * (Magic Formula tyre with tyres.relaxationLengthM > 0; 0 when the lag is off). Written by
+   * body-solve.ts stageIntegrate at the end of each step, read by slip-angles.ts at the next.
+   */
   relaxedSlipTan: Float64Array;
   /**
    * The surface under each wheel (FL, FR, RL, RR): a factor on tyres.frictionCoefficient,
@@ -66,8 +80,12 @@ export interface CarState {
    * setWheelGrip, which clamps it to that range).
    */
   wheelGrip: Float64Array;
-  /** Body-frame CG acceleration of the last step, m/s² (dvLong/dt − vLat·r, dvLat/dt + vLong·r). */
+  /** Body-frame CG acceleration of the last step, forward, m/s² (dvLong/dt − vLat·r). */
   accelLongMps2: number;
+  /**
+   * Body-frame CG acceleration of the last step, to the left, m/s² (dvLat/dt + vLong·r; v·r in
+   * the kinematic model). With accelLongMps2 it gives the next step's weight transfer (loads.ts).
+   */
   accelLatMps2: number;
 
   // Engine with inertia and the clutch (clutch.ts; engine.inertiaKgM2 > 0, beyond the lecture).
@@ -78,9 +96,20 @@ export interface CarState {
   /** Output: engine rpm − gearbox input rpm (x_g·x_d × the driven wheels' spin), rpm; 0 locked. */
   clutchSlipRpm: number;
 
-  /** Driver aids (aids.ts): how much each acts this step, 0…1. */
+  /**
+   * Driver aids (aids.ts): how much ABS acts this step, 0…1: the largest share of a wheel's
+   * service brake it took off (abs.ts). 0 with the aid off.
+   */
   absActive: number;
+  /**
+   * How much traction control acts this step, 0…1: the share of the drive torque it trimmed, or
+   * of a wheel's drive it braked away, whichever is larger (tcs.ts). 0 with the aid off.
+   */
   tcsActive: number;
+  /**
+   * How much stability control acts this step, 0…1: its single-wheel brake torque over that
+   * wheel's grip r·μ·W (esc.ts). 0 with the aid off.
+   */
   escActive: number;
 
   // Outputs of the last step (for telemetry and drawing).
@@ -88,29 +117,41 @@ export interface CarState {
   engineRpm: number;
   /** Front wheel angle δ, rad. */
   steerAngleRad: number;
-  /** Controls as applied (clamped), 0…1 and −1…1. */
+  /** Throttle as applied (Controls.throttle clamped, NaN as 0), 0…1. */
   throttle: number;
+  /** Brake pedal as applied (Controls.brake clamped, NaN as 0), 0…1. */
   brake: number;
+  /** Handbrake as applied (Controls.handbrake clamped, NaN as 0), 0…1. */
   handbrake: number;
   /** Vertical load on each wheel, N. */
   wheelLoadN: Float64Array;
   /** Slip ratio of each wheel, (ω·r − v)/max(|v|, floor); 0 in the rolling-wheel model. */
   slipRatio: Float64Array;
-  /** Slip angle of the front and rear axle, rad (0 in the kinematic model). */
+  /** Slip angle of the front axle at the end of the step, rad (0 in the kinematic model). */
   slipAngleFrontRad: number;
+  /** Slip angle of the rear axle at the end of the step, rad (0 in the kinematic model). */
   slipAngleRearRad: number;
-  /** Tyre forces in each wheel's own frame, N: along its heading and to its left. */
+  /** Tyre force of each wheel in its own frame, along its heading (+ forward), N. */
   tyreForceLongN: Float64Array;
+  /**
+   * Tyre force of each wheel in its own frame, across it to its left, N (F_y = −K·α; 0 in the
+   * kinematic model).
+   */
   tyreForceLatN: Float64Array;
   /** Combined tyre demand of each wheel as a fraction of μ·W (> 1: sliding). */
   gripDemand: Float64Array;
-  /** Brake and drive torque at each wheel after the aids and the differentials, N·m. */
+  /** Brake torque at each wheel after the aids, N·m (≥ 0; it opposes the spin). */
   brakeTorqueNm: Float64Array;
+  /**
+   * Drive torque at each wheel after the aids and the differentials, N·m (+ drives forward;
+   * negative in reverse or with the engine braking).
+   */
   driveTorqueNm: Float64Array;
   /** Total drive force at the contact patches before the grip limit, N. */
   driveForceN: number;
-  /** Aerodynamic drag and rolling resistance along the body x axis, N. */
+  /** Aerodynamic drag along the body x axis, N: −C_drag·v_long·|v| (0 with model.drag off). */
   dragForceN: number;
+  /** Rolling resistance along the body x axis, N: −C_rr·v_long (0 with it off in the model). */
   rollingForceN: number;
 }
 
@@ -124,9 +165,13 @@ export const MIN_WHEEL_GRIP = 0.001;
 export interface InitialState {
   /** Forward speed, m/s (negative: rolling backwards); wheels spin to match. */
   speedMps: number;
+  /** Gear: −1 reverse, 0 neutral, 1…n forward (createState truncates and clamps it to the gearbox). */
   gear: number;
+  /** World position of the centre of gravity, x (east), m. */
   xM: number;
+  /** World position of the centre of gravity, y (north), m. */
   yM: number;
+  /** Heading, rad, counter-clockwise from world +x. */
   headingRad: number;
 }
 
