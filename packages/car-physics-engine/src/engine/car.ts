@@ -28,11 +28,27 @@ export interface CreateCarOptions {
    * Where it starts: speed (m/s), gear, position (m) and heading (rad); or a `snapshot` of a car
    * (`car.snapshot()`), which it continues from exactly.
    */
-  initial?: Partial<InitialState> & { snapshot?: ArrayLike<number> };
+  initial?: Partial<InitialState> & {
+    /**
+     * A car's state as `car.snapshot()` gave it (SNAPSHOT_LENGTH numbers, the first the format
+     * version SNAPSHOT_VERSION), read into the new car: it is the whole start, and overwrites
+     * what the other fields of `initial` set. A wrong version, length or number throws.
+     */
+    snapshot?: ArrayLike<number>;
+  };
 }
 
 /** Wheel indices of `setWheelGrip` and the per-wheel events: FL, FR, RL, RR. */
-export const WHEEL_INDEX = { FL: 0, FR: 1, RL: 2, RR: 3 } as const;
+export const WHEEL_INDEX = {
+  /** Front left wheel, 0. */
+  FL: 0,
+  /** Front right wheel, 1. */
+  FR: 1,
+  /** Rear left wheel, 2. */
+  RL: 2,
+  /** Rear right wheel, 3. */
+  RR: 3,
+} as const;
 
 /** The largest surface factor of `setWheelGrip`. */
 export const MAX_WHEEL_GRIP = 2;

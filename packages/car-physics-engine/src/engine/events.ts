@@ -15,15 +15,31 @@ export const LOCK_SPEED_MPS = 0.5;
 export interface CarEvents {
   /** The gear changed (the automatic or a request). */
   gearChanged: boolean;
-  /** Wheels that locked, or turned again after being locked, in this step (bit masks). */
+  /**
+   * Wheels that locked in this step, a bit mask (bit k for wheel k, 0…15): ω = 0 now and not
+   * before, while the car moves faster than LOCK_SPEED_MPS.
+   */
   wheelLocked: number;
+  /**
+   * Wheels that turned again after being locked, in this step, a bit mask (0…15); a car slowing
+   * below LOCK_SPEED_MPS with a wheel locked releases it too.
+   */
   wheelReleased: number;
-  /** Wheels whose tyre began to slide (grip demand past 1), or stopped sliding (bit masks). */
+  /**
+   * Wheels whose tyre began to slide in this step, a bit mask (0…15): state.gripDemand past 1
+   * now and not before.
+   */
   slideStarted: number;
+  /**
+   * Wheels whose tyre stopped sliding in this step, a bit mask (0…15): state.gripDemand 1 or
+   * less now, past 1 before.
+   */
   slideEnded: number;
-  /** An aid began to act in this step (it did not act in the step before). */
+  /** ABS began to act in this step: state.absActive > 0 now, 0 in the step before. */
   absStarted: boolean;
+  /** Traction control began to act in this step: state.tcsActive > 0 now, 0 before. */
   tcsStarted: boolean;
+  /** Stability control began to act in this step: state.escActive > 0 now, 0 before. */
   escStarted: boolean;
 }
 

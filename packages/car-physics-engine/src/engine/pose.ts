@@ -5,9 +5,13 @@
 
 /** Where a car is drawn: position (m), heading (rad, not wrapped) and front wheel angle (rad). */
 export interface Pose {
+  /** World x (east) of the centre of gravity, m. */
   xM: number;
+  /** World y (north) of the centre of gravity, m. */
   yM: number;
+  /** Heading, rad, counter-clockwise from world +x; continuous (never wrapped), as the state's. */
   headingRad: number;
+  /** Front wheel angle δ, rad (+ is left), as the state's steerAngleRad. */
   steerAngleRad: number;
 }
 

@@ -62,7 +62,14 @@ export function channelDescription(name: string): string {
 }
 
 /** Every channel with its description, in column order (as the CLI lists them). */
-export function describedChannels(): { name: string; unit: string; description: string }[] {
+export function describedChannels(): {
+  /** The channel's name (ChannelSpec.name), e.g. `vLong`. */
+  name: string;
+  /** Its unit (ChannelSpec.unit); '' for a pure number. */
+  unit: string;
+  /** What it is, in words (CHANNEL_DESCRIPTIONS). */
+  description: string;
+}[] {
   return CHANNELS.map((c) => ({
     name: c.name,
     unit: c.unit,

@@ -9,7 +9,9 @@ import type { CarState } from './state';
 
 /** A channel: its name (a column of the CLI's CSV) and its unit ('' for a pure number). */
 export interface ChannelSpec {
+  /** The channel's name, a column of the CLI's CSV: `t`, `vLong`, `slipRatioFL`, … */
   readonly name: string;
+  /** Its unit, SI ("s", "m/s", "N", "rad/s", …) or "rpm"; '' for a pure number. */
   readonly unit: string;
 }
 

@@ -44,13 +44,15 @@ export interface CarConfig {
   /** One wheel's spin inertia I_w = m_w·r²/2 (a solid disc; docs/model.md#errata-and-sources,
    * erratum 4), kg·m². */
   readonly wheelInertiaKgM2: number;
-  /** Wheel positions in the body frame (x forward from the CG, y left), m. */
+  /** Wheel positions in the body frame, x forward from the CG, m: b, b, −c, −c (FL, FR, RL, RR). */
   readonly wheelXM: Float64Array;
+  /** Wheel positions in the body frame, y left of the CG, m: ±half the track (FL, FR, RL, RR). */
   readonly wheelYM: Float64Array;
   /** Share of the drive torque on each wheel (sums to 1 over the driven wheels). */
   readonly driveShare: Float64Array;
-  /** Torque curve points, rpm and N·m, rpm strictly increasing. */
+  /** Torque curve points' rpm (engine.torqueCurve's x), strictly increasing. */
   readonly curveRpm: Float64Array;
+  /** Torque curve points' full-throttle torque, N·m (engine.torqueCurve's y, 0…5000). */
   readonly curveNm: Float64Array;
   /** Forward gear ratios, first gear at index 0. */
   readonly ratios: Float64Array;
@@ -61,8 +63,15 @@ export interface CarConfig {
    * then the forward gears.
    */
   readonly overallRatioByGear: Float64Array;
-  /** The Magic Formula tyre's longitudinal and lateral curves, with their peaks. */
+  /**
+   * The Magic Formula tyre's longitudinal curve (tyres.mfLongB, C, E; x the slip ratio), with
+   * its peak found on (0, MF_LONG_SLIP_MAX] (compileMfCurve).
+   */
   readonly mfLong: MfCurve;
+  /**
+   * The Magic Formula tyre's lateral curve (tyres.mfLatB, C, E; x the slip angle, rad), with its
+   * peak found on (0, MF_LAT_SLIP_MAX_RAD].
+   */
   readonly mfLat: MfCurve;
 }
 

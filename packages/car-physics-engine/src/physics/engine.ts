@@ -83,11 +83,13 @@ export interface EngineEval {
   /** Out: crankshaft torque, N·m. */
   torqueNm: number;
   /**
-   * Scratch of the curve lookup: the rpm looked up, the full-throttle torque there (N·m) and
-   * the curve's slope there (N·m per rpm; 0 beyond its ends).
+   * Scratch of the curve lookup: the rpm looked up, max(coupledRpm, idleRpm) in
+   * `evalEngineTorque`, rpm.
    */
   lookupRpm: number;
+  /** The full-throttle torque on the curve at lookupRpm, N·m (held flat beyond the curve's ends). */
   curveNm: number;
+  /** The curve's slope at lookupRpm, N·m per rpm (its segment's; 0 beyond its ends). */
   curveSlope: number;
   /** Out of `evalEngineTorqueSlope` only: ∂τ/∂rpm at `coupledRpm`, N·m per rpm. */
   slopeNmPerRpm: number;

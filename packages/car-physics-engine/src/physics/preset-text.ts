@@ -7,6 +7,7 @@
 
 /** A preset's description and the sources of its numbers. */
 export interface PresetNotes {
+  /** What the preset is and what it turns on or changes, in a sentence or two. */
   readonly description: string;
   /** Where the numbers come from. */
   readonly source: string;

@@ -5,9 +5,11 @@
 import { type CarParams, type ModelParams, type ParamPatch, defaultParams } from './schema';
 import { applyPatch, parseParamPatch } from './validate';
 
+/** A named car: a patch on the schema's defaults (presetParams applies it). */
 export interface Preset {
   /** Identifier used by scenario files (`"preset": "corvette"`). */
   readonly id: string;
+  /** The name shown in the panel and `--list-presets`, e.g. "Corvette C5 (the lecture)". */
   readonly name: string;
   /** What it changes on the schema's defaults. Its description and sources: ./preset-text.ts. */
   readonly patch: ParamPatch;
@@ -26,6 +28,10 @@ const CHAPTER_1_MODEL: ModelParams = {
   tyre: 'lecture',
 };
 
+/**
+ * Every preset; the first, "corvette" (its patch empty: the schema's defaults,
+ * the lecture's car), is DEFAULT_PRESET. Their descriptions and sources: PRESET_NOTES.
+ */
 export const PRESETS: readonly Preset[] = [
   {
     id: 'corvette',

@@ -40,10 +40,16 @@ export const SCHEMA = {
   ...CONTROL_GROUPS,
 } as const satisfies Record<string, Record<string, ParamSpec>>;
 
+/** The schema's type: every group and key with its spec's literal type (labels, ranges). */
 export type Schema = typeof SCHEMA;
+/** A group's name: "chassis", "aero", "tyres", … in schema order (PARAM_GROUPS lists them). */
 export type ParamGroup = keyof Schema;
 
-type ValueOf<S> =
+/**
+ * The value type of a parameter with spec `S`: a choice's union of options, a number, a boolean,
+ * a list of numbers, or a curve's [x, y] points (what CarParams holds for each key).
+ */
+export type ValueOf<S> =
   S extends ChoiceSpec<infer T>
     ? T
     : S extends NumberSpec
@@ -71,7 +77,14 @@ export type ParamPatch = { [G in ParamGroup]?: Partial<CarParams[G]> };
 export const PARAM_GROUPS = Object.keys(SCHEMA) as ParamGroup[];
 
 /** Every parameter as a flat list of [group, key, spec], in schema order. */
-export function listParams(): { group: ParamGroup; key: string; spec: ParamSpec }[] {
+export function listParams(): {
+  /** The parameter's group, e.g. "chassis". */
+  group: ParamGroup;
+  /** The parameter's key within its group, e.g. "massKg". */
+  key: string;
+  /** Its spec: label, unit, default, range (SCHEMA[group][key]). */
+  spec: ParamSpec;
+}[] {
   const out: { group: ParamGroup; key: string; spec: ParamSpec }[] = [];
   for (const group of PARAM_GROUPS) {
     for (const [key, spec] of Object.entries(SCHEMA[group])) out.push({ group, key, spec });

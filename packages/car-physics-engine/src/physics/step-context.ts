@@ -9,6 +9,12 @@ import { WHEEL_COUNT } from './config';
 import { type EngineEval, createEngineEval } from './engine';
 import { NO_GEAR_REQUEST } from './state';
 
+/**
+ * The working record of one step (see the module's comment): the numbers one stage of `step()`
+ * hands to a later one, and lastStepContext() shows to the equation inspector. Each field says
+ * what it is, its unit, and which stage writes it and which read it; stages are named by module
+ * and function (slip-angles.ts stageSlipAngles, …), in the order step.ts lists them.
+ */
 export interface StepContext {
   /** Time step, s. */
   dt: number;

@@ -61,8 +61,12 @@ export { REST_EPS } from './body-solve';
 
 /** The model's default fixed step, s (1 kHz). */
 export const DEFAULT_DT_S = 0.001;
-/** The range of fixed steps the model is made and tested for, s. */
+/** The range of fixed steps the model is made and tested for, s: its lower end (0.1 ms). */
 export const MIN_DT_S = 0.0001;
+/**
+ * The range's upper end, s (1/30 s): `step` takes any dt in (0, MAX_DT_S]; the schema's ranges
+ * keep the step stable up to it (the module's comment, tests/physics/stability.test.ts).
+ */
 export const MAX_DT_S = 1 / 30;
 
 /** The working record of the step, reused for every step and every car. */

@@ -19,6 +19,10 @@ import {
 /** A bad input: `path` names the field, `message` is one complete line for the user. */
 export class ValidationError extends Error {
   constructor(
+    /**
+     * The field at fault, as a path from the top of the input: `chassis.massKg`,
+     * `params.gearbox.ratios[2]`, `controls[3].t`, `initial.snapshot`, `preset`.
+     */
     readonly path: string,
     message: string,
   ) {

@@ -60,6 +60,11 @@ const DUE_EPS_S = 1e-9;
  * the loop hands out dt from an array that holds a non-number too, where V8 keeps it boxed.
  */
 export class FixedStepLoop {
+  /**
+   * The options in force: the constructor's, filled in from defaultLoopOptions(dtS) and checked
+   * (dtS > 0, maxFrameS ≥ dtS, maxStepsPerFrame ≥ 1; a RangeError otherwise). Fixed for the
+   * loop's life.
+   */
   readonly options: Readonly<LoopOptions>;
   /** [options.dtS] as a heap number (the null it starts with keeps the array's elements boxed). */
   private readonly dtKept: (number | null)[] = [null];
@@ -206,6 +211,7 @@ export function percentile(xs: Float64Array, n: number, q: number): number {
  * allocates nothing; the statistics sort into a preallocated scratch array.
  */
 export class FrameStats {
+  /** How many of the last frames the ring keeps (the constructor's, default 1024). */
   readonly capacity: number;
   private readonly work: Float64Array;
   private readonly interval: Float64Array;

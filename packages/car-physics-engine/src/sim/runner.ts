@@ -14,8 +14,17 @@ import type { Scenario } from './scenario';
 
 /** A scenario in progress: advance it with `advance()` until `done`. */
 export class ScenarioRun {
+  /** The car's compiled configuration: compileConfig(scenario.params). */
   readonly cfg: CarConfig;
+  /**
+   * The car's state, stepped in place by `advance()`: createState at scenario.initial, or the
+   * scenario's snapshot with its clock set to 0; timeS is the run's time, i·dt.
+   */
   readonly state: CarState;
+  /**
+   * The controls in force: neutral, then each event's fields as its time comes (events' `gear`
+   * goes out as gearRequest for the one step that ends at its time, then NO_GEAR_REQUEST).
+   */
   readonly controls: Controls = neutralControls();
   /** Number of steps in the whole run (the last may be shorter than dt to end on duration). */
   readonly totalSteps: number;
@@ -25,7 +34,10 @@ export class ScenarioRun {
   /** The next event whose gear is still to be requested (gears go ahead of the rest). */
   private nextGearEvent = 0;
 
-  constructor(readonly scenario: Scenario) {
+  constructor(
+    /** The parsed scenario this run plays (parseScenario's output; not changed by the run). */
+    readonly scenario: Scenario,
+  ) {
     this.cfg = compileConfig(scenario.params);
     this.state = createState(this.cfg, scenario.initial);
     // A snapshot is the whole start: the run continues from it exactly.
@@ -53,6 +65,7 @@ export class ScenarioRun {
     s.steerAngleRad = this.controls.steer * scenario.params.steering.maxAngleRad;
   }
 
+  /** True once every step of the run is taken (stepIndex ≥ totalSteps). */
   get done(): boolean {
     return this.stepIndex >= this.totalSteps;
   }

@@ -31,19 +31,35 @@ import {
 
 /** A change of controls at time `t`; fields left out keep their value. */
 export interface ControlEvent {
+  /** Time of the change, s: 0…MAX_DURATION_S, at or after the previous event's. */
   t: number;
+  /** Throttle, 0…1. */
   throttle?: number;
+  /** Brake pedal, 0…1. */
   brake?: number;
+  /** Steering, −1…1 (× steering.maxAngleRad; + is left). */
   steer?: number;
+  /** Handbrake, 0…1. */
   handbrake?: number;
   /** −1 reverse, 0 neutral, 1…n; applied at once (the automatic goes on from there). */
   gear?: number;
 }
 
+/**
+ * A parsed, checked scenario (parseScenario): the car, where it starts, the driver's inputs over
+ * time, and how long and with which step to run it (runScenario, ScenarioRun).
+ */
 export interface Scenario {
+  /** The preset the car starts from: one of PRESETS' ids (default DEFAULT_PRESET). */
   presetId: string;
+  /** The whole parameter set: the preset's, with the file's `params` patch applied and checked. */
   params: CarParams;
+  /**
+   * Where and how the car starts: speed within ±MAX_INITIAL_SPEED_MPS m/s, position within
+   * ±MAX_POSITION_M m, heading within ±1000 rad; with a snapshot, its forward speed (for the rig).
+   */
   initial: InitialState;
+  /** The control changes, in order of time (t non-decreasing); each holds until the next. */
   controls: ControlEvent[];
   /**
    * A state to start from instead of `initial`'s pose (physics/snapshot.ts; its first number
@@ -52,7 +68,9 @@ export interface Scenario {
   initialSnapshot?: readonly number[];
   /** Test rig: hold the forward speed at the initial speed. */
   holdSpeed: boolean;
+  /** Length of the run, s: 0…MAX_DURATION_S (default DEFAULT_DURATION_S). */
   durationS: number;
+  /** The fixed step, s: MIN_DT_S…MAX_DT_S (default DEFAULT_DT_S). */
   dtS: number;
 }
 
