@@ -97,6 +97,24 @@ export default tseslint.config(
     },
   },
   {
+    // The panels talk to narrow interfaces (src/ui/session-hosts.ts, ui/actions.ts ActionHost),
+    // which the App implements: nothing under src/ui imports the App itself (issue 25).
+    files: ['src/ui/**/*.ts'],
+    rules: {
+      'no-restricted-imports': [
+        'error',
+        {
+          patterns: [
+            {
+              regex: '^\\.\\./app(\\.ts)?$',
+              message: 'A panel asks the session through an interface of src/ui/session-hosts.ts.',
+            },
+          ],
+        },
+      ],
+    },
+  },
+  {
     // The physics is pure: no DOM, no clock, no randomness (docs/architecture.md:
     // packages/car-physics-engine/src/physics/).
     // The sine with dwell's steering is a control the step reads, so it is held to the same rule,

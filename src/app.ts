@@ -68,7 +68,9 @@ import { ACTIONS } from './ui/actions';
 import { HelpOverlay } from './ui/help-overlay';
 import { type SetupChange, SetupStore } from './ui/setup-store';
 import { DriveRecording } from './sim/drive-recording';
-import { Replay } from './sim/replay';
+import { Replay, type ReplayMode } from './sim/replay';
+import type { ViewLayer } from './render/view-layer';
+import type { LapSessionHost, ReplayBarHost, ShadowCarsHost } from './ui/session-hosts';
 import { quantizeControls } from './sim/control-stream';
 import { type SetupFile, setupToObject } from './ui/setup-codec';
 import { setupOf } from './ui/setup-core';
@@ -89,7 +91,7 @@ export const START: Readonly<InitialState> = {
 };
 
 /** The sandbox. Construct, then `start()`. */
-export class App {
+export class App implements ReplayBarHost, LapSessionHost, ShadowCarsHost {
   /** The setup the car runs with (the store owns it; the App follows it). */
   readonly setup: SetupStore;
   private cfgValue: CarConfig;
@@ -404,6 +406,60 @@ export class App {
   }
 
   /** Subscribes to every physics step; returns the unsubscribe function. */
+  /** The physics step's length, s (the loop's fixed dt). */
+  get stepS(): number {
+    return this.loop.options.dtS;
+  }
+
+  /** How far one frame step advances while paused, s. */
+  get singleStepS(): number {
+    return this.loop.options.singleStepS;
+  }
+
+  /** The setup's preset id. */
+  get presetId(): string {
+    return this.setup.presetId;
+  }
+
+  /** How many steps apart the replay keeps the driver's keyframes. */
+  get keyframeEverySteps(): number {
+    return this.replay.keyframes.everySteps;
+  }
+
+  /** Whether the session drives live or replays the recording. */
+  get replayMode(): ReplayMode {
+    return this.replay.mode;
+  }
+
+  /** The replay stands at the recording's last step. */
+  get replayAtEnd(): boolean {
+    return this.replay.atEnd;
+  }
+
+  /** The replay's playback speed, × real time (one of REPLAY_SPEEDS). */
+  get replaySpeed(): number {
+    return this.replay.speed;
+  }
+
+  set replaySpeed(x: number) {
+    this.replay.speed = x;
+  }
+
+  /** Puts the replay at step `k` of the recording. */
+  seekReplay(k: number): void {
+    this.replay.seek(k);
+  }
+
+  /** Draws `layer` on the view; returns the function that removes it. */
+  addLayer(layer: ViewLayer): () => void {
+    return this.renderer.addLayer(layer);
+  }
+
+  /** Keeps the HUD's top `px` CSS px clear. */
+  setHudTopInset(px: number): void {
+    this.renderer.setHudTopInset(px);
+  }
+
   onStep(fn: StepListener): () => void {
     return subscribe(this.stepListeners, fn);
   }

@@ -12,7 +12,7 @@
  * Which lap is the ghost: a valid lap faster than the ghost, or any valid lap when the ghost
  * was driven on another preset (or there is none). Clearing or importing replaces it.
  */
-import type { App } from '../app';
+import type { LapSessionHost } from './session-hosts';
 import { compileConfig } from 'car-physics-engine/model';
 import { presetParams } from 'car-physics-engine/schema';
 import { carDims } from '../render/car-view';
@@ -70,18 +70,18 @@ export class LapSession {
   private bodyPreset = '';
 
   constructor(
-    private readonly app: App,
+    private readonly app: LapSessionHost,
     options: LapSessionOptions = {},
   ) {
     this.storage = options.storage ?? null;
-    this.dtS = app.loop.options.dtS;
+    this.dtS = app.stepS;
     this.layer.cars.push(this.car);
     const stored = loadGhost(this.storage);
     if (stored?.ghost) this.ghost = stored.ghost;
     else if (stored?.error) this.note = stored.error;
     this.restartAt(0);
     this.cleanups.push(
-      app.renderer.addLayer(this.layer),
+      app.addLayer(this.layer),
       app.onStep(this.onStep),
       app.onReset(() => this.restartAt(0)),
       app.onRecordingStart(() => this.restartAt(0)),
@@ -192,7 +192,7 @@ export class LapSession {
     this.current = this.last;
     this.last = done;
     const g = this.ghost;
-    const preset = this.app.setup.presetId;
+    const preset = this.app.presetId;
     if (!lap.valid || done.truncated || done.length < 2) return;
     if (g === null || g.presetId !== preset || lap.timeS < g.lapTimeS) {
       this.ghost = ghostFromTrace(done, preset, lap.timeS, lap.sectorsS);
@@ -217,7 +217,7 @@ export class LapSession {
    */
   private labelGhost(): void {
     const g = this.ghost;
-    const preset = this.app.setup.presetId;
+    const preset = this.app.presetId;
     this.car.label = g === null || g.presetId === preset ? 'Best lap' : `Best lap (${g.presetId})`;
     if (g !== null && g.presetId !== this.bodyPreset) {
       this.bodyPreset = g.presetId;

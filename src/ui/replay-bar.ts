@@ -11,12 +11,12 @@
  * A file comes from the Load button's picker or dropped on the view; a bad one is refused
  * with a message (role alert) naming what was wrong and changes nothing.
  */
-import type { App } from '../app';
 import { REPLAY_SPEEDS } from '../sim/replay';
 import { downloadText } from '../telemetry/download';
 import { type CheckedRecording, loadedText, readRecording } from './replay-file';
 import './replay.css';
 import { el, setText } from './dom-el';
+import type { ReplayBarHost } from './session-hosts';
 
 /** How often the bar's text and timeline follow the car, ms. */
 const REFRESH_MS = 100;
@@ -44,7 +44,7 @@ export class ReplayBar {
   constructor(
     private readonly root: HTMLElement,
     view: HTMLElement,
-    private readonly app: App,
+    private readonly app: ReplayBarHost,
   ) {
     const doc = root.ownerDocument;
     root.classList.add('replay-bar');
@@ -88,9 +88,9 @@ export class ReplayBar {
     for (const s of REPLAY_SPEEDS) {
       this.speedSelect.append(el(doc, 'option', { value: String(s), textContent: `${s}×` }));
     }
-    this.speedSelect.value = String(app.replay.speed);
+    this.speedSelect.value = String(app.replaySpeed);
     this.speedSelect.addEventListener('change', () => {
-      this.app.replay.speed = Number(this.speedSelect.value);
+      this.app.replaySpeed = Number(this.speedSelect.value);
     });
     this.replayGroup.append(
       button('|◀', 'Jump to start', () => this.jump(0)),
@@ -138,7 +138,7 @@ export class ReplayBar {
       const fit = (): void => {
         const group = this.replayGroup.hidden ? this.liveGroup : this.replayGroup;
         const inset = group.getBoundingClientRect().bottom - canvas.getBoundingClientRect().top;
-        app.renderer.setHudTopInset(inset > 0 ? inset + 4 : 0);
+        app.setHudTopInset(inset > 0 ? inset + 4 : 0);
       };
       const ro = new RO(fit);
       ro.observe(this.liveGroup);
@@ -169,7 +169,7 @@ export class ReplayBar {
     if (this.pendingSeek >= 0) {
       const k = this.pendingSeek;
       this.pendingSeek = -1;
-      this.app.replay.seek(k);
+      this.app.seekReplay(k);
       this.refresh();
     } else if (nowMs - this.lastRefreshMs >= REFRESH_MS) {
       this.lastRefreshMs = nowMs;
@@ -180,7 +180,7 @@ export class ReplayBar {
   /** Shows the mode, the play state, the time and the timeline's position. */
   refresh(): void {
     const app = this.app;
-    const mode = app.replay.mode;
+    const mode = app.replayMode;
     if (mode !== this.shownMode) {
       this.shownMode = mode;
       this.liveGroup.hidden = mode !== 'live';
@@ -219,21 +219,21 @@ export class ReplayBar {
 
   private togglePlay(): void {
     const app = this.app;
-    if (app.paused && app.replay.atEnd) app.replay.seek(0);
+    if (app.paused && app.replayAtEnd) app.seekReplay(0);
     app.togglePause();
     this.refresh();
   }
 
   private jump(k: number): void {
     this.app.pause();
-    this.app.replay.seek(Math.min(k, this.app.recording.lengthSteps));
+    this.app.seekReplay(Math.min(k, this.app.recording.lengthSteps));
     this.refresh();
   }
 
   /** One frame's steps (the loop's single step, 1/60 s). */
   private frameSteps(): number {
-    const o = this.app.loop.options;
-    return Math.max(1, Math.round(o.singleStepS / o.dtS));
+    const app = this.app;
+    return Math.max(1, Math.round(app.singleStepS / app.stepS));
   }
 
   private stepBack(): void {
@@ -269,7 +269,7 @@ export class ReplayBar {
 
   /** Loads a recording file's text; returns whether it was taken. */
   loadText(text: string, name: string): boolean {
-    const r = readRecording(text, name, this.app.loop.options.dtS);
+    const r = readRecording(text, name, this.app.stepS);
     if (!r.ok) {
       this.say(r.message, true);
       return false;
@@ -301,6 +301,10 @@ export class ReplayBar {
 }
 
 /** Builds the transport bar into `root` (#replay), with drops taken on `view` (#view). */
-export function mountReplayBar(root: HTMLElement, view: HTMLElement, app: App): ReplayBar {
+export function mountReplayBar(
+  root: HTMLElement,
+  view: HTMLElement,
+  app: ReplayBarHost,
+): ReplayBar {
   return new ReplayBar(root, view, app);
 }

@@ -14,7 +14,7 @@
  *
  * DOM-free (the panel is ./shadow-panel). Nothing allocates per step.
  */
-import type { App } from '../app';
+import type { ShadowCarsHost } from './session-hosts';
 import { carDims } from '../render/car-view';
 import { type GhostCar, GhostCarsLayer, ghostCar } from '../render/ghost-cars';
 import { MAX_SHADOWS, type Shadow, ShadowFleet } from '../sim/shadow-fleet';
@@ -64,12 +64,12 @@ export class ShadowCars {
   private readonly offs: (() => void)[] = [];
 
   constructor(
-    private readonly app: App,
+    private readonly app: ShadowCarsHost,
     private readonly source: LabSetupSource,
     options: { readonly windowS?: number } = {},
   ) {
-    const dtS = app.loop.options.dtS;
-    this.fleet = new ShadowFleet(app.replay.keyframes.everySteps);
+    const dtS = app.stepS;
+    this.fleet = new ShadowFleet(app.keyframeEverySteps);
     this.compare = new CompareRecorder({
       dtS,
       every: Math.max(1, Math.round(0.01 / dtS)),
@@ -77,11 +77,11 @@ export class ShadowCars {
     });
     for (let k = 0; k < MAX_SHADOWS; k++) this.cars.push(ghostCar('', SHADOW_COLOURS[k]!));
     this.offs.push(
-      app.renderer.addLayer(this.layer),
+      app.addLayer(this.layer),
       app.onStep((state, _cfg, dt, controls) => {
         const step = app.recording.stepCount;
         this.fleet.step(controls, dt, step);
-        this.compare.record(step, state as typeof app.state, this.fleet.shadows);
+        this.compare.record(step, state, this.fleet.shadows);
         this.place();
       }),
       app.onSeek((j) => {
@@ -127,7 +127,7 @@ export class ShadowCars {
     if (this.fleet.full) {
       return `At most ${MAX_SHADOWS} shadow cars: remove one to add another.`;
     }
-    const r = resolveLabSetup(choice, this.source, this.app.loop.options.dtS);
+    const r = resolveLabSetup(choice, this.source, this.app.stepS);
     if (r === null) return 'Choose a setup for the shadow car.';
     if (typeof r === 'string') return `Shadow car "${choice}" not added: ${r}.`;
     // Presets by their id (short on the view, and what the link says); the rest by the label.

@@ -8,11 +8,11 @@
  */
 import 'vitest-canvas-mock';
 import { afterEach, describe, expect, it } from 'vitest';
-import type { App } from '../../src/app';
 import { CIRCUIT_LENGTH_M, centrePoint, centrePointAt } from '../../src/sim/circuit';
 import { GHOST_STORAGE_KEY, parseGhostJson } from '../../src/sim/ghost-file';
 import { mountLapPanel } from '../../src/ui/lap-panel';
 import { LapSession, createLapsHook } from '../../src/ui/lap-session';
+import type { LapSessionHost } from '../../src/ui/session-hosts';
 
 const L = CIRCUIT_LENGTH_M;
 const DT = 0.001;
@@ -27,7 +27,10 @@ const sub = (list: Fn[], fn: Fn) => {
   return () => list.splice(list.indexOf(fn), 1);
 };
 
-/** A stand-in for the App: the listener API and a car placed on the centre line by the test. */
+/**
+ * A stand-in for the session (LapSessionHost, what the App implements): the listener API and a
+ * car placed on the centre line by the test.
+ */
 function page(stored?: string) {
   const state = { xM: 0, yM: 0, headingRad: 0, vLongMps: 0, vLatMps: 0 };
   const lists = {
@@ -39,9 +42,9 @@ function page(stored?: string) {
   };
   const app = {
     state,
-    loop: { options: { dtS: DT } },
-    renderer: { addLayer: () => () => undefined },
-    setup: { presetId: 'corvette' },
+    stepS: DT,
+    addLayer: () => () => undefined,
+    presetId: 'corvette',
     onStep: (fn: Fn) => sub(lists.step, fn),
     onReset: (fn: Fn) => sub(lists.reset, fn),
     onRecordingStart: (fn: Fn) => sub(lists.rec, fn),
@@ -57,7 +60,7 @@ function page(stored?: string) {
   };
   const host = document.createElement('section');
   document.body.append(host);
-  const session = new LapSession(app as unknown as App, { storage });
+  const session = new LapSession(app as unknown as LapSessionHost, { storage });
   const panel = mountLapPanel(host, session);
   const hook = createLapsHook(session, () => panel.map.draws);
   const p = centrePoint();
