@@ -8,7 +8,7 @@ import type { TouchInput } from './input/touch';
 import type { CarState, Controls, LoopOptions } from 'car-physics-engine';
 import type { CarConfig, InitialState } from 'car-physics-engine/model';
 import type { HelpStorage } from './ui/help-overlay';
-import type { SetupStore } from './ui/setup-store';
+import type { SetupStore } from './setup/setup-store';
 
 /** The DOM elements the App draws into (handed in; the App creates none of its own). */
 export interface AppElements {

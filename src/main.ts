@@ -17,8 +17,8 @@ import { mountLessons } from './ui/lessons';
 import { mountReplayBar } from './ui/replay-bar';
 import { mountLapPanel } from './ui/lap-panel';
 import { LapSession, createLapsHook } from './ui/lap-session';
-import { SetupPersistence, persistSetup } from './ui/setup-persistence';
-import { SetupStore } from './ui/setup-store';
+import { SetupPersistence, persistSetup } from './setup/setup-persistence';
+import { SetupStore } from './setup/setup-store';
 import { ShadowCars, choiceOfToken } from './ui/shadow-cars';
 import { mountShadowPanel } from './ui/shadow-panel';
 

@@ -7,8 +7,8 @@
 import type { InputAction } from '../input/bindings';
 import type { CarParams } from 'car-physics-engine';
 import type { SpeedUnit } from '../render/hud-types';
-import { runSetupKey } from './setup-keys';
-import type { SetupStore } from './setup-store';
+import { runSetupKey } from '../setup/setup-keys';
+import type { SetupStore } from '../setup/setup-store';
 
 /**
  * What the actions use of the page (the App has all of it): the setup store, time (pause, a

@@ -17,7 +17,7 @@ import {
   parseParamPatch,
   presetParams,
 } from 'car-physics-engine/schema';
-import { changedNames } from './setup-store';
+import { changedNames } from '../setup/setup-store';
 
 /** What the lab reads of the page's setup (the SetupStore has it). */
 export interface LabSetupSource {

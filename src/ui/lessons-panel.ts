@@ -32,7 +32,7 @@ import {
   type LessonShadows,
   type LessonState,
 } from './lesson-session';
-import type { SetupStore } from './setup-store';
+import type { SetupStore } from '../setup/setup-store';
 import './lessons.css';
 
 /** What the panel asks of the telemetry charts (TelemetryCharts has it). */

@@ -8,7 +8,7 @@
  *     App.onFrame ─► panel.setLiveRpm(rpm)        (at `rpmHz`, rounded to 10 rpm)
  */
 import type { Panel, PanelOptions, mountPanel } from './panel';
-import type { SetupStore } from './setup-store';
+import type { SetupStore } from '../setup/setup-store';
 
 /** What the panel glue reads from the sandbox (the App has all of it). */
 export interface PanelTarget {

@@ -14,7 +14,7 @@ import {
   changedPaths,
   decodeSetupJson,
   encodeSetupJson,
-} from './setup-codec';
+} from '../setup/setup-codec';
 
 /** "preset “Corvette C5” with 2 changes". */
 export function describeSetup(setup: Setup): string {

@@ -2,13 +2,13 @@
  * Reading a recording file for the replay (docs/page.md#recording-a-drive): the text of a scenario
  * file (what "Save recording" and `npm run sim` write and read) checked with the scenario
  * parser (packages/car-physics-engine/src/sim/scenario.ts) and the setup rules the page applies to links and imports
- * (src/ui/setup-codec.ts), plus what a replay needs: a free drive (no test rig) on the page's
+ * (src/setup/setup-codec.ts), plus what a replay needs: a free drive (no test rig) on the page's
  * step. Every refusal names the field, the value and what is allowed; nothing is applied
  * here. Pure and DOM-free.
  */
 import { DEFAULT_PRESET, parseScenario, type Scenario, ValidationError } from 'car-physics-engine';
 import { show } from 'car-physics-engine/schema';
-import { type SetupFile, decodeSetupObject, setupOf, setupToObject } from './setup-codec';
+import { type SetupFile, decodeSetupObject, setupOf, setupToObject } from '../setup/setup-codec';
 
 /** A recording read and checked, ready for `app.loadRecording(scenario, file)`. */
 export interface CheckedRecording {

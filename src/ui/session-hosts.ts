@@ -11,7 +11,7 @@ import type { FrameListener, LoopEvent, StepListener } from '../app-types';
 import type { ViewLayer } from '../render/view-layer';
 import type { DriveRecording } from '../sim/drive-recording';
 import type { ReplayMode } from '../sim/replay';
-import type { SetupFile } from './setup-codec';
+import type { SetupFile } from '../setup/setup-codec';
 
 /** The session's steps and resets, as the followers of the driver's car hear them. */
 export interface StepEvents {

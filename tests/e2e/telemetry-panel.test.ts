@@ -20,7 +20,7 @@ import {
   MODEL_CHAPTERS,
   presetParams,
 } from '../../packages/car-physics-engine/src/physics/presets';
-import { STORAGE_KEY } from '../../src/ui/setup-codec';
+import { STORAGE_KEY } from '../../src/setup/setup-codec';
 import {
   CHROMIUM_ARGS,
   CHROMIUM_PATH,

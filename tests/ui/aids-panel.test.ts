@@ -10,7 +10,7 @@ import { SCHEMA } from '../../packages/car-physics-engine/src/physics/schema';
 import { paramDescription } from '../../packages/car-physics-engine/src/physics/schema-text';
 import { type Panel, mountPanel } from '../../src/ui/panel';
 import { appliesWhen } from '../../src/ui/panel-descriptions';
-import { SetupStore, type SetupChange } from '../../src/ui/setup-store';
+import { SetupStore, type SetupChange } from '../../src/setup/setup-store';
 import { choose } from './dom-helpers';
 
 let container: HTMLElement;

@@ -23,7 +23,7 @@ import {
   resolveLabSetup,
 } from '../../src/ui/lab-setups';
 import { type LabColumn, buildResultTables, formatDifference } from '../../src/ui/lab-table';
-import { SetupStore } from '../../src/ui/setup-store';
+import { SetupStore } from '../../src/setup/setup-store';
 
 const corvette = { presetId: 'corvette', params: presetParams('corvette'), dtS: 0.001 };
 const basic = { presetId: 'lecture-basic', params: presetParams('lecture-basic'), dtS: 0.001 };

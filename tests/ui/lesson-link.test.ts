@@ -2,7 +2,7 @@
  * What the lessons need of the address and of the shadow cars' setups:
  *  - the fragment's `lesson=<id>` entry is kept apart from the setup (the codec never sees it,
  *    so no "ignored" note), written last whenever the address is rewritten, and a link that
- *    changes it goes to its listeners (src/ui/setup-persistence.ts);
+ *    changes it goes to its listeners (src/setup/setup-persistence.ts);
  *  - `change:group.key=value` also takes a switch (`true`/`false`) or a choice's option, as a
  *    lesson's "try changing" does, and refuses a value the parameter does not take
  *    (src/ui/lab-setups.ts); the link keeps those tokens.
@@ -15,8 +15,8 @@ import {
   joinShadows,
   readShadowEntries,
   splitShadows,
-} from '../../src/ui/setup-persistence';
-import { SetupStore } from '../../src/ui/setup-store';
+} from '../../src/setup/setup-persistence';
+import { SetupStore } from '../../src/setup/setup-store';
 import { LESSONS } from '../../src/lessons/catalogue';
 
 function fakeEnv(hash = '') {

@@ -9,9 +9,9 @@ import { mountTelemetry } from '../../src/telemetry/charts';
 import { LiveTelemetry } from '../../src/telemetry/live';
 import { LivePanel } from '../../src/ui/live-panel';
 import { type Panel, mountPanel } from '../../src/ui/panel';
-import { STORAGE_KEY } from '../../src/ui/setup-codec';
-import { SetupPersistence, persistSetup } from '../../src/ui/setup-persistence';
-import { SetupStore } from '../../src/ui/setup-store';
+import { STORAGE_KEY } from '../../src/setup/setup-codec';
+import { SetupPersistence, persistSetup } from '../../src/setup/setup-persistence';
+import { SetupStore } from '../../src/setup/setup-store';
 
 const disposers: (() => void)[] = [];
 beforeEach(() => {

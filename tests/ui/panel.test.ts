@@ -13,8 +13,8 @@ import {
 } from '../../packages/car-physics-engine/src/physics/schema';
 import { paramDescription } from '../../packages/car-physics-engine/src/physics/schema-text';
 import { type Panel, type PanelOptions, mountPanel } from '../../src/ui/panel';
-import { type Setup, decodeSetupObject, setupToObject } from '../../src/ui/setup-codec';
-import { SetupStore } from '../../src/ui/setup-store';
+import { type Setup, decodeSetupObject, setupToObject } from '../../src/setup/setup-codec';
+import { SetupStore } from '../../src/setup/setup-store';
 import { choose } from './dom-helpers';
 
 /* ------------------------------------------------------------------------------------------ */

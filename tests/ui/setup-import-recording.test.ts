@@ -10,7 +10,7 @@ import 'vitest-canvas-mock';
 import { afterEach, describe, expect, it } from 'vitest';
 import type { App } from '../../src/app';
 import { type Panel, mountPanel } from '../../src/ui/panel';
-import { encodeSetupJson } from '../../src/ui/setup-codec';
+import { encodeSetupJson } from '../../src/setup/setup-codec';
 import { disposeApps, makeApp } from '../unit/app-fixture';
 
 let panel: Panel | null = null;

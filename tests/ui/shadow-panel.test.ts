@@ -9,7 +9,7 @@ import {
 import { mountCompareCharts } from '../../src/telemetry/compare-charts';
 import { ShadowCars } from '../../src/ui/shadow-cars';
 import { mountShadowPanel } from '../../src/ui/shadow-panel';
-import { SetupStore } from '../../src/ui/setup-store';
+import { SetupStore } from '../../src/setup/setup-store';
 import { choose } from './dom-helpers';
 
 const apps: App[] = [];

@@ -10,8 +10,8 @@ import { afterEach, describe, expect, it } from 'vitest';
 import { KEY_BINDINGS } from '../../src/input/bindings';
 import { defaultParams } from '../../packages/car-physics-engine/src/physics/schema';
 import { createTestHook } from '../../src/page-hook';
-import { SETUP_KEYS, nextValue, setupKeyPatch } from '../../src/ui/setup-keys';
-import { type SetupChange, SetupStore } from '../../src/ui/setup-store';
+import { SETUP_KEYS, nextValue, setupKeyPatch } from '../../src/setup/setup-keys';
+import { type SetupChange, SetupStore } from '../../src/setup/setup-store';
 import { disposeApps, makeApp } from './app-fixture';
 
 afterEach(disposeApps);

@@ -5,7 +5,7 @@
  */
 import { App } from '../../src/app';
 import { DEFAULT_PRESET } from '../../packages/car-physics-engine/src/physics/presets';
-import { SetupStore } from '../../src/ui/setup-store';
+import { SetupStore } from '../../src/setup/setup-store';
 
 const apps: App[] = [];
 

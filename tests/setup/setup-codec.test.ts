@@ -39,7 +39,7 @@ import {
   readNumberText,
   saveStoredSetup,
   setupOf,
-} from '../../src/ui/setup-codec';
+} from '../../src/setup/setup-codec';
 
 /* ------------------------------------------------------------------------------------------ */
 /* Helpers                                                                                     */

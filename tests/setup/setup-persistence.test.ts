@@ -1,7 +1,11 @@
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { presetParams } from '../../packages/car-physics-engine/src/physics/presets';
-import { STORAGE_KEY, type Setup } from '../../src/ui/setup-codec';
-import { SetupPersistence, type SetupStoreEnv, fragmentOf } from '../../src/ui/setup-persistence';
+import { STORAGE_KEY, type Setup } from '../../src/setup/setup-codec';
+import {
+  SetupPersistence,
+  type SetupStoreEnv,
+  fragmentOf,
+} from '../../src/setup/setup-persistence';
 
 /** A page's address, history, storage and window events, without a browser. */
 function fakeEnv(hash = '', stored: string | null = null) {
