@@ -53,6 +53,12 @@ export const WHEEL_INDEX = {
 /** The largest surface factor of `setWheelGrip`. */
 export const MAX_WHEEL_GRIP = 2;
 
+/**
+ * One car of the sandbox's model for a game, made by `createCar`: its state, its compiled
+ * parameters, `step(dtS, controls)`, validated parameter changes, a telemetry row, a snapshot
+ * to save and restore, the surface under each wheel, impulses from the game's own collisions and
+ * the events of the last step. Cars step independently; a step allocates nothing.
+ */
 export class Car {
   /** The car's state (read it; write it only through the methods, or restore a snapshot). */
   readonly state: CarState;

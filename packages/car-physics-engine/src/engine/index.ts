@@ -1,6 +1,8 @@
 /**
  * The car-physics engine's entry point: what a game needs to drive a car of the sandbox's model
  * (docs/engine.md). Every name here is the package's contract.
+ *
+ * @packageDocumentation
  */
 export { Car, type CreateCarOptions, MAX_WHEEL_GRIP, WHEEL_INDEX, createCar } from './car';
 export { type CarEvents, LOCK_SPEED_MPS } from './events';

@@ -5,6 +5,8 @@
  * function and its working record, the telemetry row writer, the deterministic math, the engine
  * and tyre curves, the snapshot format and the scenario runner's pieces. A game needs none of it
  * to drive a car (the main entry's `createCar` does all of this); the same semver applies to it.
+ *
+ * @packageDocumentation
  */
 export {
   type CarConfig,

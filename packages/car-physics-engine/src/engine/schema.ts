@@ -6,6 +6,8 @@
  * parameter patch, with the helpers to report an input error in the same form (field, value,
  * allowed range). The texts live here and not in the main entry, so that a game that only steps
  * a car does not bundle them (tests/package/size.test.ts).
+ *
+ * @packageDocumentation
  */
 export {
   SCHEMA,
