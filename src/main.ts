@@ -27,7 +27,7 @@ declare global {
     /** Read-only view of the sandbox for end-to-end tests and the console. */
     __sandbox?: PageHook;
     /** The test-track lab's dialog, once loaded (for end-to-end tests). */
-    __lab?: import('./ui/lab-panel').LabPanel;
+    __lab?: import('./ui/lab/lab-panel').LabPanel;
   }
 }
 
@@ -149,10 +149,12 @@ Promise.all([import('./telemetry/charts'), import('./ui/panel')])
     panel.mount(byId('panel', HTMLElement), ui.mountPanel);
     performance.mark('sandbox:side-mounted');
     // The test-track lab: a button above the panel, its dialog, its worker.
-    return Promise.all([import('./ui/lab-panel'), import('./ui/lab-watch')]).then(([lab, w]) => {
-      // A result's Watch button flies its run on the view, the camera following it.
-      const watcher = new w.LabWatch(app!, byId('view', HTMLElement));
-      window.__lab = lab.mountLab(byId('panel', HTMLElement), { source: setup, watcher });
-    });
+    return Promise.all([import('./ui/lab/lab-panel'), import('./ui/lab/lab-watch')]).then(
+      ([lab, w]) => {
+        // A result's Watch button flies its run on the view, the camera following it.
+        const watcher = new w.LabWatch(app!, byId('view', HTMLElement));
+        window.__lab = lab.mountLab(byId('panel', HTMLElement), { source: setup, watcher });
+      },
+    );
   })
   .catch((e: unknown) => console.error('The telemetry and the parameter panel failed to load:', e));

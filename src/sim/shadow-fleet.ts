@@ -35,7 +35,7 @@ export interface ShadowSpec {
   readonly label: string;
   /**
    * Where it came from: a setup choice (`preset:ID`, `current`, `chapter:ID`, `change:…`,
-   * src/ui/lab-setups.ts); the link writes it back.
+   * src/ui/lab/lab-setups.ts); the link writes it back.
    */
   readonly source: string;
   /** Id of the preset its setup is based on. */

@@ -7,7 +7,7 @@
  *     App.onSeek(j)        ─► fleet.seek(j, recording)
  *     App.onRecordingStart ─► fleet.restart(from)   (reset, loaded recording, setup change)
  *
- * A shadow is added from a setup choice of the lab's pickers (src/ui/lab-setups.ts:
+ * A shadow is added from a setup choice of the lab's pickers (src/ui/lab/lab-setups.ts:
  * `preset:ID`, `current`, `chapter:ID`, `change:group.key=value`), resolved against the setup
  * as it is at that moment: "current" is a copy, which does not follow later changes. The link
  * carries them as tokens (`shadow=hatchback`, `shadow=current`, …; `linkToken`).
@@ -19,7 +19,7 @@ import { carDims } from '../render/car-view';
 import { type GhostCar, GhostCarsLayer, ghostCar } from '../render/ghost-cars';
 import { MAX_SHADOWS, type Shadow, ShadowFleet } from '../sim/shadow-fleet';
 import { CompareRecorder } from '../telemetry/compare-recorder';
-import { type LabSetupSource, resolveLabSetup } from './lab-setups';
+import { type LabSetupSource, resolveLabSetup } from './lab/lab-setups';
 
 /** The colours of the shadow slots, in order (none is the driver's red). */
 export const SHADOW_COLOURS = ['#2fb8ff', '#ffb000', '#c45cff'] as const;

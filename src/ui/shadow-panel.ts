@@ -12,7 +12,7 @@
 import { PRESETS } from 'car-physics-engine';
 import { MODEL_CHAPTERS } from 'car-physics-engine/schema';
 import { MAX_SHADOWS } from '../sim/shadow-fleet';
-import { type LabSetupSource, changeChoiceId, labNumberParams, shortName } from './lab-setups';
+import { type LabSetupSource, changeChoiceId, labNumberParams, shortName } from './lab/lab-setups';
 import { chapterIndex } from './panel-chapters';
 import type { ShadowCars } from './shadow-cars';
 import './shadow-panel.css';

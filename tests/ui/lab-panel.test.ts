@@ -11,18 +11,18 @@ import {
   warmLab,
 } from '../../src/lab/lab-job';
 import { presetParams } from '../../packages/car-physics-engine/src/physics/presets';
-import { labExportCsv, labExportJson } from '../../src/ui/lab-export';
-import { LabPanel } from '../../src/ui/lab-panel';
-import { availablePlots, plotPoints } from '../../src/ui/lab-plots';
-import { LabRunner, type LabWorkerLike } from '../../src/ui/lab-runner';
-import type { WatchRun } from '../../src/ui/lab-watch';
+import { labExportCsv, labExportJson } from '../../src/ui/lab/lab-export';
+import { LabPanel } from '../../src/ui/lab/lab-panel';
+import { availablePlots, plotPoints } from '../../src/ui/lab/lab-plots';
+import { LabRunner, type LabWorkerLike } from '../../src/ui/lab/lab-runner';
+import type { WatchRun } from '../../src/ui/lab/lab-watch';
 import {
   changeChoiceId,
   labNumberParams,
   labSetupChoices,
   resolveLabSetup,
-} from '../../src/ui/lab-setups';
-import { type LabColumn, buildResultTables, formatDifference } from '../../src/ui/lab-table';
+} from '../../src/ui/lab/lab-setups';
+import { type LabColumn, buildResultTables, formatDifference } from '../../src/ui/lab/lab-table';
 import { SetupStore } from '../../src/setup/setup-store';
 
 const corvette = { presetId: 'corvette', params: presetParams('corvette'), dtS: 0.001 };

@@ -16,7 +16,7 @@ import {
   trajectoryDurationS,
   trajectoryPoseAt,
   watchRunOf,
-} from '../../src/ui/lab-watch';
+} from '../../src/ui/lab/lab-watch';
 
 const corvette = { presetId: 'corvette', params: presetParams('corvette'), dtS: 0.001 };
 

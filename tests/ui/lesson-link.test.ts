@@ -5,10 +5,10 @@
  *    changes it goes to its listeners (src/setup/setup-persistence.ts);
  *  - `change:group.key=value` also takes a switch (`true`/`false`) or a choice's option, as a
  *    lesson's "try changing" does, and refuses a value the parameter does not take
- *    (src/ui/lab-setups.ts); the link keeps those tokens.
+ *    (src/ui/lab/lab-setups.ts); the link keeps those tokens.
  */
 import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
-import { resolveLabSetup } from '../../src/ui/lab-setups';
+import { resolveLabSetup } from '../../src/ui/lab/lab-setups';
 import {
   SetupPersistence,
   type SetupStoreEnv,

@@ -3,7 +3,7 @@
  * setup's name in a first column) and JSON (the reports as the CLI prints them, each with the
  * setup's name added as `setup`).
  */
-import { labCsv } from '../lab/lab';
+import { labCsv } from '../../lab/lab';
 import type { LabColumn } from './lab-table';
 
 const csvText = (s: string): string => (/[",\n]/.test(s) ? `"${s.replace(/"/g, '""')}"` : s);

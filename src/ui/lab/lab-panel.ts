@@ -8,9 +8,9 @@
  * table, a Watch button per setup flies that run on the track (./lab-watch) at the chosen speed.
  */
 import './lab.css';
-import { LAB_TESTS, type LabReport, type TestName } from '../lab/lab';
-import { type LabJobMessage, type LabJobSetup, MAX_LAB_SETUPS } from '../lab/lab-job';
-import { downloadText } from '../telemetry/download';
+import { LAB_TESTS, type LabReport, type TestName } from '../../lab/lab';
+import { type LabJobMessage, type LabJobSetup, MAX_LAB_SETUPS } from '../../lab/lab-job';
+import { downloadText } from '../../telemetry/download';
 import { labExportCsv, labExportJson } from './lab-export';
 import { type LabPlot, availablePlots, drawPlot } from './lab-plots';
 import { LabRunner, type LabWorkerLike } from './lab-runner';

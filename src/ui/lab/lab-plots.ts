@@ -4,9 +4,9 @@
  * offered when at least one setup's report has its series. The setups' curves have their own
  * x values, so they are joined on one x axis (uPlot.join, gaps spanned).
  */
-import uPlot from '../telemetry/uplot';
+import uPlot from '../../telemetry/uplot';
 import 'uplot/dist/uPlot.min.css';
-import type { TestName } from '../lab/lab';
+import type { TestName } from '../../lab/lab';
 import type { LabColumn } from './lab-table';
 
 /** A plot of a test's series. */

@@ -3,8 +3,8 @@
  * cancels it by terminating the worker (a new one is made for the next job). The worker is
  * made by a factory, so that tests can hand in a fake one.
  */
-import type { LabJobMessage, LabJobRequest, LabWarmRequest } from '../lab/lab-job';
-import type { LabSetup } from '../lab/lab';
+import type { LabJobMessage, LabJobRequest, LabWarmRequest } from '../../lab/lab-job';
+import type { LabSetup } from '../../lab/lab';
 
 /** The part of a Worker the runner uses. */
 export interface LabWorkerLike {
@@ -24,7 +24,7 @@ export interface LabJobHandlers {
 
 /** The page's lab worker (Vite bundles the module worker from this URL). */
 export function createLabWorker(): LabWorkerLike {
-  return new Worker(new URL('../lab/lab-worker.ts', import.meta.url), {
+  return new Worker(new URL('../../lab/lab-worker.ts', import.meta.url), {
     type: 'module',
     name: 'test-track lab',
   }) as unknown as LabWorkerLike;

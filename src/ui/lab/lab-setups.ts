@@ -8,7 +8,7 @@
  * `chapter:ID`, `change:…`, or `none`), as
  * the pickers' <select> values hold it; `resolveLabSetup` turns it into a setup to run.
  */
-import type { LabJobSetup } from '../lab/lab-job';
+import type { LabJobSetup } from '../../lab/lab-job';
 import { type CarParams, listParams, PRESETS } from 'car-physics-engine';
 import {
   applyPatch,
@@ -17,7 +17,7 @@ import {
   parseParamPatch,
   presetParams,
 } from 'car-physics-engine/schema';
-import { changedNames } from '../setup/setup-store';
+import { changedNames } from '../../setup/setup-store';
 
 /** What the lab reads of the page's setup (the SetupStore has it). */
 export interface LabSetupSource {

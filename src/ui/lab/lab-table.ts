@@ -4,7 +4,7 @@
  * the difference (measured − theory, and in per cent of the theory). A setup that could not
  * fly the test says why in an "outcome" row. Pure DOM building from LabReports.
  */
-import { type LabReport, type LabValue, type TestName, findLabTest } from '../lab/lab';
+import { type LabReport, type LabValue, type TestName, findLabTest } from '../../lab/lab';
 
 /** The reports of one setup, with its label. */
 export interface LabColumn {

@@ -10,15 +10,15 @@
  * interpolates the pose between the two samples around it; it allocates nothing per frame
  * (the bar's time text is rewritten four times a second).
  */
-import { labCones } from '../lab/lab-scenery';
-import type { LabTrajectory } from '../lab/run-hooks';
-import type { LabReport } from '../lab/types';
+import { labCones } from '../../lab/lab-scenery';
+import type { LabTrajectory } from '../../lab/run-hooks';
+import type { LabReport } from '../../lab/types';
 import { compileConfig } from 'car-physics-engine/model';
-import type { Camera, CameraFollow } from '../render/camera';
-import { carDims } from '../render/car-view';
-import { ConeLayer } from '../render/cone-layer';
-import { type GhostCar, GhostCarsLayer, ghostCar } from '../render/ghost-cars';
-import type { ViewLayer } from '../render/view-layer';
+import type { Camera, CameraFollow } from '../../render/camera';
+import { carDims } from '../../render/car-view';
+import { ConeLayer } from '../../render/cone-layer';
+import { type GhostCar, GhostCarsLayer, ghostCar } from '../../render/ghost-cars';
+import type { ViewLayer } from '../../render/view-layer';
 
 /** The playback speeds offered, × real time. */
 export const WATCH_SPEEDS: readonly number[] = [0.25, 0.5, 1, 2, 4];
