@@ -15,9 +15,13 @@ export const GRAVITY_MPS2 = 9.81;
 
 /** Wheel order used by every per-wheel array: front-left, front-right, rear-left, rear-right. */
 export const WHEEL_NAMES = ['FL', 'FR', 'RL', 'RR'] as const;
+/** Index of the front-left wheel in every per-wheel array, 0. */
 export const FL = 0;
+/** Index of the front-right wheel, 1. */
 export const FR = 1;
+/** Index of the rear-left wheel, 2. */
 export const RL = 2;
+/** Index of the rear-right wheel, 3. */
 export const RR = 3;
 
 /** Number of wheels (always four). */
@@ -34,6 +38,11 @@ export function copyWheels(dst: Float64Array, src: Float64Array): void {
   dst[3] = src[3]!;
 }
 
+/**
+ * A parameter set compiled for the step (`compileConfig`): the values the step derives from the
+ * parameters, computed once and not per step. Recompile it whenever a parameter changes (the
+ * main entry's `car.setParams` does).
+ */
 export interface CarConfig {
   /** The parameter set this config was compiled from (not copied: recompile on change). */
   readonly params: CarParams;

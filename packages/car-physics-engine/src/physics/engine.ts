@@ -87,7 +87,7 @@ export interface EngineEval {
    * `evalEngineTorque`, rpm.
    */
   lookupRpm: number;
-  /** The full-throttle torque on the curve at lookupRpm, N·m (held flat beyond the curve's ends). */
+  /** The full-throttle torque on the curve at lookupRpm, N·m (flat beyond the curve's ends). */
   curveNm: number;
   /** The curve's slope at lookupRpm, N·m per rpm (its segment's; 0 beyond its ends). */
   curveSlope: number;

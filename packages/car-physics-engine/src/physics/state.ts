@@ -63,8 +63,10 @@ export interface CarState {
   /** Time left before the automatic may shift again, s. */
   shiftHoldS: number;
   /**
-   * Magic Formula tyre with a relaxation length: the transient slip ratio of each wheel, and the
-   * tangent of the transient slip angle of the front and rear axle (0 when the lag is off).
+   * Magic Formula tyre with a relaxation length (tyres.relaxationLengthM > 0): the transient slip
+   * ratio q of each wheel, which lags the slip (ω·r − v)/|v| over the relaxation length (0 when
+   * the lag is off). Written by body-solve.ts stageEndForces at the end of each step, read by
+   * the wheel solve at the next (magic-formula.ts mfWheel).
    */
   relaxedSlipRatio: Float64Array;
   /**

@@ -16,11 +16,16 @@ import { NO_GEAR_REQUEST } from './state';
  * and function (slip-angles.ts stageSlipAngles, …), in the order step.ts lists them.
  */
 export interface StepContext {
-  /** Time step, s. */
+  /**
+   * Time step, s, in (0, MAX_DT_S]. Written by step(); read by every stage that integrates over it
+   * (the wheel, clutch and body solves, the slip relaxation, the aids' targets, the gearbox's
+   * timers).
+   */
   dt: number;
   /**
    * Throttle as applied, 0…1 (Controls.throttle clamped, NaN as 0). Written by step(); read by
-   * torques.ts and clutch.ts (the drive torque).
+   * torques.ts and clutch.ts (the drive torque) and tcs.ts (which trims only a drive the driver
+   * asks for).
    */
   throttle: number;
   /**
@@ -41,7 +46,11 @@ export interface StepContext {
    * stages that turn forces and velocities into the front wheels' frame.
    */
   delta: number;
-  /** The driver's gear selection of this step, or NO_GEAR_REQUEST (gearbox.ts). */
+  /**
+   * The driver's gear selection of this step (Controls.gearRequest), or NO_GEAR_REQUEST. Written by
+   * step(); read by gearbox.ts stageGearbox, which applies it at the end of the step, after the
+   * automatic.
+   */
   gearRequest: number;
   /**
    * cos δ of `delta` (rotation.ts trig, kept while the steering holds still). Written by step();
@@ -55,7 +64,12 @@ export interface StepContext {
    * yaw rate in stageIntegrate).
    */
   sinD: number;
-  /** Switches of the model for this step. */
+  /**
+   * The lateral model has tyre forces: model.lateral "dynamic" or "blend", not "kinematic". Written
+   * by step(); read by slip-angles.ts (slip angles only then), wheels.ts (the sliding tyre's
+   * blend), lateral.ts, esc.ts (off in the kinematic model) and body-solve.ts (the full 3×3 solve,
+   * or the forward speed alone).
+   */
   dynamic: boolean;
   /**
    * The "blend" lateral model is on (model.lateral): the kinematic turn at low speed blended
@@ -70,7 +84,11 @@ export interface StepContext {
    * tcs.ts, slip-target.ts: the peak slip and the tyre force at a target slip).
    */
   mfTyre: boolean;
-  /** The MF tyre's relaxation length, m (0: off), and whether it is on. */
+  /**
+   * The MF tyre's relaxation length (tyres.relaxationLengthM), m, ≥ 0: 0 is off, and it is always 0
+   * on the lecture tyre. Written by step(); read by slip-angles.ts (the transient slip angles),
+   * wheels.ts (the transient slip ratios) and slip-target.ts.
+   */
   sigma: number;
   /**
    * The MF tyre's relaxation is on (sigma > 0): slips lag over the relaxation length. Written by
@@ -81,11 +99,11 @@ export interface StepContext {
    */
   relax: boolean;
   /**
-   * The features beyond the lecture that have code of their own in the step, each read from
-   * here as one flag (bench/feature-cost.ts times the step with each flag's code taken out):
-   * a driver's aid on (with slip-ratio wheels), a locked or limited-slip axle differential, a
-   * locked or limited-slip centre differential (all-wheel drive), an engine that spins on its
-   * own behind a clutch (clutch.ts engineSpins).
+   * A driver's aid is on (aids.abs, tcs or esc) and the wheels have slip ratios (model.wheels
+   * "slip"). Written by step(); read by aids.ts stageAids, which does nothing without it. This flag
+   * and the three after it are the features beyond the lecture that have code of their own in the
+   * step, each read from here as one flag (bench/feature-cost.ts times the step with each flag's
+   * code taken out).
    */
   aids: boolean;
   /**
@@ -106,7 +124,12 @@ export interface StepContext {
    * drive from clutch.ts stageEngineDrive instead of the lecture's.
    */
   spinning: boolean;
-  /** Body velocity at the start of the step, turned by r·dt: forward, left (m/s), yaw (rad/s). */
+  /**
+   * The body's forward velocity at the start of the step, turned by r·dt (step.ts: the ω×v term
+   * applied as an exact rotation), m/s. Written by step(); read by slip-angles.ts, lateral.ts
+   * (drag, rolling resistance, the blend's kinematic yaw rate), esc.ts (its reference yaw rate and
+   * speed threshold) and body-solve.ts stageIntegrate (the new forward velocity vx + dvx).
+   */
   vx: number;
   /**
    * The body's lateral velocity (left), m/s, at the start of the step turned by r·dt (step.ts:
@@ -122,9 +145,18 @@ export interface StepContext {
    * (the new yaw rate yr + dyr).
    */
   yr: number;
-  /** The fastest contact patch's speed over the ground, squared, m²/s². */
+  /**
+   * The fastest contact patch's speed over the ground in any direction, squared, m²/s² (≥ 0).
+   * Written by slip-angles.ts stagePatches; read by stageSlipAngles (the blend's share).
+   */
   patchSq: number;
-  /** Slip angles of the axles (rad), their velocities across the wheels and the front's along. */
+  /**
+   * The front axle's slip angle α_f, rad: atan2(velocity across the front wheels, max(|velocity
+   * along them|, floor)) (erratum 5), or the transient angle atan(q) with relaxation; 0 in the
+   * kinematic model. Written by slip-angles.ts stageSlipAngles; read by lateral.ts (F_y = −K·α),
+   * wheels.ts and slip-target.ts (the MF tyre's combined slip), and body-solve.ts stageIntegrate
+   * (the end-of-step α_f).
+   */
   alphaF: number;
   /**
    * The rear axle's slip angle α_r, rad: atan2(v_lat − ω·c, max(|v_long|, floor)) (erratum 5),
@@ -163,15 +195,26 @@ export interface StepContext {
    * Written by slip-angles.ts stageSlipAngles; read by lateral.ts stageLateral, as denomF.
    */
   denomR: number;
-  /** The blend's dynamic share, 0…1 (1 outside the blend). */
+  /**
+   * The blend's dynamic share, 0…1 (1 outside the blend): a smoothstep in the fastest patch's speed
+   * over steering.blendSpeedMps. Written by slip-angles.ts stageSlipAngles; read by lateral.ts (it
+   * scales the lateral stiffness; 1 − share sets the kinematic pull).
+   */
   share: number;
   /**
-   * The lecture's drive (torques.ts): the engine's torque at the rpm the driven wheels impose,
-   * its in/out record (crank rpm, the rpm looked up on the curve, the curve's torque there and
-   * the crankshaft torque). Not written with a spinning engine (clutch.ts has its own).
+   * The lecture's drive (torques.ts): the engine's torque at the rpm the driven wheels impose, its
+   * in/out record (crank rpm, the rpm looked up on the curve, the curve's torque there and the
+   * crankshaft torque). Written by torques.ts stageLectureDrive through evalEngineTorque, and not
+   * with a spinning engine (clutch.ts has its own); no later stage reads it (the equation inspector
+   * does).
    */
   engine: EngineEval;
-  /** Drive torque at the driven wheels in total, N·m; a body brake force, N. */
+  /**
+   * The drive torque at the driven wheels in total, N·m (+ drives forward; negative in reverse or
+   * with engine braking): τ_engine·x_g·x_d·n, or the constant force × r. Written by torques.ts
+   * stageLectureDrive or clutch.ts (the engine with inertia); trimmed by tcs.ts; read by step()
+   * into state.driveForceN (÷ r).
+   */
   wheelTorque: number;
   /**
    * The brakes as one force on the body, N (≥ 0; Coulomb friction against the forward speed,
@@ -180,7 +223,11 @@ export interface StepContext {
    * torques.ts stageBrakes and wheels.ts rollingWheels; read by body-solve.ts stageIntegrate.
    */
   bodyBrakeN: number;
-  /** Axle lateral damper coefficients of the body solve, N per m/s, and ∂α/∂v_across, s/m. */
+  /**
+   * The front axle's lateral damper coefficient for the body solve, N per m/s (≥ 0): the sum of its
+   * wheels' K times daF, plus its carcass damping with relaxation. Written by lateral.ts
+   * stageLateral; read by body-solve.ts stageBodySolve (the stiffness S).
+   */
   kf: number;
   /**
    * The rear axle's lateral damper coefficient for the body solve, N per m/s (≥ 0): the sum of
@@ -199,7 +246,11 @@ export interface StepContext {
    * body-solve.ts stageIntegrate.
    */
   daR: number;
-  /** Drag along and across the body and rolling resistance, N. */
+  /**
+   * Aerodynamic drag along the body, N: −C_drag·v_x·|v| (0 with model.drag off). Written by
+   * lateral.ts stageResistance; read by body-solve.ts stageBodySolve and by step() into
+   * state.dragForceN.
+   */
   dragX: number;
   /**
    * Aerodynamic drag across the body, N: −C_drag·v_y·|v| (0 with model.drag off). Written by
@@ -212,28 +263,36 @@ export interface StepContext {
    * into state.rollingForceN.
    */
   rolling: number;
-  /** The blend's kinematic pull: axle damper coefficients, N per m/s, and the axles' errors. */
+  /**
+   * The blend's kinematic pull at the front axle, N per m/s (≥ 0): k_f = (1 − share)·m·c/(L·τ), cut
+   * to the friction the front tyres have left over |errF|; 0 outside the blend or at its full
+   * dynamic share. Written by lateral.ts stageBlendPull; read by body-solve.ts stageBodySolve.
+   */
   pullF: number;
   /**
-   * The blend's kinematic pull at the rear axle, N per m/s (≥ 0): k_r = (1 − share)·m·b/(L·τ),
-   * cut to the friction the rear tyres have left over |errR|; 0 outside the blend or at its full
-   * dynamic share. Written by
-   * lateral.ts stageBlendPull; read by body-solve.ts stageBodySolve.
+   * The blend's kinematic pull at the rear axle, N per m/s (≥ 0): k_r = (1 − share)·m·b/(L·τ), cut
+   * to the friction the rear tyres have left over |errR|; 0 outside the blend or at its full
+   * dynamic share. Written by lateral.ts stageBlendPull; read by body-solve.ts stageBodySolve.
    */
   pullR: number;
   /**
-   * The front axle's error against the kinematic turn, m/s: e_f = v_lat + b·(r − v·sin δ / L);
-   * 0 outside the blend or at its full dynamic share. Written by lateral.ts stageBlendPull; read by body-solve.ts
-   * stageBodySolve (the pull's force −pullF·errF).
+   * The front axle's error against the kinematic turn, m/s: e_f = v_lat + b·(r − v·sin δ / L); 0
+   * outside the blend or at its full dynamic share. Written by lateral.ts stageBlendPull; read by
+   * body-solve.ts stageBodySolve (the pull's force −pullF·errF).
    */
   errF: number;
   /**
-   * The rear axle's error against the kinematic turn, m/s: e_r = v_lat − c·(r − v·sin δ / L);
-   * 0 outside the blend or at its full dynamic share. Written by lateral.ts stageBlendPull; read by body-solve.ts
-   * stageBodySolve (the pull's force −pullR·errR).
+   * The rear axle's error against the kinematic turn, m/s: e_r = v_lat − c·(r − v·sin δ / L); 0
+   * outside the blend or at its full dynamic share. Written by lateral.ts stageBlendPull; read by
+   * body-solve.ts stageBodySolve (the pull's force −pullR·errR).
    */
   errR: number;
-  /** The body solve's velocity change over the step. */
+  /**
+   * The body solve's change of the forward velocity over the step, m/s (the body brake's Coulomb
+   * friction comes after it, in stageIntegrate). Written by body-solve.ts stageBodySolve; read by
+   * body-solve.ts holdCentre, stageEndForces (each wheel's change of ground speed) and
+   * stageIntegrate.
+   */
   dvx: number;
   /**
    * The body solve's change of the lateral velocity over the step, m/s (0 in the kinematic
@@ -248,14 +307,24 @@ export interface StepContext {
   dyr: number;
 
   // Per wheel (FL, FR, RL, RR).
-  /** Contact-patch speed along the wheel's heading, m/s. */
+  /**
+   * Per wheel: the contact patch's speed along the wheel's heading (front wheels turned by δ), m/s.
+   * Written by slip-angles.ts stagePatches; read by the wheel solves (wheels.ts, differential.ts:
+   * the slip velocity ω·r − v), slide-demands.ts, the aids (abs.ts, tcs.ts, slip-target.ts) and
+   * body-solve.ts (a held wheel's damper, the end-of-step slip ratio).
+   */
   groundSpeed: Float64Array;
-  /** Contact-patch speed across the wheel's heading (its own, not the axle centre's), m/s. */
+  /**
+   * Per wheel: the contact patch's speed across the wheel's heading (its own, not the axle
+   * centre's), m/s. Written by slip-angles.ts stagePatches; read by slide-demands.ts and wheels.ts
+   * solveWheels (the sliding direction).
+   */
   patchLat: Float64Array;
   /**
-   * The lecture tyre past its peak (slide.ts slideDemands): 1 where the wheel's lateral demand
-   * is blended towards its sliding direction, and the blended demand over the axle's, ≥ 0, by
-   * which its lateral stiffness C_a·W/max(1, |s|) is scaled (stageLateral).
+   * Per wheel, the lecture tyre past its peak (slide-demands.ts slideDemands): 1 where the wheel's
+   * lateral demand is blended towards its sliding direction this step, else 0. Zeroed by wheels.ts
+   * stageWheels, set by slideDemands; read by lateral.ts stageLateral (whether slideRatio scales
+   * the wheel's lateral stiffness C_a·W/max(1, |s|)).
    */
   slideOn: Float64Array;
   /**
@@ -264,9 +333,20 @@ export interface StepContext {
    * slideDemands; read by lateral.ts stageLateral (it scales the wheel's lateral stiffness).
    */
   slideRatio: Float64Array;
-  /** The lecture tyre's lateral demand s_y (fraction of μ·W). */
+  /**
+   * Per wheel: the lecture tyre's lateral demand s_y = C_a·α/μ_k, a signed fraction of μ_k·W.
+   * Written by slip-angles.ts stageSlipAngles; blended towards the sliding direction by
+   * slide-demands.ts past the peak; read by wheels.ts and differential.ts (the friction circle),
+   * slip-target.ts, and wheels.ts rollingWheels (the demand).
+   */
   lateralDemand: Float64Array;
-  /** Drive and brake torque, N·m. */
+  /**
+   * Per wheel: the drive torque, N·m (+ drives forward): the total's share by the differentials'
+   * fixed split (config.driveShare). Written by torques.ts or clutch.ts; trimmed by tcs.ts;
+   * rewritten by differential.ts (a locked or limited-slip axle's split) and centre-differential.ts
+   * (the centre's); read by the wheel solves, abs.ts (the brake limit for this drive) and step()
+   * into state.driveTorqueNm.
+   */
   driveNm: Float64Array;
   /**
    * Per wheel: the brake torque, N·m (≥ 0; it opposes the spin and never reverses it): the
@@ -277,9 +357,21 @@ export interface StepContext {
    * (which braked wheels it may hold) and by step() into state.brakeTorqueNm.
    */
   brakeNm: Float64Array;
-  /** Lateral secant stiffness K, N/rad (F_y = −K·α). */
+  /**
+   * Per wheel: the lateral secant stiffness K, N/rad (≥ 0; F_y = −K·α), times the blend's dynamic
+   * share: C_a·W/max(1, |s|) on the lecture tyre (× slideRatio past the peak), the combined-slip
+   * secant G_y on the MF tyre; 0 in the kinematic model. Written by lateral.ts stageLateral; read
+   * by body-solve.ts stageIntegrate (the end-of-step lateral forces).
+   */
   latK: Float64Array;
-  /** The body's longitudinal stiffness through each wheel, N per m/s, and ∂ω/∂v_ground, 1/m. */
+  /**
+   * Per wheel: the body's longitudinal stiffness through the wheel, c = −∂F_x/∂v_ground, N per m/s
+   * (≥ 0, body-solve.ts): the tyre's secant k in series with the spin's response, k·(I/dt)/(I/dt +
+   * r²·k), or k itself where the brake holds the wheel or its axle is solved as one; 0 for rolling
+   * wheels. Written by wheels.ts solveWheels and rollingWheels, differential.ts solveAxle and
+   * body-solve.ts holdWheel; read by body-solve.ts (the stiffness S, the end-of-step forces) and
+   * centre-differential.ts (q_k).
+   */
   longC: Float64Array;
   /**
    * Per wheel: its spin's response to its ground speed, ∂ω/∂v_ground = r·k/(I/dt + r²·k), 1/m
@@ -290,9 +382,16 @@ export interface StepContext {
    * centre-differential.ts solveCentre (q_k).
    */
   wheelResp: Float64Array;
-  /** Each wheel's yaw lever for its longitudinal force, x·sin δ − y·cos δ, m. */
+  /**
+   * Per wheel: the yaw lever of its longitudinal force, x·sin δ − y·cos δ, m (δ = 0 at the rear).
+   * Written by body-solve.ts stageBodySolve; read there and by holdCentre and stageEndForces (each
+   * wheel's change of ground speed e·δV).
+   */
   ex2: Float64Array;
-  /** The tyre force and its stiffness were the wheel held at ω = 0. */
+  /**
+   * Per wheel: the longitudinal tyre force were the wheel held at ω = 0 by its brake, N. Written by
+   * wheels.ts solveWheels and differential.ts solveAxle; read by body-solve.ts holdWheel.
+   */
   restForce: Float64Array;
   /**
    * Per wheel: ∂F_x/∂(ω·r) of the tyre were the wheel held at ω = 0, N per m/s. Written by
@@ -300,9 +399,20 @@ export interface StepContext {
    * held wheel's stiffness where its ground speed is 0, or with relaxation).
    */
   restSlope: Float64Array;
-  /** Friction limit μ·W or μ(F_z)·F_z, N. */
+  /**
+   * Per wheel: the friction limit, N (≥ 0): μ_k·W on the lecture tyre, μ_k(F_z)·F_z with the load
+   * sensitivity on the MF tyre, μ_k = μ·state.wheelGrip. Written by loads.ts writeFrictionLimits
+   * (from step()); read by the MF tyre's wheel solve, slip-angles.ts (the slip angle's relaxation),
+   * lateral.ts (the friction left for the carcass damping and the blend's pull),
+   * centre-differential.ts (its bracket), rollingWheels and the aids (tcs.ts, esc.ts,
+   * slip-target.ts).
+   */
   frictionN: Float64Array;
-  /** MF tyre: lateral secant G_y, N/rad; the transient slip's update q' = qc + gain·u'. */
+  /**
+   * MF tyre, per wheel: the lateral secant G_y, N/rad (F_y = −G_y·α). Written by wheels.ts
+   * solveWheels (magic-formula.ts mfWheel) and rollingWheels; read by lateral.ts stageLateral (K =
+   * share·G_y).
+   */
   latSecant: Float64Array;
   /**
    * MF tyre with relaxation, per wheel: q_c = σ_e·q/den of the transient slip ratio's update
@@ -316,12 +426,19 @@ export interface StepContext {
    * relaxation. Written by wheels.ts solveWheels; read by body-solve.ts stageEndForces.
    */
   relaxGain: Float64Array;
-  /** Each wheel's spin at the start of the step, rad/s. */
+  /**
+   * Per wheel: its spin at the start of the step, rad/s (a copy of state.wheelOmegaRadps; with a
+   * locked clutch, the engine's momentum merged in, clutch.ts). Written by wheels.ts stageWheels
+   * and clutch.ts clutchBeforeWheels, clutchAfterWheels; read by the wheel solves (wheels.ts,
+   * differential.ts, centre-differential.ts).
+   */
   omega0: Float64Array;
   /**
-   * Each wheel's tyre as a function of its spin, for an axle solved as one (differential.ts):
-   * lecture tyre s_x = aSlip·(ω·r − v), F = fmaxN·f(s_x, sySlip); MF tyre
-   * F = clamp(mfFc + mfK·(ω·r − v), ±mfCap).
+   * Lecture tyre, per wheel: the slip gain a = C_t/(max(|v|, floor)·μ_k), s/m, so that s_x = a·(ω·r
+   * − v). With fmaxN and sySlip it gives the tyre's force as a function of the spin, F =
+   * fmaxN·f(s_x, sySlip), for an axle solved as one (differential.ts; on the MF tyre mfK, mfFc,
+   * mfCap do: F = clamp(mfFc + mfK·(ω·r − v), ±mfCap)). Written by wheels.ts solveWheels and
+   * lectureTyreCoefficients; read by differential.ts (tyreForce, the demand at the shared spin).
    */
   aSlip: Float64Array;
   /**
@@ -355,9 +472,10 @@ export interface StepContext {
    */
   mfCap: Float64Array;
   /**
-   * Per driven axle [front, rear]: 1 when its differential holds both wheels together this
-   * step (a locked axle, or a limited-slip one within its torque bound), and the pair's
-   * 2·I_w/dt + r²·(k_1 + k_2), the denominator of its spin's response.
+   * Per driven axle [front, rear]: 1 when its differential holds both wheels together this step (a
+   * locked axle, or a limited-slip one within its torque bound), else 0. Cleared by wheels.ts
+   * solveAll and solveAxleWheels, set by differential.ts solveAxle, cleared by body-solve.ts for a
+   * pair it holds at ω = 0; read by body-solve.ts and centre-differential.ts.
    */
   pairOn: Float64Array;
   /**
@@ -368,15 +486,16 @@ export interface StepContext {
    */
   pairDen: Float64Array;
   /**
-   * Each wheel's 1/(I/dt + r²·k) from its own solve (wheels.ts), s/(kg·m²): its spin's response
-   * to a torque, 0 for a wheel its brake holds (and for both wheels of an axle solved as one).
+   * Each wheel's 1/(I/dt + r²·k) from its own solve, s/(kg·m²): its spin's response to a torque, 0
+   * for a wheel its brake holds (and for both wheels of an axle solved as one). Written by
+   * wheels.ts solveWheels and solveAxleWheels; read by centre-differential.ts solveCentre (p_k).
    */
   spinInvDen: Float64Array;
   /**
-   * A locked or limited-slip centre differential that holds both axles together this step
-   * (centre-differential.ts), and per wheel its coefficients there: the force's response q_k
-   * (N per N·m) and the spin's p_k (rad/s per N·m) to the torque moved to the front (both
-   * signed: + at the front, − at the rear); centreGain = 1/(α_F + α_R), N·m per rad/s.
+   * A locked or limited-slip centre differential holds both axles together this step
+   * (centre-differential.ts), with the coefficients centreQ, centreP and centreGain. Cleared by
+   * wheels.ts stageWheels and solveAll, set by centre-differential.ts solveCentre, cleared by
+   * body-solve.ts holdCentre when it holds the drivetrain at ω = 0; read by body-solve.ts.
    */
   centreHeld: boolean;
   /**
@@ -394,16 +513,22 @@ export interface StepContext {
   centreP: Float64Array;
   /**
    * While centreHeld: G = 1/(α_F + α_R), N·m per rad/s (> 0), in λ = −G·Σ σ_k·q_k·δv_k, the
-   * torque that keeps the carriers together as the body's solve changes the ground speeds. Written by centre-differential.ts solveCentre; read by body-solve.ts
-   * stageBodySolve, holdCentre and stageEndForces.
+   * torque that keeps the carriers together as the body's solve changes the ground speeds.
+   * Written by centre-differential.ts solveCentre; read by body-solve.ts stageBodySolve,
+   * holdCentre and stageEndForces.
    */
   centreGain: number;
-  /** Each wheel's change of ground speed over the step (the body solve's), m/s. */
+  /**
+   * Per wheel: its change of ground speed over the step from the body solve, e_k·δV, m/s. Written
+   * by body-solve.ts holdCentre and stageEndForces; read there (the centre's λ, the end-of-step
+   * spins and forces).
+   */
   dvWheel: Float64Array;
   /**
-   * Each wheel's spin (rad/s) and longitudinal tyre force (N) as the wheel solve and the body
-   * solve left them, before the end-of-step response (stageEndForces): what the equation
-   * inspector shows the end values to be computed from.
+   * Per wheel: its spin as the wheel solve and the body solve left it, before the end-of-step
+   * response (stageEndForces), rad/s. Written by body-solve.ts stageEndForces (a copy of
+   * state.wheelOmegaRadps); read by no stage, only by the equation inspector (src/inspect), which
+   * shows the end values to be computed from it.
    */
   omegaSolve: Float64Array;
   /**
@@ -415,14 +540,23 @@ export interface StepContext {
   /**
    * Each wheel's spin inertia in this step's wheel solve, kg·m²: I_w, plus its share of the
    * engine's reflected inertia while the clutch holds (clutch.ts); the wheels' start spins in
-   * x.omega0 then include the engine's momentum.
+   * omega0 then include the engine's momentum. Written by torques.ts stageTorques (I_w) and
+   * clutch.ts; read by the wheel solves (wheels.ts, differential.ts, centre-differential.ts).
    */
   wheelInertia: Float64Array;
-  /** The engine has inertia this step (engine drive, slip wheels, engine.inertiaKgM2 > 0). */
+  /**
+   * The engine has inertia this step (engine drive, slip wheels, engine.inertiaKgM2 > 0). Cleared
+   * by torques.ts stageTorques, set by clutch.ts stageEngineDrive; read by wheels.ts stageWheels
+   * (the locked clutch's try) and gearbox.ts stageGearbox (the clutch at the end of the step and at
+   * a shift).
+   */
   clutchOn: boolean;
   /**
-   * The slip angle's relaxation per axle: q_c and gain g (s/m) of the front [0, 1] and the rear
-   * [2, 3], and each axle's low-speed carcass damping, N per m/s [4, 5].
+   * The slip angle's relaxation per axle: q_c and gain g (s/m) of the front [0, 1] and the rear [2,
+   * 3], and each axle's low-speed carcass damping, N per m/s [4, 5]. Written by slip-angles.ts
+   * stageSlipAngles (relaxation.ts relaxAxle), the dampings cut by lateral.ts stageLateral to the
+   * friction left; read by lateral.ts and body-solve.ts stageIntegrate (state.relaxedSlipTan at the
+   * end of the step).
    */
   latRelax: Float64Array;
 }
