@@ -142,7 +142,7 @@ import('./telemetry/compare-charts')
   .catch((e: unknown) => console.error('The comparison charts failed to load:', e));
 // uPlot and lil-gui load after the first frame, so that the car is on screen first; their
 // columns are laid out from the start, so nothing moves when they fill in.
-Promise.all([import('./telemetry/charts'), import('./ui/panel')])
+Promise.all([import('./telemetry/charts'), import('./ui/panel/panel')])
   .then(([charts, ui]) => {
     performance.mark('sandbox:side-loaded');
     telemetry.mount(byId('telemetry', HTMLElement), charts.mountTelemetry);

@@ -7,7 +7,7 @@
  *     panel edit ─► store.apply(patch, 'panel') ─► App, telemetry, panel, persistence
  *     App.onFrame ─► panel.setLiveRpm(rpm)        (at `rpmHz`, rounded to 10 rpm)
  */
-import type { Panel, PanelOptions, mountPanel } from './panel';
+import type { Panel, PanelOptions, mountPanel } from './panel/panel';
 import type { SetupStore } from '../setup/setup-store';
 
 /** What the panel glue reads from the sandbox (the App has all of it). */

@@ -5,7 +5,7 @@
  * once uPlot has loaded).
  *
  * The picker offers every preset, the current setup (added as a copy), the lecture chapter
- * below the current one (src/ui/panel-chapters.ts), and the current setup with one number
+ * below the current one (src/ui/panel/panel-chapters.ts), and the current setup with one number
  * changed (a parameter and a value); the choices are the lab's (./lab-setups). At most
  * MAX_SHADOWS: the button then disables and the line under it says why.
  */
@@ -13,7 +13,7 @@ import { PRESETS } from 'car-physics-engine';
 import { MODEL_CHAPTERS } from 'car-physics-engine/schema';
 import { MAX_SHADOWS } from '../sim/shadow-fleet';
 import { type LabSetupSource, changeChoiceId, labNumberParams, shortName } from './lab/lab-setups';
-import { chapterIndex } from './panel-chapters';
+import { chapterIndex } from './panel/panel-chapters';
 import type { ShadowCars } from './shadow-cars';
 import './shadow-panel.css';
 import { el, setText } from './dom-el';

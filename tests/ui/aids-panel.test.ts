@@ -8,8 +8,8 @@
 import { afterEach, beforeEach, describe, expect, test } from 'vitest';
 import { SCHEMA } from '../../packages/car-physics-engine/src/physics/schema';
 import { paramDescription } from '../../packages/car-physics-engine/src/physics/schema-text';
-import { type Panel, mountPanel } from '../../src/ui/panel';
-import { appliesWhen } from '../../src/ui/panel-descriptions';
+import { type Panel, mountPanel } from '../../src/ui/panel/panel';
+import { appliesWhen } from '../../src/ui/panel/panel-descriptions';
 import { SetupStore, type SetupChange } from '../../src/setup/setup-store';
 import { choose } from './dom-helpers';
 

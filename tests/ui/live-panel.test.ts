@@ -8,7 +8,7 @@ import { presetParams } from '../../packages/car-physics-engine/src/physics/pres
 import { mountTelemetry } from '../../src/telemetry/charts';
 import { LiveTelemetry } from '../../src/telemetry/live';
 import { LivePanel } from '../../src/ui/live-panel';
-import { type Panel, mountPanel } from '../../src/ui/panel';
+import { type Panel, mountPanel } from '../../src/ui/panel/panel';
 import { STORAGE_KEY } from '../../src/setup/setup-codec';
 import { SetupPersistence, persistSetup } from '../../src/setup/setup-persistence';
 import { SetupStore } from '../../src/setup/setup-store';

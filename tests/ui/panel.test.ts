@@ -12,7 +12,7 @@ import {
   listParams,
 } from '../../packages/car-physics-engine/src/physics/schema';
 import { paramDescription } from '../../packages/car-physics-engine/src/physics/schema-text';
-import { type Panel, type PanelOptions, mountPanel } from '../../src/ui/panel';
+import { type Panel, type PanelOptions, mountPanel } from '../../src/ui/panel/panel';
 import { type Setup, decodeSetupObject, setupToObject } from '../../src/setup/setup-codec';
 import { SetupStore } from '../../src/setup/setup-store';
 import { choose } from './dom-helpers';

@@ -9,7 +9,7 @@
 import 'vitest-canvas-mock';
 import { afterEach, describe, expect, it } from 'vitest';
 import type { App } from '../../src/app';
-import { type Panel, mountPanel } from '../../src/ui/panel';
+import { type Panel, mountPanel } from '../../src/ui/panel/panel';
 import { encodeSetupJson } from '../../src/setup/setup-codec';
 import { disposeApps, makeApp } from '../unit/app-fixture';
 

@@ -46,14 +46,14 @@ import {
 } from './panel-format';
 import { buildListEditor } from './panel-list-editor';
 import { buildSetupFolder, importSetupText } from './panel-setup-io';
-import { sameValue, valueAt } from '../setup/param-values';
+import { sameValue, valueAt } from '../../setup/param-values';
 import {
   type DecodedSetup,
   type Setup,
   encodeSetupJson,
   readNumberText,
-} from '../setup/setup-codec';
-import type { SetupChange, SetupStore } from '../setup/setup-store';
+} from '../../setup/setup-codec';
+import type { SetupChange, SetupStore } from '../../setup/setup-store';
 import './panel.css';
 
 export type { NoteKind } from './panel-format';

@@ -7,7 +7,7 @@ import type GUI from 'lil-gui';
 import type { NumberController } from 'lil-gui';
 import type { CarParams, ParamPatch, ValidationError } from 'car-physics-engine';
 import type { ParamGroup, ParamSpec } from 'car-physics-engine/schema';
-import type { SetupStore } from '../setup/setup-store';
+import type { SetupStore } from '../../setup/setup-store';
 
 /** How a status line is shown: plain information, the app's note, or a refusal. */
 export type NoteKind = 'info' | 'note' | 'error';

@@ -5,7 +5,7 @@
 import type GUI from 'lil-gui';
 import type { Controller, NumberController } from 'lil-gui';
 import { type ListSpec, type ParamGroup, paramDescription } from 'car-physics-engine/schema';
-import { sameValue, valueAt } from '../setup/param-values';
+import { sameValue, valueAt } from '../../setup/param-values';
 import { type PanelHost, type Row, errorElement, rangeText, withUnit } from './panel-format';
 
 export function buildListEditor(

@@ -5,12 +5,12 @@
 import type GUI from 'lil-gui';
 import type { CarParams } from 'car-physics-engine';
 import type { CurveSpec, ParamGroup } from 'car-physics-engine/schema';
-import { sameValue, valueAt } from '../setup/param-values';
+import { sameValue, valueAt } from '../../setup/param-values';
 import { type PanelHost, type Row, errorElement } from './panel-format';
-import { MAX_PIXEL_RATIO } from '../render/canvas-fit';
-import { OnScreen } from '../telemetry/on-screen';
-import { setText } from './dom-el';
-import { readNumberText } from '../setup/setup-codec';
+import { MAX_PIXEL_RATIO } from '../../render/canvas-fit';
+import { OnScreen } from '../../telemetry/on-screen';
+import { setText } from '../dom-el';
+import { readNumberText } from '../../setup/setup-codec';
 
 export function buildCurveEditor(
   host: PanelHost,

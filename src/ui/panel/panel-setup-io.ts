@@ -5,7 +5,7 @@
 import type GUI from 'lil-gui';
 import { PRESETS } from 'car-physics-engine';
 import { findPreset, presetNotes } from 'car-physics-engine/schema';
-import { downloadText } from '../telemetry/download';
+import { downloadText } from '../../telemetry/download';
 import type { PanelHost } from './panel-format';
 import {
   type DecodedSetup,
@@ -14,7 +14,7 @@ import {
   changedPaths,
   decodeSetupJson,
   encodeSetupJson,
-} from '../setup/setup-codec';
+} from '../../setup/setup-codec';
 
 /** "preset “Corvette C5” with 2 changes". */
 export function describeSetup(setup: Setup): string {

@@ -17,8 +17,8 @@ import {
   paramDescription,
 } from 'car-physics-engine/schema';
 import type { PanelHost } from './panel-format';
-import { valueAt } from '../setup/param-values';
-import { keyForParam } from '../setup/setup-keys';
+import { valueAt } from '../../setup/param-values';
+import { keyForParam } from '../../setup/setup-keys';
 
 /** Groups whose rows show their description inline, with the folder's introduction. */
 export const DESCRIBED_GROUPS: Readonly<Partial<Record<ParamGroup, string>>> = {

@@ -9,7 +9,7 @@ import type GUI from 'lil-gui';
 import type { CarParams } from 'car-physics-engine';
 import { MODEL_CHAPTERS, type ModelChapter } from 'car-physics-engine/schema';
 import type { PanelHost } from './panel-format';
-import { valueAt } from '../setup/param-values';
+import { valueAt } from '../../setup/param-values';
 
 /** Every chapter the panel offers, in order: the lecture's, then the ones beyond it. */
 export const PANEL_CHAPTERS: readonly ModelChapter[] = MODEL_CHAPTERS;
