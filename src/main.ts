@@ -12,7 +12,7 @@ import { type PageHook, createPageHook } from './page-hook';
 import './style.css';
 import { LiveTelemetry } from './telemetry/live';
 import { LivePanel } from './ui/live-panel';
-import { mountInspector } from './ui/inspector';
+import { mountInspector } from './ui/inspector/inspector';
 import { mountLessons } from './ui/lessons';
 import { mountReplayBar } from './ui/replay-bar';
 import { mountLapPanel } from './ui/lap-panel';

@@ -1,6 +1,6 @@
 /**
  * What other parts of the page read from the telemetry charts and ask of them (the equation
- * inspector, src/ui/inspector-panel.ts): the time of the sample under the shared time cursor,
+ * inspector, src/ui/inspector/inspector-panel.ts): the time of the sample under the shared time cursor,
  * to listeners, and one channel's series highlighted.
  *
  * The cursor's time is read from the recorder's ring (its `t` column) for the sample the charts

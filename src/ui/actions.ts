@@ -63,7 +63,7 @@ export const ACTIONS: Readonly<Record<InputAction, (app: ActionHost) => void>> =
   debug: (app) => {
     app.debug = !app.debug;
   },
-  // The equation inspector's panel (src/ui/inspector.ts) listens through app.onInputAction.
+  // The equation inspector's panel (src/ui/inspector/inspector/inspector.ts) listens through app.onInputAction.
   inspect: () => undefined,
   shaping: (app) => {
     const o = app.input.shaper.options;

@@ -103,7 +103,7 @@ export function formatNumber(v: number): string {
 const withUnit = (q: Quantity): string =>
   q.unit ? `${formatNumber(q.value)} ${q.unit}` : formatNumber(q.value);
 
-type Typesetter = import('./inspector-typeset').Typesetter;
+type Typesetter = import('./inspector/inspector-typeset').Typesetter;
 
 /** The panel in its host (the #lessons section). */
 export class LessonsPanel {
@@ -284,7 +284,7 @@ export class LessonsPanel {
       this.view?.typeset(this.typesetter);
       return Promise.resolve();
     }
-    this.typesetting ??= import('./inspector-typeset').then(
+    this.typesetting ??= import('./inspector/inspector-typeset').then(
       (m) => {
         this.typesetter = new m.Typesetter({ capacity: 64 });
         this.view?.typeset(this.typesetter);

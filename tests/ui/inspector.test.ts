@@ -1,6 +1,6 @@
 // @vitest-environment happy-dom
 /**
- * The equation inspector's page side (src/ui/inspector.ts, inspector-panel.ts,
+ * The equation inspector's page side (src/ui/inspector/inspector/inspector.ts, inspector-panel.ts,
  * inspector-view.ts) on a recorded drive, with a session and charts that count their listeners:
  *  - closed, it costs the driving page nothing: the panel's module (KaTeX) is not loaded, and it
  *    has no frame listener and no cursor listener; only the loop's events and the actions;
@@ -23,8 +23,8 @@ import {
   type InspectorCharts,
   type InspectorSession,
   mountInspector,
-} from '../../src/ui/inspector';
-import { chapterHeading, plainNumber, withUnit } from '../../src/ui/inspector-view';
+} from '../../src/ui/inspector/inspector';
+import { chapterHeading, plainNumber, withUnit } from '../../src/ui/inspector/inspector-view';
 import { recordedDrive } from '../inspect/drive-fixture';
 
 type Listener<T> = (e: T) => void;
@@ -105,7 +105,7 @@ function fixture() {
     charts: () => charts,
     loadPanel: () => {
       loads++;
-      return import('../../src/ui/inspector-panel');
+      return import('../../src/ui/inspector/inspector-panel');
     },
   });
   const moveCursor = (t: number) => {

@@ -2,9 +2,9 @@
  * What the equation inspector asks of the page (inspector.ts, the switch, and inspector-panel.ts,
  * the panel, both read them): the driving session, which the App implements, and the charts.
  */
-import type { InputAction } from '../input/bindings';
-import type { MomentSource } from '../inspect/moment-follower';
-import type { Keyframes } from '../sim/keyframes';
+import type { InputAction } from '../../input/bindings';
+import type { MomentSource } from '../../inspect/moment-follower';
+import type { Keyframes } from '../../sim/keyframes';
 
 /** The driving session as the inspector sees it (the App implements it). */
 export interface InspectorSession extends MomentSource {

@@ -7,7 +7,7 @@
  * App's loop events (pause, resume, a single step: to show or hide the live button) and the
  * one-shot actions.
  */
-import type { InspectMoment } from '../inspect/types';
+import type { InspectMoment } from '../../inspect/types';
 import type { InspectorPanel } from './inspector-panel';
 import type { InspectorCharts, InspectorSession } from './inspector-types';
 

@@ -22,8 +22,8 @@
  * say which channels they plot: the panel's chunk imports nothing of theirs, so the two lazy
  * chunks share none.)
  */
-import { MomentFollower } from '../inspect/moment-follower';
-import type { InspectMoment } from '../inspect/types';
+import { MomentFollower } from '../../inspect/moment-follower';
+import type { InspectMoment } from '../../inspect/types';
 import type { InspectorCharts, InspectorSession } from './inspector-types';
 import { Typesetter } from './inspector-typeset';
 import { MomentView, plainNumber } from './inspector-view';

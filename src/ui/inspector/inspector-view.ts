@@ -17,7 +17,7 @@
  * milliseconds in the browser, a dozen in sight would make one long frame per moment while the
  * view follows the charts' cursor. (Without an IntersectionObserver, `show` typesets them all.)
  */
-import type { InspectFormula, InspectMoment, InspectStage, InspectTerm } from '../inspect/types';
+import type { InspectFormula, InspectMoment, InspectStage, InspectTerm } from '../../inspect/types';
 import { MODEL_CHAPTERS } from 'car-physics-engine/schema';
 
 /** What the view needs from the panel. */
