@@ -13,7 +13,7 @@ import './style.css';
 import { LiveTelemetry } from './telemetry/live';
 import { LivePanel } from './ui/live-panel';
 import { mountInspector } from './ui/inspector/inspector';
-import { mountLessons } from './ui/lessons';
+import { mountLessons } from './ui/lessons/lessons';
 import { mountReplayBar } from './ui/replay-bar';
 import { mountLapPanel } from './ui/lap-panel';
 import { LapSession, createLapsHook } from './ui/lap-session';

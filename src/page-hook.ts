@@ -23,7 +23,7 @@ import { type SetupPersistence, fragmentOf } from './setup/setup-persistence';
 import type { SetupStore } from './setup/setup-store';
 import type { ShadowInfo } from './ui/shadow-cars';
 import type { LapsHook } from './ui/lap-session';
-import type { LessonsHook } from './ui/lessons';
+import type { LessonsHook } from './ui/lessons/lessons';
 
 /** Frame figures for tests and tools. */
 export interface FrameStatsSnapshot {

@@ -19,7 +19,7 @@
  *
  * It keeps the open lesson apart the same way (`lesson=weight-transfer`, one entry, written last;
  * docs/lessons.md): `lesson` and `onLessonLinkChange` give it, `setLesson` when a lesson opens
- * or closes. Which ids are lessons is the lessons' business (src/ui/lessons.ts), not this one's.
+ * or closes. Which ids are lessons is the lessons' business (src/ui/lessons/lessons/lessons.ts), not this one's.
  *
  * The encoding and every check of untrusted input are the codec's (./setup-codec); this
  * module never throws on what it reads.

@@ -18,7 +18,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import type { CDPSession, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import type { LessonState } from '../../src/ui/lesson-session';
+import type { LessonState } from '../../src/ui/lessons/lesson-session';
 import { sim } from '../cli/sim-helpers';
 import {
   type DeviceOptions,

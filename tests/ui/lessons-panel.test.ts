@@ -1,6 +1,6 @@
 // @vitest-environment happy-dom
 /**
- * The lessons on the page (src/ui/lessons.ts, lessons-panel.ts, lesson-session.ts,
+ * The lessons on the page (src/ui/lessons/lessons/lessons.ts, lessons-panel.ts, lesson-session.ts,
  * lesson-progress.ts) with a real App, its shadow cars and a fake link and charts:
  *  - closed, nothing is loaded; the link's lesson opens at once; an unknown id shows the list
  *    and says so;
@@ -19,9 +19,9 @@ import { LESSONS, findLesson } from '../../src/lessons/catalogue';
 import { lessonScenario, runLesson } from '../../src/lessons/run';
 import { presetParams } from '../../packages/car-physics-engine/src/physics/presets';
 import { ScenarioRun } from '../../packages/car-physics-engine/src/sim/runner';
-import { LESSON_PROGRESS_KEY, LessonProgress } from '../../src/ui/lesson-progress';
-import { type LessonLink, mountLessons } from '../../src/ui/lessons';
-import { formatNumber } from '../../src/ui/lessons-panel';
+import { LESSON_PROGRESS_KEY, LessonProgress } from '../../src/ui/lessons/lesson-progress';
+import { type LessonLink, mountLessons } from '../../src/ui/lessons/lessons';
+import { formatNumber } from '../../src/ui/lessons/lessons-panel';
 import { ShadowCars } from '../../src/ui/shadow-cars';
 import { disposeApps, makeApp } from '../unit/app-fixture';
 
@@ -87,7 +87,7 @@ function mount(options: { link?: string | null; storageThrows?: boolean } = {}) 
       },
     }),
     storage,
-    loadPanel: () => import('../../src/ui/lessons-panel'),
+    loadPanel: () => import('../../src/ui/lessons/lessons-panel'),
   });
   const host = lessons.host;
   const button = (text: string) =>

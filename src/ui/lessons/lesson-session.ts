@@ -27,13 +27,13 @@ import {
   type Scenario,
 } from 'car-physics-engine';
 import { type CarConfig, writeSample } from 'car-physics-engine/model';
-import { LESSONS, findLesson } from '../lessons/catalogue';
-import { type LessonResult, lessonScenario, runLesson } from '../lessons/run';
-import { TelemetryTable } from '../lessons/table';
-import type { Lesson, Quantity } from '../lessons/types';
-import { type SetupFile, setupToObject } from '../setup/setup-codec';
-import { setupOf } from '../setup/setup-core';
-import type { SetupStore } from '../setup/setup-store';
+import { LESSONS, findLesson } from '../../lessons/catalogue';
+import { type LessonResult, lessonScenario, runLesson } from '../../lessons/run';
+import { TelemetryTable } from '../../lessons/table';
+import type { Lesson, Quantity } from '../../lessons/types';
+import { type SetupFile, setupToObject } from '../../setup/setup-codec';
+import { setupOf } from '../../setup/setup-core';
+import type { SetupStore } from '../../setup/setup-store';
 import type { LessonProgress } from './lesson-progress';
 
 /** Where the learner is in the open lesson. */

@@ -14,17 +14,17 @@
  * Wide screens have it at the top of the side panel; a phone has it as a sheet over the lower
  * part of the screen, clear of the driving view and its touch buttons (lessons.css).
  */
-import { LESSONS } from '../lessons/catalogue';
+import { LESSONS } from '../../lessons/catalogue';
 import { MODEL_CHAPTERS } from 'car-physics-engine/schema';
-import type { Lesson, Quantity } from '../lessons/types';
+import type { Lesson, Quantity } from '../../lessons/types';
 import {
   CHART_IDS,
   CHART_TITLES,
   type ChartId,
   TIME_CHART_IDS,
   TIME_SERIES,
-} from '../telemetry/chart-series';
-import { el, setText } from './dom-el';
+} from '../../telemetry/chart-series';
+import { el, setText } from '../dom-el';
 import { LessonProgress, type ProgressStorage } from './lesson-progress';
 import {
   type LessonDriving,
@@ -32,7 +32,7 @@ import {
   type LessonShadows,
   type LessonState,
 } from './lesson-session';
-import type { SetupStore } from '../setup/setup-store';
+import type { SetupStore } from '../../setup/setup-store';
 import './lessons.css';
 
 /** What the panel asks of the telemetry charts (TelemetryCharts has it). */
@@ -103,7 +103,7 @@ export function formatNumber(v: number): string {
 const withUnit = (q: Quantity): string =>
   q.unit ? `${formatNumber(q.value)} ${q.unit}` : formatNumber(q.value);
 
-type Typesetter = import('./inspector/inspector-typeset').Typesetter;
+type Typesetter = import('../inspector/inspector-typeset').Typesetter;
 
 /** The panel in its host (the #lessons section). */
 export class LessonsPanel {
@@ -284,7 +284,7 @@ export class LessonsPanel {
       this.view?.typeset(this.typesetter);
       return Promise.resolve();
     }
-    this.typesetting ??= import('./inspector/inspector-typeset').then(
+    this.typesetting ??= import('../inspector/inspector-typeset').then(
       (m) => {
         this.typesetter = new m.Typesetter({ capacity: 64 });
         this.view?.typeset(this.typesetter);
