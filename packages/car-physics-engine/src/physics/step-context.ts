@@ -204,9 +204,9 @@ export interface StepContext {
   /**
    * The lecture's drive (torques.ts): the engine's torque at the rpm the driven wheels impose, its
    * in/out record (crank rpm, the rpm looked up on the curve, the curve's torque there and the
-   * crankshaft torque). Written by torques.ts stageLectureDrive through evalEngineTorque, and not
-   * with a spinning engine (clutch.ts has its own); no later stage reads it (the equation inspector
-   * does).
+   * crankshaft torque). Written by torques.ts stageLectureDrive through evalEngineTorque, with
+   * model.drive "engine" in a gear (not in neutral, and not with a spinning engine: clutch.ts has
+   * its own); no later stage reads it (the equation inspector does).
    */
   engine: EngineEval;
   /**
@@ -352,9 +352,9 @@ export interface StepContext {
    * Per wheel: the brake torque, N·m (≥ 0; it opposes the spin and never reverses it): the
    * service brake split by brakes.frontBias plus half the handbrake on each rear wheel. Written
    * by torques.ts stageBrakes; raised by tcs.ts (a driven wheel that spins alone), lowered by
-   * abs.ts and raised by esc.ts (single-wheel braking);
-   * read by the wheel solves (wheels.ts, differential.ts, centre-differential.ts), body-solve.ts
-   * (which braked wheels it may hold) and by step() into state.brakeTorqueNm.
+   * abs.ts and raised by esc.ts (single-wheel braking); read by the wheel solves (wheels.ts,
+   * differential.ts, centre-differential.ts), body-solve.ts (which braked wheels it may hold) and
+   * by step() into state.brakeTorqueNm.
    */
   brakeNm: Float64Array;
   /**
@@ -365,10 +365,10 @@ export interface StepContext {
    */
   latK: Float64Array;
   /**
-   * Per wheel: the body's longitudinal stiffness through the wheel, c = −∂F_x/∂v_ground, N per m/s
-   * (≥ 0, body-solve.ts): the tyre's secant k in series with the spin's response, k·(I/dt)/(I/dt +
-   * r²·k), or k itself where the brake holds the wheel or its axle is solved as one; 0 for rolling
-   * wheels. Written by wheels.ts solveWheels and rollingWheels, differential.ts solveAxle and
+   * Per wheel: the body's longitudinal stiffness through the wheel, c = −∂F_x/∂v_ground, N per
+   * m/s (≥ 0, body-solve.ts): the tyre's secant k in series with the spin's response,
+   * k·(I/dt)/(I/dt + r²·k), or k itself where the brake holds the wheel or its axle is solved as
+   * one; 0 for rolling wheels. Written by wheels.ts solveWheels and rollingWheels, differential.ts solveAxle and
    * body-solve.ts holdWheel; read by body-solve.ts (the stiffness S, the end-of-step forces) and
    * centre-differential.ts (q_k).
    */
@@ -434,11 +434,12 @@ export interface StepContext {
    */
   omega0: Float64Array;
   /**
-   * Lecture tyre, per wheel: the slip gain a = C_t/(max(|v|, floor)·μ_k), s/m, so that s_x = a·(ω·r
-   * − v). With fmaxN and sySlip it gives the tyre's force as a function of the spin, F =
-   * fmaxN·f(s_x, sySlip), for an axle solved as one (differential.ts; on the MF tyre mfK, mfFc,
-   * mfCap do: F = clamp(mfFc + mfK·(ω·r − v), ±mfCap)). Written by wheels.ts solveWheels and
-   * lectureTyreCoefficients; read by differential.ts (tyreForce, the demand at the shared spin).
+   * Lecture tyre, per wheel: the slip gain a = C_t/(max(|v|, floor)·μ_k), s/m, so that
+   * s_x = a·(ω·r − v). With fmaxN and sySlip it gives the tyre's force as a function of the spin,
+   * F = fmaxN·f(s_x, sySlip), for an axle solved as one (differential.ts; on the MF tyre mfK,
+   * mfFc and mfCap do: F = clamp(mfFc + mfK·(ω·r − v), ±mfCap)). Written by wheels.ts solveWheels
+   * and lectureTyreCoefficients; read by differential.ts (tyreForce, the demand at the shared
+   * spin).
    */
   aSlip: Float64Array;
   /**
@@ -448,7 +449,7 @@ export interface StepContext {
    */
   fmaxN: Float64Array;
   /**
-   * Lecture tyre, per wheel: the lateral demand s_y on the friction circle, a fraction of μ·W
+   * Lecture tyre, per wheel: the lateral demand s_y on the friction circle, a fraction of μ_k·W
    * (lateralDemand; 0 with model.frictionCircle off). Written by wheels.ts solveWheels and
    * lectureTyreCoefficients; read by differential.ts (the force and demand at the shared spin).
    */
@@ -552,11 +553,11 @@ export interface StepContext {
    */
   clutchOn: boolean;
   /**
-   * The slip angle's relaxation per axle: q_c and gain g (s/m) of the front [0, 1] and the rear [2,
-   * 3], and each axle's low-speed carcass damping, N per m/s [4, 5]. Written by slip-angles.ts
-   * stageSlipAngles (relaxation.ts relaxAxle), the dampings cut by lateral.ts stageLateral to the
-   * friction left; read by lateral.ts and body-solve.ts stageIntegrate (state.relaxedSlipTan at the
-   * end of the step).
+   * The slip angle's relaxation per axle: q_c and gain g (s/m) of the front [0, 1] and the rear
+   * [2, 3], and each axle's low-speed carcass damping, N per m/s [4, 5]. Written by
+   * slip-angles.ts stageSlipAngles (relaxation.ts relaxAxle), the dampings cut by lateral.ts
+   * stageLateral to the friction left; read by lateral.ts and body-solve.ts stageIntegrate
+   * (state.relaxedSlipTan at the end of the step).
    */
   latRelax: Float64Array;
 }
