@@ -14,7 +14,7 @@ import { LiveTelemetry } from './telemetry/live';
 import { LivePanel } from './ui/live-panel';
 import { mountInspector } from './ui/inspector/inspector';
 import { mountLessons } from './ui/lessons/lessons';
-import { mountReplayBar } from './ui/replay-bar';
+import { mountReplayBar } from './ui/replay/replay-bar';
 import { mountLapPanel } from './ui/lap-panel';
 import { LapSession, createLapsHook } from './ui/lap-session';
 import { SetupPersistence, persistSetup } from './setup/setup-persistence';

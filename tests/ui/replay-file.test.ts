@@ -4,7 +4,7 @@
  * rules, a test rig, another step), and the announcement says what was loaded.
  */
 import { describe, expect, it } from 'vitest';
-import { loadedText, readRecording } from '../../src/ui/replay-file';
+import { loadedText, readRecording } from '../../src/ui/replay/replay-file';
 
 const good = {
   preset: 'rally-gravel',

@@ -8,7 +8,7 @@
  */
 import { DEFAULT_PRESET, parseScenario, type Scenario, ValidationError } from 'car-physics-engine';
 import { show } from 'car-physics-engine/schema';
-import { type SetupFile, decodeSetupObject, setupOf, setupToObject } from '../setup/setup-codec';
+import { type SetupFile, decodeSetupObject, setupOf, setupToObject } from '../../setup/setup-codec';
 
 /** A recording read and checked, ready for `app.loadRecording(scenario, file)`. */
 export interface CheckedRecording {

@@ -11,12 +11,12 @@
  * A file comes from the Load button's picker or dropped on the view; a bad one is refused
  * with a message (role alert) naming what was wrong and changes nothing.
  */
-import { REPLAY_SPEEDS } from '../sim/replay';
-import { downloadText } from '../telemetry/download';
+import { REPLAY_SPEEDS } from '../../sim/replay';
+import { downloadText } from '../../telemetry/download';
 import { type CheckedRecording, loadedText, readRecording } from './replay-file';
 import './replay.css';
-import { el, setText } from './dom-el';
-import type { ReplayBarHost } from './session-hosts';
+import { el, setText } from '../dom-el';
+import type { ReplayBarHost } from '../session-hosts';
 
 /** How often the bar's text and timeline follow the car, ms. */
 const REFRESH_MS = 100;
