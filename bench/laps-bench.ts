@@ -2,7 +2,7 @@
  * Laps benchmark (`npx tsx bench/laps-bench.ts`, `-- --no-match` without the delta): what
  * timing laps costs per physics step. A car on the circuit's centre line at 25 m/s (its path
  * precomputed) feeds the lap timer and the lap's pose trace at 1 kHz as the page's lap
- * session does (src/ui/lap-session.ts), and every 16th step (a frame) places the ghost and
+ * session does (src/ui/laps/lap-session.ts), and every 16th step (a frame) places the ghost and
  * matches the delta (the page matches it four times a second). Reports the time per step
  * (best of five rounds) and the garbage collections and heap growth in the quietest round,
  * all inside one lap (a finished lap adds a row to the table, and a trace may grow; the

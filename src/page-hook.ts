@@ -22,7 +22,7 @@ import { setupToObject } from './setup/setup-codec';
 import { type SetupPersistence, fragmentOf } from './setup/setup-persistence';
 import type { SetupStore } from './setup/setup-store';
 import type { ShadowInfo } from './ui/shadow-cars';
-import type { LapsHook } from './ui/lap-session';
+import type { LapsHook } from './ui/laps/lap-session';
 import type { LessonsHook } from './ui/lessons/lessons';
 
 /** Frame figures for tests and tools. */
@@ -362,7 +362,7 @@ export interface PageHook extends SandboxHook {
   readonly setup: SetupHook;
   readonly run: RunHook;
   readonly replay: ReplayHook;
-  /** The laps, the best lap's ghost and the live delta (src/ui/lap-session.ts); null without. */
+  /** The laps, the best lap's ghost and the live delta (src/ui/laps/lap-session.ts); null without. */
   readonly laps: LapsHook | null;
   /** The shadow cars now, in order (empty with none). */
   readonly shadows: readonly ShadowHookEntry[];

@@ -10,8 +10,8 @@ import 'vitest-canvas-mock';
 import { afterEach, describe, expect, it } from 'vitest';
 import { CIRCUIT_LENGTH_M, centrePoint, centrePointAt } from '../../src/sim/circuit';
 import { GHOST_STORAGE_KEY, parseGhostJson } from '../../src/sim/ghost-file';
-import { mountLapPanel } from '../../src/ui/lap-panel';
-import { LapSession, createLapsHook } from '../../src/ui/lap-session';
+import { mountLapPanel } from '../../src/ui/laps/lap-panel';
+import { LapSession, createLapsHook } from '../../src/ui/laps/lap-session';
 import type { LapSessionHost } from '../../src/ui/session-hosts';
 
 const L = CIRCUIT_LENGTH_M;

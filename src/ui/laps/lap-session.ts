@@ -12,21 +12,21 @@
  * Which lap is the ghost: a valid lap faster than the ghost, or any valid lap when the ghost
  * was driven on another preset (or there is none). Clearing or importing replaces it.
  */
-import type { LapSessionHost } from './session-hosts';
+import type { LapSessionHost } from '../session-hosts';
 import { compileConfig } from 'car-physics-engine/model';
 import { presetParams } from 'car-physics-engine/schema';
-import { carDims } from '../render/car-view';
-import { type GhostCar, GhostCarsLayer, ghostCar } from '../render/ghost-cars';
+import { carDims } from '../../render/car-view';
+import { type GhostCar, GhostCarsLayer, ghostCar } from '../../render/ghost-cars';
 import {
   type Ghost,
   type GhostStorage,
   ghostFromTrace,
   loadGhost,
   saveGhost,
-} from '../sim/ghost-file';
-import { GhostMatcher, ghostPoseAt } from '../sim/ghost-player';
-import { LAP_FINISHED, LAP_STARTED, LapTimer } from '../sim/laps';
-import { PoseTrace, type TimedPose, timedPose } from '../sim/pose-trace';
+} from '../../sim/ghost-file';
+import { GhostMatcher, ghostPoseAt } from '../../sim/ghost-player';
+import { LAP_FINISHED, LAP_STARTED, LapTimer } from '../../sim/laps';
+import { PoseTrace, type TimedPose, timedPose } from '../../sim/pose-trace';
 
 /** The ghost car's colour. */
 export const GHOST_COLOUR = '#c792ff';

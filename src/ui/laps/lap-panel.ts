@@ -8,16 +8,16 @@
  * A file that is not a ghost is refused in a role="alert" line naming what was wrong, and
  * nothing changes.
  */
-import { TrackMap, type MapCar, SPEED_COLOURS, SPEED_SCALE_MAX_MPS } from '../render/track-map';
-import { fitCanvas } from '../render/canvas-fit';
-import { ghostToJson, parseGhostJson } from '../sim/ghost-file';
-import type { LapRecord } from '../sim/laps';
-import type { PoseTrace } from '../sim/pose-trace';
-import { downloadText } from '../telemetry/download';
+import { TrackMap, type MapCar, SPEED_COLOURS, SPEED_SCALE_MAX_MPS } from '../../render/track-map';
+import { fitCanvas } from '../../render/canvas-fit';
+import { ghostToJson, parseGhostJson } from '../../sim/ghost-file';
+import type { LapRecord } from '../../sim/laps';
+import type { PoseTrace } from '../../sim/pose-trace';
+import { downloadText } from '../../telemetry/download';
 import { GHOST_COLOUR, type LapSession } from './lap-session';
 import './lap-panel.css';
-import { OnScreen } from '../telemetry/on-screen';
-import { el, setText } from './dom-el';
+import { OnScreen } from '../../telemetry/on-screen';
+import { el, setText } from '../dom-el';
 
 /** Colour of the driver's dot on the map. */
 export const DRIVER_COLOUR = '#ffffff';
