@@ -19,8 +19,8 @@ import { mountLapPanel } from './ui/laps/lap-panel';
 import { LapSession, createLapsHook } from './ui/laps/lap-session';
 import { SetupPersistence, persistSetup } from './setup/setup-persistence';
 import { SetupStore } from './setup/setup-store';
-import { ShadowCars, choiceOfToken } from './ui/shadow-cars';
-import { mountShadowPanel } from './ui/shadow-panel';
+import { ShadowCars, choiceOfToken } from './ui/shadows/shadow-cars';
+import { mountShadowPanel } from './ui/shadows/shadow-panel';
 
 declare global {
   interface Window {

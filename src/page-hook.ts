@@ -21,7 +21,7 @@ import type { LiveTelemetry } from './telemetry/live';
 import { setupToObject } from './setup/setup-codec';
 import { type SetupPersistence, fragmentOf } from './setup/setup-persistence';
 import type { SetupStore } from './setup/setup-store';
-import type { ShadowInfo } from './ui/shadow-cars';
+import type { ShadowInfo } from './ui/shadows/shadow-cars';
 import type { LapsHook } from './ui/laps/lap-session';
 import type { LessonsHook } from './ui/lessons/lessons';
 

@@ -22,7 +22,7 @@ import { ScenarioRun } from '../../packages/car-physics-engine/src/sim/runner';
 import { LESSON_PROGRESS_KEY, LessonProgress } from '../../src/ui/lessons/lesson-progress';
 import { type LessonLink, mountLessons } from '../../src/ui/lessons/lessons';
 import { formatNumber } from '../../src/ui/lessons/lessons-panel';
-import { ShadowCars } from '../../src/ui/shadow-cars';
+import { ShadowCars } from '../../src/ui/shadows/shadow-cars';
 import { disposeApps, makeApp } from '../unit/app-fixture';
 
 afterEach(() => disposeApps());

@@ -7,8 +7,8 @@ import {
   MODEL_CHAPTERS,
 } from '../../packages/car-physics-engine/src/physics/presets';
 import { mountCompareCharts } from '../../src/telemetry/compare-charts';
-import { ShadowCars } from '../../src/ui/shadow-cars';
-import { mountShadowPanel } from '../../src/ui/shadow-panel';
+import { ShadowCars } from '../../src/ui/shadows/shadow-cars';
+import { mountShadowPanel } from '../../src/ui/shadows/shadow-panel';
 import { SetupStore } from '../../src/setup/setup-store';
 import { choose } from './dom-helpers';
 

@@ -9,7 +9,7 @@ import { copyState, neutralControls } from '../../packages/car-physics-engine/sr
 import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
 import { step } from '../../packages/car-physics-engine/src/physics/step';
 import { MAX_SHADOWS, ShadowFleet } from '../../src/sim/shadow-fleet';
-import { ShadowCars } from '../../src/ui/shadow-cars';
+import { ShadowCars } from '../../src/ui/shadows/shadow-cars';
 import { disposeApps, makeApp } from './app-fixture';
 
 afterEach(disposeApps);

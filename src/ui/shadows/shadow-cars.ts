@@ -14,12 +14,12 @@
  *
  * DOM-free (the panel is ./shadow-panel). Nothing allocates per step.
  */
-import type { ShadowCarsHost } from './session-hosts';
-import { carDims } from '../render/car-view';
-import { type GhostCar, GhostCarsLayer, ghostCar } from '../render/ghost-cars';
-import { MAX_SHADOWS, type Shadow, ShadowFleet } from '../sim/shadow-fleet';
-import { CompareRecorder } from '../telemetry/compare-recorder';
-import { type LabSetupSource, resolveLabSetup } from './lab/lab-setups';
+import type { ShadowCarsHost } from '../session-hosts';
+import { carDims } from '../../render/car-view';
+import { type GhostCar, GhostCarsLayer, ghostCar } from '../../render/ghost-cars';
+import { MAX_SHADOWS, type Shadow, ShadowFleet } from '../../sim/shadow-fleet';
+import { CompareRecorder } from '../../telemetry/compare-recorder';
+import { type LabSetupSource, resolveLabSetup } from '../lab/lab-setups';
 
 /** The colours of the shadow slots, in order (none is the driver's red). */
 export const SHADOW_COLOURS = ['#2fb8ff', '#ffb000', '#c45cff'] as const;

@@ -11,12 +11,12 @@
  */
 import { PRESETS } from 'car-physics-engine';
 import { MODEL_CHAPTERS } from 'car-physics-engine/schema';
-import { MAX_SHADOWS } from '../sim/shadow-fleet';
-import { type LabSetupSource, changeChoiceId, labNumberParams, shortName } from './lab/lab-setups';
-import { chapterIndex } from './panel/panel-chapters';
+import { MAX_SHADOWS } from '../../sim/shadow-fleet';
+import { type LabSetupSource, changeChoiceId, labNumberParams, shortName } from '../lab/lab-setups';
+import { chapterIndex } from '../panel/panel-chapters';
 import type { ShadowCars } from './shadow-cars';
 import './shadow-panel.css';
-import { el, setText } from './dom-el';
+import { el, setText } from '../dom-el';
 
 /** The <option> value of "the current setup with one change" (a parameter and a value follow). */
 const CHANGE = 'change';
