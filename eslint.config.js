@@ -56,6 +56,8 @@ export default tseslint.config(
       'dist-pack/',
       '.stryker-tmp/',
       'reports/',
+      // TypeDoc's output (npm run docs:api), not in git.
+      'docs/api/',
     ],
   },
   js.configs.recommended,
@@ -106,7 +108,7 @@ export default tseslint.config(
         {
           patterns: [
             {
-              regex: '^\\.\\./app(\\.ts)?$',
+              regex: '^(\\.\\./)+app(\\.ts)?$',
               message: 'A panel asks the session through an interface of src/ui/session-hosts.ts.',
             },
           ],
