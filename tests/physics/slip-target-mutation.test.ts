@@ -341,6 +341,9 @@ describe('netTorqueForSlip is dead-beat in the wheels stage', () => {
     [0.3, 0, 0.02, 0.05, 0.1, 0.01],
     [-0.2, 0.3, -0.05, -0.1, 0, 0],
     [5, -0.2, -0.1, 0.04, 0.4, 0.06],
+    // Below the floor with a relaxed slip past the peak (σ_e = 0): the denominator's floor.
+    [0.3, 0.1, 0.5, 0.08, 0.2, 0.02],
+    [-0.3, -0.1, -0.6, -0.12, 0, 0],
   ];
   for (const c of cases) {
     it(`${c.name}: ω' = ω* and F' = F(ω*) on every wheel`, () => {
