@@ -1,56 +1,15 @@
 /**
  * An engine that spins, and a clutch (beyond the lecture; `engine.inertiaKgM2` > 0 with the
- * engine drive and slip-ratio wheels). The lecture's engine has no inertia: its rpm is the
- * driven wheels' spin × x_g·x_d. Here the engine's speed ω_e is a state of its own,
- *
- *   I_e·dω_e/dt = τ_e(ω_e, u) − τ_c,
- *
- * coupled to the gearbox input, ω_g = G·ω̄ (G = x_g·x_d signed, ω̄ = Σ share_k·ω_k over the
- * driven wheels), by a dry clutch: Coulomb friction that holds ω_e = ω_g while the torque that
- * takes, |τ_c|, stays within its capacity, and otherwise slips with τ_c = ±capacity (the sign
- * of the slip ω_e − ω_g), the way the brake is treated (tyre.ts): backward Euler, locked when
- * the slip would cross zero, the slip never reversed. Capacity:
- *
- *   C = clutchMaxTorqueNm · ramp · clamp((rpm_e − idle)/LAUNCH_BAND_RPM, 0, 1),
- *
- * ramp = 1 − (time left of the shift)/shiftTimeS: a shift opens the clutch and closes it
- * linearly over gearbox.shiftTimeS. The rpm factor is the automatic launch (a centrifugal
- * clutch, or a driver slipping it): at idle the clutch carries nothing, so the engine never
- * stalls, and pulling away it slips at the rpm where C equals the engine's torque. An idle
- * governor holds ω_e ≥ idle. (Estimates, not from the lecture: the 1500 rpm band puts a V8's
- * full-throttle launch near 2000 rpm, a torque converter's typical stall speed.)
- *
- * Power through the gearbox. The lecture's wheel torque from the engine is η·G·τ_e (η the
- * gearbox efficiency, engine braking included); that stays. Slipping, the gearbox gets τ_c and
- * gives G·η·τ_c to the wheels while power flows to them (τ_c·ω_g ≥ 0), G·τ_c when the wheels
- * drive the engine (no loss charged, so no energy is made either way). Locked, the wheels get
- * G·(η·τ_e − I_e·dω_e/dt): the engine's inertia is reflected through the gearing without
- * loss, I_e·G², so the kinetic energy ½·I_e·ω_e² (state.ts kineticEnergyJ) is accounted
- * exactly while the driven wheels turn together (see below), and coasting never gains any.
- * (Engine inertias in TORCS and Speed Dreams car files are 0.1–0.2 kg·m², their shift times
- * 0.15–0.18 s; the defaults here, 0.2 s and 700 N·m ≈ 1.5 × the LS1's peak, are estimates.)
- *
- * Numerics: the locked engine enters the wheel solve implicitly (wheels.ts, tyre.ts and
- * differential.ts read x.wheelInertia and x.omega0): each driven wheel k gets
- *
- *   I_k = I_w + J_k,  J_k = share_k·G²·Î,  Î = I_e − η·min(∂τ_e/∂ω, 0)·dt,
- *   start spin ω_k + J_k·(ω_e − ω_g)/(G·I_k),  drive share_k·η·G·τ_e(ω_e),
- *
- * which is backward Euler for the engine and wheels together with the engine's torque
- * linearised (its falling parts, the limiter and engine braking, implicitly), the engine's
- * change taken as G·(ω_k' − ω_k) at each wheel and its lead over the gearbox (at the step
- * that locks) shared out as momentum. The engine is coupled to ω̄, a weighted mean of the
- * driven spins; giving each wheel the share J_k of its inertia is exact for the mode where the
- * driven wheels change together (straight on, or the one spin of a locked axle of a two-wheel
- * drive) and adds the engine's inertia where it does not belong, to the open differential's
- * left/right mode: the inner wheel of a turn spins up under power as if ≈ J_k heavier (in
- * first gear of the default car I_w 4.3 kg·m² + J_k 10.4). A steady difference of the two
- * spins is not resisted. Exact would be one more unknown, the clutch's torque, shared by all
- * driven wheels in the wheel solve and in the body solve's stiffness (a rank-one term like a
- * locked axle's), which is not done.
- * Slipping, the engine is solved alone, implicitly in τ_e and in the rpm factor of C, and the
- * wheels with the clutch's torque and their own inertia. Which of the two applies is decided
- * as for the brake: solve locked, and if that asks more than C of the clutch, slip.
+ * engine drive and slip-ratio wheels): the engine's speed ω_e is a state of its own,
+ * I_e·dω_e/dt = τ_e(ω_e, u) − τ_c, coupled to the gearbox input ω_g = G·ω̄ by a dry clutch
+ * that holds while |τ_c| stays within its capacity
+ * C = clutchMaxTorqueNm · ramp · clamp((rpm_e − idle)/LAUNCH_BAND_RPM, 0, 1) and otherwise slips
+ * at τ_c = ±C (backward Euler, locked when the slip would cross zero, as the brake). Locked, the
+ * engine enters the wheel solve implicitly as inertia J_k = share_k·G²·Î on each driven wheel
+ * (x.wheelInertia, x.omega0); slipping, it is solved alone. Solve locked first, and slip if that
+ * asks more than C. The derivation, the power through the gearbox, the numerics and what is left
+ * out: docs/model.md#the-clutchs-equations. The stages hand over through x.clutch
+ * (step-context.ts ClutchWork).
  */
 import * as config from './config';
 import type { CarConfig } from './config';
@@ -74,62 +33,28 @@ export function engineSpins(cfg: CarConfig): boolean {
   return p.engine.inertiaKgM2 > 0 && p.model.drive === 'engine' && p.model.wheels === 'slip';
 }
 
-/** The step's clutch work: what stageEngineDrive finds and the later stages use. */
-interface ClutchWork {
-  /** Signed overall ratio G of the gear. */
-  ratio: number;
-  /** Engine speed and gearbox input speed G·ω̄ at the start of the step, rad/s. */
-  engine0: number;
-  gearbox0: number;
-  /** Engine torque at ω_e (the driver's throttle), N·m, and its slope, N·m per rad/s. */
-  torque0: number;
-  slope: number;
-  /** The aids' trim of the drive, read as a cut of the engine's torque (0…1; 1 without). */
-  trim: number;
-  /** Drive torque at the wheels written for the locked try, before the aids, N·m. */
-  driveSum: number;
-  /** The clutch's capacity with the shift's ramp, before its rpm factor, N·m. */
-  capMax: number;
-  /** Whether the locked try was solved, whether it held, the slip's sign (±1). */
-  tried: boolean;
-  locked: boolean;
-  sigma: number;
-  /** Slipping: the engine's speed at the end of the step, rad/s. */
-  engineOut: number;
+/**
+ * Numbers in and out of the helpers below, within one stage (a call that is not inlined would
+ * box a number argument or result on the heap). The hand-over between stages is x.clutch
+ * (step-context.ts ClutchWork).
+ */
+interface ClutchIo {
+  /** In: the engine speed at which launchFactor evaluates, rad/s. */
+  engineRadps: number;
+  /** Out of launchFactor: the clutch's rpm factor, 0…1, and its slope per rad/s. */
+  launch: number;
+  launchSlope: number;
+  /** Out of drivenSpin: the driven wheels' mean spin Σ share_k·ω_k, rad/s. */
+  drivenRadps: number;
 }
 
-const cw: ClutchWork = {
-  ratio: 0,
-  engine0: 0,
-  gearbox0: 0,
-  torque0: 0,
-  slope: 0,
-  trim: 1,
-  driveSum: 0,
-  capMax: 0,
-  tried: false,
-  locked: false,
-  sigma: 1,
-  engineOut: 0,
-};
+const io: ClutchIo = { engineRadps: 0, launch: 0, launchSlope: 0, drivenRadps: 0 };
 
-/** The driven wheels' spins at the start of the step (x.omega0 holds the merged ones). */
-const spin0 = new Float64Array(WHEEL_COUNT);
-
-const engineIo: engine.EngineEval = engine.createEngineEval();
-
-/**
- * Numbers in and out of the helpers below (a call that is not inlined would box a number
- * argument or result on the heap): [0] the launch factor and [1] its slope per rad/s at the
- * engine speed [2]; [3] the driven wheels' mean spin Σ share_k·ω_k, rad/s.
- */
-const io2 = new Float64Array(4);
-
-/** Σ share_k·ω_k over the driven wheels, rad/s, into io2[3]. */
+/** Σ share_k·ω_k over the driven wheels, rad/s, into io.drivenRadps. */
 function drivenSpin(s: CarState, cfg: CarConfig): void {
   let w = 0;
   for (let k = 0; k < WHEEL_COUNT; k++) w += cfg.driveShare[k]! * s.wheelOmegaRadps[k]!;
-  io2[3] = w;
+  io.drivenRadps = w;
 }
 
 /** A new car's engine turns at the rpm its wheels impose, at least idle. */
@@ -137,7 +62,7 @@ export function startEngine(s: CarState, cfg: CarConfig): void {
   const idle = cfg.params.engine.idleRpm / RADPS_TO_RPM;
   const ratio = cfg.overallRatioByGear[s.gear + 1] ?? 0;
   drivenSpin(s, cfg);
-  const w = io2[3]! * ratio;
+  const w = io.drivenRadps * ratio;
   s.engineOmegaRadps = ratio !== 0 && w > idle ? w : idle;
   s.clutchShiftS = 0;
   s.clutchSlipRpm = 0;
@@ -149,7 +74,7 @@ export function writeSpinningRpm(s: CarState, cfg: CarConfig): void {
   const we = s.engineOmegaRadps;
   s.engineRpm = we * RADPS_TO_RPM;
   drivenSpin(s, cfg);
-  s.clutchSlipRpm = ratio !== 0 ? (we - io2[3]! * ratio) * RADPS_TO_RPM : 0;
+  s.clutchSlipRpm = ratio !== 0 ? (we - io.drivenRadps * ratio) * RADPS_TO_RPM : 0;
 }
 
 /** A shift starts: the clutch opens, to close again over gearbox.shiftTimeS. */
@@ -157,18 +82,18 @@ export function openClutch(s: CarState, cfg: CarConfig): void {
   s.clutchShiftS = cfg.params.gearbox.shiftTimeS;
 }
 
-/** The clutch's rpm factor at the engine speed io2[2] (rad/s) into io2[0], its slope into io2[1]. */
+/** The clutch's rpm factor at io.engineRadps into io.launch, its slope per rad/s into io.launchSlope. */
 function launchFactor(cfg: CarConfig): void {
-  const f = (io2[2]! * RADPS_TO_RPM - cfg.params.engine.idleRpm) / LAUNCH_BAND_RPM;
+  const f = (io.engineRadps * RADPS_TO_RPM - cfg.params.engine.idleRpm) / LAUNCH_BAND_RPM;
   if (f <= 0) {
-    io2[0] = 0;
-    io2[1] = 0;
+    io.launch = 0;
+    io.launchSlope = 0;
   } else if (f >= 1) {
-    io2[0] = 1;
-    io2[1] = 0;
+    io.launch = 1;
+    io.launchSlope = 0;
   } else {
-    io2[0] = f;
-    io2[1] = RADPS_TO_RPM / LAUNCH_BAND_RPM;
+    io.launch = f;
+    io.launchSlope = RADPS_TO_RPM / LAUNCH_BAND_RPM;
   }
 }
 
@@ -179,6 +104,8 @@ function launchFactor(cfg: CarConfig): void {
  * (neutral, or fully open at the start of a shift).
  */
 export function stageEngineDrive(s: CarState, cfg: CarConfig, x: StepContext): void {
+  const cw = x.clutch;
+  const engineIo = x.clutch.engine;
   const p = cfg.params;
   const gb = p.gearbox;
   const ratio = cfg.overallRatioByGear[s.gear + 1]!;
@@ -195,7 +122,7 @@ export function stageEngineDrive(s: CarState, cfg: CarConfig, x: StepContext): v
   cw.ratio = ratio;
   cw.engine0 = we;
   drivenSpin(s, cfg);
-  cw.gearbox0 = io2[3]! * ratio;
+  cw.gearbox0 = io.drivenRadps * ratio;
   cw.torque0 = engineIo.torqueNm;
   cw.slope = slope < 0 ? slope : 0;
   cw.capMax = gb.clutchMaxTorqueNm * ramp;
@@ -224,6 +151,8 @@ export function stageEngineDrive(s: CarState, cfg: CarConfig, x: StepContext): v
  * momentum); without one, solves the slipping engine now and writes the clutch's drive.
  */
 export function clutchBeforeWheels(cfg: CarConfig, x: StepContext): void {
+  const cw = x.clutch;
+  const spin0 = x.clutch.spin0;
   const p = cfg.params;
   copyWheels(spin0, x.omega0);
   let sum = 0;
@@ -259,15 +188,17 @@ export function clutchBeforeWheels(cfg: CarConfig, x: StepContext): void {
  * caller to solve them again.
  */
 export function clutchAfterWheels(s: CarState, cfg: CarConfig, x: StepContext): boolean {
+  const cw = x.clutch;
+  const spin0 = x.clutch.spin0;
   if (!cw.tried) return false;
   const p = cfg.params;
   drivenSpin(s, cfg);
-  const we1 = io2[3]! * cw.ratio;
+  const we1 = io.drivenRadps * cw.ratio;
   const d = we1 - cw.engine0;
   const tc = cw.trim * cw.torque0 + (cw.trim * cw.slope - p.engine.inertiaKgM2 / x.dt) * d;
-  io2[2] = we1;
+  io.engineRadps = we1;
   launchFactor(cfg);
-  const cap = cw.capMax * io2[0]!;
+  const cap = cw.capMax * io.launch;
   if (tc <= cap && tc >= -cap) {
     cw.locked = true;
     return false;
@@ -289,6 +220,8 @@ export function clutchAfterWheels(s: CarState, cfg: CarConfig, x: StepContext): 
  * σ·C(ω') through the gearbox to the driven wheels (η while the engine drives them).
  */
 function slip(cfg: CarConfig, x: StepContext): void {
+  const cw = x.clutch;
+  const engineIo = x.clutch.engine;
   const p = cfg.params;
   const e = p.engine;
   const g = cw.ratio;
@@ -316,10 +249,10 @@ function slip(cfg: CarConfig, x: StepContext): void {
     for (let iter = 0; iter < 60; iter++) {
       engineIo.coupledRpm = om * RADPS_TO_RPM;
       evalEngineTorqueSlope(cfg, engineIo);
-      io2[2] = om;
+      io.engineRadps = om;
       launchFactor(cfg);
-      const res = iOverDt * (om - w0) - trim * engineIo.torqueNm + c * io2[0]!;
-      const der = iOverDt - trim * engineIo.slopeNmPerRpm * RADPS_TO_RPM + c * io2[1]!;
+      const res = iOverDt * (om - w0) - trim * engineIo.torqueNm + c * io.launch;
+      const der = iOverDt - trim * engineIo.slopeNmPerRpm * RADPS_TO_RPM + c * io.launchSlope;
       if (res === 0) break;
       if (res > 0) hi = om;
       else lo = om;
@@ -333,9 +266,9 @@ function slip(cfg: CarConfig, x: StepContext): void {
       if (step <= 1e-12 * scale || hi - lo <= 1e-12 * scale) break;
     }
   }
-  io2[2] = om;
+  io.engineRadps = om;
   launchFactor(cfg);
-  const tc = c * io2[0]!;
+  const tc = c * io.launch;
   cw.engineOut = om;
   cw.locked = false;
   // Power into the gearbox τ_c·ω_g ≥ 0: the engine drives the wheels, through the efficiency.
@@ -352,10 +285,11 @@ function slip(cfg: CarConfig, x: StepContext): void {
  * (then it locks); at least idle. The drive at the wheels for telemetry; the shift's clock.
  */
 export function clutchEndStep(s: CarState, cfg: CarConfig, x: StepContext): void {
+  const cw = x.clutch;
   const p = cfg.params;
   const g = cw.ratio;
   drivenSpin(s, cfg);
-  const wg = io2[3]! * g;
+  const wg = io.drivenRadps * g;
   let we: number;
   if (cw.locked) {
     we = wg;

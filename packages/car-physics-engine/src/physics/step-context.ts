@@ -15,6 +15,43 @@ import { NO_GEAR_REQUEST } from './state';
  * what it is, its unit, and which stage writes it and which read it; stages are named by module
  * and function (slip-angles.ts stageSlipAngles, …), in the order step.ts lists them.
  */
+/**
+ * The clutch's work in a step (clutch.ts, with engine inertia): what stageEngineDrive (stage 3)
+ * finds and the later stages use: the aids' trim (clutchBeforeWheels), the locked try's check
+ * after the wheel solve (clutchAfterWheels) and the engine's new speed at the end
+ * (clutchEndStep). Written only while StepContext.clutchOn.
+ */
+export interface ClutchWork {
+  /** Signed overall ratio G = x_g·x_d of the gear (0 in neutral). */
+  ratio: number;
+  /** Engine speed ω_e at the start of the step, rad/s (≥ idle). */
+  engine0: number;
+  /** Gearbox input speed G·ω̄ at the start of the step, rad/s. */
+  gearbox0: number;
+  /** Engine torque τ_e at ω_e and the driver's throttle, N·m. */
+  torque0: number;
+  /** Its slope ∂τ_e/∂ω where it falls, N·m per rad/s (≤ 0; 0 where it rises). */
+  slope: number;
+  /** The aids' trim of the drive, read as a cut of the engine's torque (0…1; 1 without aids). */
+  trim: number;
+  /** Drive torque at the wheels written for the locked try, before the aids, N·m. */
+  driveSum: number;
+  /** The clutch's capacity with the shift's ramp, before its rpm factor, N·m (≥ 0). */
+  capMax: number;
+  /** Whether the locked try was solved (a gear, and some capacity). */
+  tried: boolean;
+  /** Whether the locked try held (|τ_c| within the capacity). */
+  locked: boolean;
+  /** The slip's sign, ±1: +1 while the engine turns faster than the gearbox input. */
+  sigma: number;
+  /** Slipping: the engine's speed at the end of the step, rad/s. */
+  engineOut: number;
+  /** The driven wheels' spins at the start of the step, rad/s (x.omega0 holds the merged ones). */
+  readonly spin0: Float64Array;
+  /** The clutch's own evaluation of the engine's torque curve (in and out). */
+  readonly engine: EngineEval;
+}
+
 export interface StepContext {
   /**
    * Time step, s, in (0, MAX_DT_S]. Written by step(); read by every stage that integrates over it
@@ -552,6 +589,8 @@ export interface StepContext {
    * a shift).
    */
   clutchOn: boolean;
+  /** The clutch's hand-over between its stages (ClutchWork; clutch.ts), while clutchOn. */
+  readonly clutch: ClutchWork;
   /**
    * The slip angle's relaxation per axle: q_c and gain g (s/m) of the front [0, 1] and the rear
    * [2, 3], and each axle's low-speed carcass damping, N per m/s [4, 5]. Written by
@@ -649,5 +688,21 @@ export function createStepContext(): StepContext {
     forceSolve: wheels(),
     wheelInertia: wheels(),
     clutchOn: false,
+    clutch: {
+      ratio: 0,
+      engine0: 0,
+      gearbox0: 0,
+      torque0: 0,
+      slope: 0,
+      trim: 1,
+      driveSum: 0,
+      capMax: 0,
+      tried: false,
+      locked: false,
+      sigma: 1,
+      engineOut: 0,
+      spin0: wheels(),
+      engine: createEngineEval(),
+    },
   };
 }
