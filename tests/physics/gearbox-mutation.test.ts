@@ -198,6 +198,8 @@ describe('stageGearbox: the automatic', () => {
     expect(s.gear).toBe(2);
     expect(s.shiftHoldS).toBe(0.5);
     expect(s.engineRpm).toBeCloseTo(70 * 6 * RPM, 9);
+    // The lecture's engine has no clutch to open.
+    expect(s.clutchShiftS).toBe(0);
   });
 
   it('not at the upshift rpm itself, nor in top gear, nor in neutral or reverse', () => {
@@ -248,6 +250,7 @@ describe('stageGearbox: the automatic', () => {
     expect(s.gear).toBe(2);
     expect(s.shiftHoldS).toBe(0.5);
     expect(s.engineRpm).toBeCloseTo(50 * 6 * RPM, 9);
+    expect(s.clutchShiftS).toBe(0);
     // Second gear at 40 rad/s: 2291.8 rpm; first 3437.7: down to first.
     const t = withSpins(cfg, 2, 40);
     stageGearbox(t, cfg, context());
@@ -340,6 +343,23 @@ describe('stageGearbox: the automatic', () => {
   });
 });
 
+describe('stageGearbox without a clutch this step', () => {
+  it('leaves the clutch’s clock and the step’s drive alone', () => {
+    // A spinning engine's step first, so that the clutch's record holds a locked step.
+    const spin = boxCar({ engine: { inertiaKgM2: 0.2 }, gearbox: { autoShift: false } });
+    const t = start(spin, { speedMps: 10, gear: 2 });
+    step(t, controls({ throttle: 1 }), spin, 0.001);
+    const cfg = boxCar({ gearbox: { autoShift: false } });
+    const s = withSpins(cfg, 2, 40);
+    s.clutchShiftS = 0.1;
+    const x = context();
+    x.wheelTorque = 1234;
+    stageGearbox(s, cfg, x);
+    expect(s.clutchShiftS).toBe(0.1);
+    expect(x.wheelTorque).toBe(1234);
+  });
+});
+
 describe('stageGearbox with a spinning engine (through step)', () => {
   it('an automatic upshift opens the clutch for the whole shift time, and holds for it', () => {
     const cfg = boxCar({ engine: { inertiaKgM2: 0.2 }, gearbox: { shiftTimeS: 0.8 } });
@@ -349,6 +369,15 @@ describe('stageGearbox with a spinning engine (through step)', () => {
     expect(s.gear).toBe(2);
     expect(s.clutchShiftS).toBe(0.8);
     expect(s.shiftHoldS).toBe(0.8);
+  });
+
+  it('the clutch’s clock runs down by dt in a step without a shift', () => {
+    const cfg = boxCar({ engine: { inertiaKgM2: 0.2 }, gearbox: { autoShift: false } });
+    const s = start(cfg, { speedMps: 10, gear: 2 });
+    s.clutchShiftS = 0.1;
+    step(s, controls({ throttle: 1 }), cfg, 0.001);
+    expect(s.gear).toBe(2);
+    expect(s.clutchShiftS).toBeCloseTo(0.099, 15);
   });
 
   it('an automatic downshift opens it too', () => {
