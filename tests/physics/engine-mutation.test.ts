@@ -197,6 +197,30 @@ describe('evalEngineTorqueSlope: ∂τ/∂rpm on the segment', () => {
     expect(d).toBeCloseTo(-3.01 + 0.015, 9);
   });
 
+  it('at a point of the curve, the slope of the segment it begins (xs[i] ≤ rpm < xs[i+1])', () => {
+    const cfg = engineCar();
+    expect(slope(cfg, 3000, 1)[1]).toBeCloseTo(-0.025, 12);
+    expect(slope(cfg, 5000, 1)[1]).toBeCloseTo(-0.05, 12);
+  });
+
+  it('below idle the torque is held at idle’s, so its slope is 0 on a curve that starts lower', () => {
+    // The curve from 500 rpm: τ_max′ = 0.08 there, but the engine reads it at idle.
+    const cfg = engineCar({
+      engine: {
+        torqueCurve: [
+          [500, 200],
+          [3000, 400],
+        ],
+      },
+    });
+    const [t, d] = slope(cfg, 800, 1);
+    expect(t).toBeCloseTo(240, 9);
+    expect(d).toBe(0);
+    expect(engineTorqueNm(cfg, 700, 1)).toBeCloseTo(engineTorqueNm(cfg, 900, 1), 12);
+    // Above idle it is the segment's.
+    expect(slope(cfg, 1200, 1)[1]).toBeCloseTo(0.08, 12);
+  });
+
   it('the slope agrees with a central difference of the torque', () => {
     const cfg = engineCar();
     for (const u of [0, 0.3, 1]) {
