@@ -76,18 +76,26 @@ describe('relaxAxle', () => {
     expect(out[5]).toBeNaN();
   });
 
-  it('q = 0.1: σ_e = σ·g′(atan 0.1)/(B·C·1.01), q_c = σ_e·q/den', () => {
+  it('q = 0.02 (inside the peak): σ_e = σ·g′(atan q)/(B·C·(1 + q²)), q_c = σ_e·q/den', () => {
     const cfg = mfCar();
     for (const along of [20, -20]) {
-      const out = relax(cfg, 2, 0.1, along, 0.5);
-      const se = (0.5 * slopeRatio(cfg, Math.atan(0.1))) / 1.01;
+      const out = relax(cfg, 2, 0.02, along, 0.5);
+      const se = (0.5 * slopeRatio(cfg, Math.atan(0.02))) / (1 + 0.02 * 0.02);
+      expect(se).toBeGreaterThan(0.05);
       const den = se + 0.001 * 20;
-      expect(out[2]).toBeCloseTo((se * 0.1) / den, 6);
+      expect(out[2]).toBeCloseTo((se * 0.02) / den, 6);
       expect(out[3]).toBeCloseTo(0.001 / den, 8);
       expect(out[5]).toBe(0);
       expect(out[0]).toBeNaN();
       expect(out[4]).toBeNaN();
     }
+    // A large q inside the peak: 1 + q² matters. q = 0.06.
+    const out = relax(cfg, 0, 0.06, 5, 0.5);
+    const se = (0.5 * slopeRatio(cfg, Math.atan(0.06))) / (1 + 0.06 * 0.06);
+    expect(se).toBeGreaterThan(0.01);
+    const den = se + 0.001 * 5;
+    expect(out[0]).toBeCloseTo((se * 0.06) / den, 6);
+    expect(out[1]).toBeCloseTo(0.001 / den, 8);
   });
 
   it('a negative slip gives a negative q_c (σ_e is even in q)', () => {
@@ -215,6 +223,10 @@ describe('slideDemands: s_y′ = (1 − w)·s_y + w·a·v_across', () => {
     expect([...x.lateralDemand]).toEqual([0.4, 0.4, 1e-13, -1e-13]);
     expect([...x.slideRatio]).toEqual([7, 7, 7, 7]);
     expect([...x.slideOn]).toEqual([0, 0, 0, 0]);
+    // Exactly ±1e-12 counts as none too.
+    const z = setUp([3, 3, 3, 3], [1e-12, -1e-12, 0, 0], [2, 2, 2, 2], [20, 20, 20, 20]);
+    expect([...z.lateralDemand]).toEqual([1e-12, -1e-12, 0, 0]);
+    expect([...z.slideOn]).toEqual([0, 0, 0, 0]);
     // A small demand above 1e-12 is blended (w = 1: a·v_across alone).
     const y = setUp([3, 3, 3, 3], [2e-12, -2e-12, 0.4, 0.4], [2, 2, 2, 2], [20, 20, 20, 20]);
     expect(y.lateralDemand[0]).toBeCloseTo(1, 14);
