@@ -252,6 +252,11 @@ describe('solveAxle: a locked axle on the lecture tyre', () => {
     solveAxle(s, cfg, x, 1);
     expect(s.gripDemand[2]).toBeCloseTo(0.7, 15);
     expect(s.gripDemand[3]).toBeCloseTo(0.4, 15);
+    // And with the second wheel's demand negative.
+    const b = setUp(cfg, 1, { ...t1, sy: 0.2 }, { ...t2, sy: -0.3 });
+    solveAxle(b.s, cfg, b.x, 1);
+    expect(b.s.gripDemand[2]).toBeCloseTo(0.2, 15);
+    expect(b.s.gripDemand[3]).toBeCloseTo(0.3, 15);
     // And the lateral demand does not change the force without the circle.
     const om = (1000 + I_DT * 2 * ROLL + R * 2000 * 40) / (2 * I_DT + R * R * 4000);
     expect(s.wheelOmegaRadps[2]).toBeCloseTo(om, 9);
