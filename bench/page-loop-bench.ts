@@ -17,10 +17,15 @@
  *    it before (the recording's `nextStepS`, a computed double) and once as it takes it now
  *    (StepLengths in src/sim/replay.ts, kept boxed): the difference is what boxing it cost.
  *
- * What the App's rows allocate beyond the chain comes from parts that pass doubles to calls
- * V8 may not inline, or read the state's numbers by computed name: the input's shaping
- * (DriverInput.stepControls), the HUD's aid chips (AidActivity.sample), the keyframes
- * (Keyframes.offer, once a second of steps per car) and the recording's append.
+ * The App's parts on the way no longer pass a double to a call or read the state's numbers by
+ * computed name: the input's shaping (DriverInput.stepControlsFor, InputShaper.updateFor,
+ * rampAt reading its arguments from a Float64Array), quantizeControls, the recording's append
+ * (ControlStream.appendNext, the values in its `next` slots), the HUD's aid chips and the
+ * keyframes (Keyframes.offer reads the state's fields by name and keeps 64 snapshots to an
+ * array). What is left while driving, about 0.02 B a step, is code that runs too seldom to be
+ * compiled (a gear shift's, once a minute a block of keyframes), plus one box of the speed
+ * (16 B a step) in a run where V8 does not inline DriverInput.stepControls into the App's step:
+ * the App passes it `s.vLongMps`, a double, where `stepControlsFor(s, …)` would pass the state.
  *
  * Allocation is counted over a round of steps with V8's GC profiler: the heap's growth plus
  * what each collection in the round freed, so a round with collections still says how much it

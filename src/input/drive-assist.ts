@@ -26,10 +26,20 @@ export function defaultDriveAssist(): DriveAssistOptions {
   return { autoReverse: true, stopSpeedMps: 0.3, holdS: 0.25, pressed: 0.5 };
 }
 
+/** What the assist reads of the car: its gear and forward speed (a CarState is one). */
+export interface AssistCar {
+  /** Selected gear, −1 reverse. */
+  readonly gear: number;
+  /** Forward speed, m/s. */
+  readonly vLongMps: number;
+}
+
 /** Maps the intent to pedals for the selected gear and asks for a gear change when due. */
 export class DriveAssist {
   readonly options: DriveAssistOptions;
   private heldS = 0;
+  /** The car `update` hands to `updateFor`. */
+  private readonly car = { gear: 0, vLongMps: 0 };
 
   constructor(options: Partial<DriveAssistOptions> = {}) {
     this.options = { ...defaultDriveAssist(), ...options };
@@ -51,7 +61,24 @@ export class DriveAssist {
     dtS: number,
     out: PedalRequest,
   ): number {
+    const c = this.car;
+    c.gear = gear;
+    c.vLongMps = vLongMps;
+    return this.updateFor(intent, c, dtS, out);
+  }
+
+  /**
+   * `update` for the car's gear and speed read from `car` (the car's state): no double passed
+   * to a call, which V8 boxes (16 B) where it does not inline the call.
+   */
+  updateFor(
+    intent: Readonly<DriverIntent>,
+    car: Readonly<AssistCar>,
+    dtS: number,
+    out: PedalRequest,
+  ): number {
     const o = this.options;
+    const gear = car.gear;
     const reverse = o.autoReverse && gear < 0;
     out.throttle = reverse ? intent.brake : intent.accelerate;
     out.brake = reverse ? intent.accelerate : intent.brake;
@@ -63,7 +90,7 @@ export class DriveAssist {
       this.heldS = 0;
       return gear;
     }
-    const stopped = Math.abs(vLongMps) < o.stopSpeedMps;
+    const stopped = Math.abs(car.vLongMps) < o.stopSpeedMps;
     const go = intent.accelerate > o.pressed;
     const stop = intent.brake > o.pressed;
     const wantReverse = gear >= 0 && stopped && stop && !go;

@@ -9,7 +9,7 @@
  */
 import type { Controls } from 'car-physics-engine';
 import type { InputAction } from './bindings';
-import { DriveAssist, type DriveAssistOptions } from './drive-assist';
+import { type AssistCar, DriveAssist, type DriveAssistOptions } from './drive-assist';
 import type { GamepadInput } from './gamepad';
 import { type DriverIntent, emptyIntent, mergeIntent } from './intent';
 import type { KeyboardInput } from './keyboard';
@@ -73,13 +73,29 @@ export class DriverInput {
     it.accelerate = it.brake = it.steer = it.handbrake = 0;
   }
 
+  /** The car `stepControls` hands to `stepControlsFor`. */
+  private readonly car = { gear: 0, vLongMps: 0 };
+
   /**
    * One physics step of the chain: writes `out` for a car in `gear` at forward speed
    * `vLongMps` and returns the gear the assist selects (unchanged unless it changes direction).
+   * The speed is a double argument, boxed (16 B) by a caller that reads it from the state
+   * where V8 does not inline this call; `stepControlsFor` takes the state instead.
    */
   stepControls(gear: number, vLongMps: number, dtS: number, out: Controls): number {
-    const g = this.assist.update(this.intent, gear, vLongMps, dtS, this.request);
-    this.shaper.update(this.request, vLongMps, dtS, out);
+    const c = this.car;
+    c.gear = gear;
+    c.vLongMps = vLongMps;
+    return this.stepControlsFor(c, dtS, out);
+  }
+
+  /**
+   * `stepControls` for the gear and forward speed of `car` (the car's state, read here by
+   * name): allocates nothing, as no double goes into or comes out of a call.
+   */
+  stepControlsFor(car: Readonly<AssistCar>, dtS: number, out: Controls): number {
+    const g = this.assist.updateFor(this.intent, car, dtS, this.request);
+    this.shaper.updateFor(this.request, car, dtS, out);
     return g;
   }
 }

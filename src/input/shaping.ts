@@ -70,6 +70,11 @@ export interface PedalRequest {
   analogSteer: boolean;
 }
 
+/** What the shaper reads of the car: its forward speed, m/s (a CarState is one). */
+export interface ShaperCar {
+  readonly vLongMps: number;
+}
+
 /** Steering range at `speedMps` (m/s, either sign), fraction of full lock in [minScale, 1]. */
 export function steerScale(o: Readonly<ShapingOptions>, speedMps: number): number {
   const u = speedMps / o.steerSpeedRefMps;
@@ -107,18 +112,27 @@ export function rampTowards(x: number, target: number, rise: number, fall: numbe
   return x > stop ? Math.max(x - fall, stop) : Math.min(x + fall, stop);
 }
 
-const clamp01 = (x: number): number => (x > 0 ? (x < 1 ? x : 1) : 0);
-const clampSigned = (x: number): number => (x > -1 ? (x < 1 ? x : 1) : -1);
-
 // Indices into the shaper's state.
 const THROTTLE = 0;
 const BRAKE = 1;
 const HANDBRAKE = 2;
 const STEER = 3;
 
-/** `v[i] = rampTowards(v[i], target, rise, fall)`, written in place (no boxed return). */
-function rampAt(v: Float64Array, i: number, target: number, rise: number, fall: number): void {
+// Indices into a ramp's arguments (`rampAt`).
+const TARGET = 0;
+const RISE = 1;
+const FALL = 2;
+
+/**
+ * `v[i] = rampTowards(v[i], target, rise, fall)`, written in place, with target, rise and fall
+ * read from `r` (TARGET, RISE, FALL): neither a double argument nor a double returned, which
+ * V8 boxes on the heap (16 B each) at a call it does not inline.
+ */
+function rampAt(v: Float64Array, i: number, r: Float64Array): void {
   const x = v[i]!;
+  const target = r[TARGET]!;
+  const rise = r[RISE]!;
+  const fall = r[FALL]!;
   if (x === target) return;
   if (x === 0 || (x > 0 && target > x) || (x < 0 && target < x)) {
     v[i] = target > x ? Math.min(x + rise, target) : Math.max(x - rise, target);
@@ -130,14 +144,20 @@ function rampAt(v: Float64Array, i: number, target: number, rise: number, fall: 
 
 /**
  * Shapes pedal requests into Controls, step by step. Allocates nothing per step: the state is
- * a Float64Array and the helpers write into it rather than return numbers (a double returned
- * from a call that is not inlined is boxed on the heap, 16 bytes a step).
+ * a Float64Array, and no double goes into or comes out of a call (a double passed to or
+ * returned from a call that V8 does not inline is boxed on the heap, 16 bytes each): the
+ * clamps are written out, the ramps read their arguments from a Float64Array and write their
+ * result into the state.
  */
 export class InputShaper {
   /** Options; change fields at any time (e.g. `options.enabled = false`). */
   readonly options: ShapingOptions;
   /** Shaped throttle, brake, handbrake, steer. */
   private readonly v = new Float64Array(4);
+  /** The arguments of the next `rampAt`: target, rise, fall. */
+  private readonly r = new Float64Array(3);
+  /** The car `update` hands to `updateFor`. */
+  private readonly car = { vLongMps: 0 };
 
   constructor(options: Partial<ShapingOptions> = {}) {
     this.options = { ...defaultShaping(), ...options };
@@ -153,12 +173,32 @@ export class InputShaper {
    * the result into `out`.
    */
   update(req: Readonly<PedalRequest>, speedMps: number, dtS: number, out: Controls): void {
+    this.car.vLongMps = speedMps;
+    this.updateFor(req, this.car, dtS, out);
+  }
+
+  /**
+   * `update` at the forward speed read from `car` (the car's state): no double passed to a
+   * call, which V8 boxes (16 B) where it does not inline the call.
+   */
+  updateFor(
+    req: Readonly<PedalRequest>,
+    car: Readonly<ShaperCar>,
+    dtS: number,
+    out: Controls,
+  ): void {
     const o = this.options;
     const v = this.v;
-    const t = clamp01(req.throttle);
-    const b = clamp01(req.brake);
-    const h = clamp01(req.handbrake);
-    const s = clampSigned(req.steer);
+    const r = this.r;
+    // The clamps to 0…1 and −1…1, written out (no call).
+    const rt = req.throttle;
+    const rb = req.brake;
+    const rh = req.handbrake;
+    const rs = req.steer;
+    const t = rt > 0 ? (rt < 1 ? rt : 1) : 0;
+    const b = rb > 0 ? (rb < 1 ? rb : 1) : 0;
+    const h = rh > 0 ? (rh < 1 ? rh : 1) : 0;
+    const s = rs > -1 ? (rs < 1 ? rs : 1) : -1;
     if (!o.enabled) {
       v[THROTTLE] = t;
       v[BRAKE] = b;
@@ -169,16 +209,29 @@ export class InputShaper {
         v[THROTTLE] = t;
         v[BRAKE] = b;
       } else {
-        rampAt(v, THROTTLE, t, dtS / o.throttleRiseS, dtS / o.throttleFallS);
-        rampAt(v, BRAKE, b, dtS / o.brakeRiseS, dtS / o.brakeFallS);
+        r[TARGET] = t;
+        r[RISE] = dtS / o.throttleRiseS;
+        r[FALL] = dtS / o.throttleFallS;
+        rampAt(v, THROTTLE, r);
+        r[TARGET] = b;
+        r[RISE] = dtS / o.brakeRiseS;
+        r[FALL] = dtS / o.brakeFallS;
+        rampAt(v, BRAKE, r);
       }
-      rampAt(v, HANDBRAKE, h, dtS / o.handbrakeS, dtS / o.handbrakeS);
-      // steerScale(o, speedMps), inline.
-      const u = speedMps / o.steerSpeedRefMps;
+      r[TARGET] = h;
+      r[RISE] = r[FALL] = dtS / o.handbrakeS;
+      rampAt(v, HANDBRAKE, r);
+      // steerScale(o, car.vLongMps), inline.
+      const u = car.vLongMps / o.steerSpeedRefMps;
       let scale = 1 / Math.sqrt(1 + u * u * u * u);
       if (scale < o.steerMinScale) scale = o.steerMinScale;
       if (req.analogSteer) v[STEER] = s * scale;
-      else rampAt(v, STEER, s * scale, dtS / o.steerRiseS, dtS / o.steerReturnS);
+      else {
+        r[TARGET] = s * scale;
+        r[RISE] = dtS / o.steerRiseS;
+        r[FALL] = dtS / o.steerReturnS;
+        rampAt(v, STEER, r);
+      }
     }
     out.throttle = v[THROTTLE]!;
     out.brake = v[BRAKE]!;

@@ -28,13 +28,15 @@ export function quantizeControl(x: number): number {
 
 /**
  * Rounds the four continuous controls of `c` to the grid in place (the page does it before
- * every step, so its recordings pack into about a byte per changed control).
+ * every step, so its recordings pack into about a byte per changed control). quantizeControl
+ * written out: a double passed to or returned from a call V8 does not inline is boxed on the
+ * heap (16 B each), and this runs every step.
  */
 export function quantizeControls(c: Controls): void {
-  c.throttle = quantizeControl(c.throttle);
-  c.brake = quantizeControl(c.brake);
-  c.steer = quantizeControl(c.steer);
-  c.handbrake = quantizeControl(c.handbrake);
+  c.throttle = Math.round(c.throttle * CONTROL_GRID) / CONTROL_GRID;
+  c.brake = Math.round(c.brake * CONTROL_GRID) / CONTROL_GRID;
+  c.steer = Math.round(c.steer * CONTROL_GRID) / CONTROL_GRID;
+  c.handbrake = Math.round(c.handbrake * CONTROL_GRID) / CONTROL_GRID;
 }
 
 /** Records between two checkpoints. */
@@ -44,11 +46,6 @@ export const THROTTLE = 0;
 export const BRAKE = 1;
 export const STEER = 2;
 export const HANDBRAKE = 3;
-
-const onGrid = (x: number): boolean => {
-  const q = x * CONTROL_GRID;
-  return q === Math.round(q) && q >= -CONTROL_GRID && q <= CONTROL_GRID;
-};
 
 /** The records of one drive (append-only, truncatable). */
 export class ControlStream {
@@ -62,6 +59,11 @@ export class ControlStream {
   lastStep = -1;
   /** The values after the last record (NaN before the first). */
   readonly values = new Float64Array(4).fill(Number.NaN);
+  /**
+   * The values of the next record (`appendNext`, `changedMask`): written here rather than
+   * passed as arguments, which V8 boxes (16 B each) at a call it does not inline.
+   */
+  readonly next = new Float64Array(4);
   /** Checkpoints: step of record r·256, the step before it, its byte offset, the values before it. */
   cpStep = new Float64Array(16);
   cpPrevStep = new Float64Array(16);
@@ -103,6 +105,34 @@ export class ControlStream {
     v3: number,
     gear: number,
   ): void {
+    const n = this.next;
+    n[THROTTLE] = v0;
+    n[BRAKE] = v1;
+    n[STEER] = v2;
+    n[HANDBRAKE] = v3;
+    this.appendNext(k, mask, gear);
+  }
+
+  /**
+   * Which of the four values in `next` differ from those after the last record (bits:
+   * throttle, brake, steer, handbrake; all before the first record, whose values are NaN).
+   */
+  changedMask(): number {
+    const n = this.next;
+    const v = this.values;
+    return (
+      (n[THROTTLE]! !== v[THROTTLE]! ? 1 : 0) |
+      (n[BRAKE]! !== v[BRAKE]! ? 2 : 0) |
+      (n[STEER]! !== v[STEER]! ? 4 : 0) |
+      (n[HANDBRAKE]! !== v[HANDBRAKE]! ? 8 : 0)
+    );
+  }
+
+  /**
+   * `append` with the values in `next` (throttle, brake, steer, handbrake): what the page's
+   * recording calls every step. Allocates only when the arrays grow.
+   */
+  appendNext(k: number, mask: number, gear: number): void {
     if (!(k > this.lastStep))
       throw new RangeError(`ControlStream: step ${k} is not after ${this.lastStep}`);
     const hasGear = gear !== NO_GEAR_REQUEST;
@@ -113,10 +143,10 @@ export class ControlStream {
     const gapCode = gap <= 7 ? gap : 0;
     this.bytes[this.byteCount++] = mask | (hasGear ? 16 : 0) | (gapCode << 5);
     if (gapCode === 0) this.varint(gap);
-    if (mask & 1) this.value(THROTTLE, v0);
-    if (mask & 2) this.value(BRAKE, v1);
-    if (mask & 4) this.value(STEER, v2);
-    if (mask & 8) this.value(HANDBRAKE, v3);
+    if (mask & 1) this.value(THROTTLE);
+    if (mask & 2) this.value(BRAKE);
+    if (mask & 4) this.value(STEER);
+    if (mask & 8) this.value(HANDBRAKE);
     if (hasGear) this.bytes[this.byteCount++] = gear + 1;
     this.lastStep = k;
     this.recordCount++;
@@ -173,10 +203,22 @@ export class ControlStream {
     this.bytes[this.byteCount++] = v;
   }
 
-  private value(ch: number, x: number): void {
+  /** Writes value `ch` of `next` (its difference from the last, or its 8 bytes). */
+  private value(ch: number): void {
+    const x = this.next[ch]!;
     const prev = this.values[ch]!;
-    if (onGrid(x) && onGrid(prev)) {
-      const d = x * CONTROL_GRID - prev * CONTROL_GRID;
+    // Both on the grid (x·65536 a whole number in −65536…65536), written out: no call.
+    const qx = x * CONTROL_GRID;
+    const qp = prev * CONTROL_GRID;
+    if (
+      qx === Math.round(qx) &&
+      qx >= -CONTROL_GRID &&
+      qx <= CONTROL_GRID &&
+      qp === Math.round(qp) &&
+      qp >= -CONTROL_GRID &&
+      qp <= CONTROL_GRID
+    ) {
+      const d = qx - qp;
       const zz = d >= 0 ? 2 * d : -2 * d - 1;
       this.varint(2 * zz);
     } else {

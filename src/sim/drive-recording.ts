@@ -122,18 +122,12 @@ export class DriveRecording {
       const c = ctl.get(k);
       if (c) for (let j = 0; j < 4; j++) cur[j] = c[j]!;
       // Every record of the page's own kind holds all four values (a change of any).
-      const mask = k === 0 || c ? this.changedMask(cur[0], cur[1], cur[2], cur[3]) : 0;
-      this.stream.append(k, mask, cur[0], cur[1], cur[2], cur[3], gears.get(k) ?? NO_GEAR_REQUEST);
+      const n = this.stream.next;
+      for (let j = 0; j < 4; j++) n[j] = cur[j]!;
+      const mask = k === 0 || c ? this.stream.changedMask() : 0;
+      this.stream.appendNext(k, mask, gears.get(k) ?? NO_GEAR_REQUEST);
     }
     this.epochValue++;
-  }
-
-  /** Which of the four values differ from the last recorded ones (NaN at first: all). */
-  private changedMask(t: number, b: number, s: number, h: number): number {
-    const v = this.stream.values;
-    return (
-      (t !== v[0] ? 1 : 0) | (b !== v[1] ? 2 : 0) | (s !== v[2] ? 4 : 0) | (h !== v[3] ? 8 : 0)
-    );
   }
 
   /** The step, s. */
@@ -225,21 +219,20 @@ export class DriveRecording {
   /**
    * Records the controls `c` of the next step (call it just before the step), at the end of
    * the recording: a position inside it (after a replay) cuts it there first. Allocates only
-   * when the packed arrays grow.
+   * when the packed arrays grow: the values go to the stream through its `next` slots, not as
+   * arguments (a double passed to a call V8 does not inline is boxed, 16 B each).
    */
   record(c: Controls): void {
     if (this.position < this.length) this.truncate(this.position);
     const k = this.length;
     const g = c.gearRequest;
-    this.stream.append(
-      k,
-      this.changedMask(c.throttle, c.brake, c.steer, c.handbrake),
-      c.throttle,
-      c.brake,
-      c.steer,
-      c.handbrake,
-      g === undefined ? NO_GEAR_REQUEST : g,
-    );
+    const stream = this.stream;
+    const n = stream.next;
+    n[THROTTLE] = c.throttle;
+    n[BRAKE] = c.brake;
+    n[STEER] = c.steer;
+    n[HANDBRAKE] = c.handbrake;
+    stream.appendNext(k, stream.changedMask(), g === undefined ? NO_GEAR_REQUEST : g);
     this.length = k + 1;
     this.position = k + 1;
   }

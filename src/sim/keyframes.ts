@@ -6,13 +6,15 @@
  * each shadow) keeps its own, on the same step indices.
  *
  * Step index k counts the steps of the recording: the state "at k" is the state after k steps
- * (k = 0 is the start state). A snapshot is the state's numbers packed into one Float64Array
+ * (k = 0 is the start state). A snapshot is the state's numbers packed one after the other
  * (its number fields and the elements of its Float64Array fields, in the order of the first
- * state offered): 72 numbers, about 0.8 KB with the array's own, where a cloned state took
- * 2.2 KB, so an hour of keyframes is 2.8 MB per car (npm run bench). Saving allocates one array per snapshot, and only the
- * first time a snapshot index is reached; later saves at the same index overwrite it in place and keep the
- * later snapshots (a replay re-simulates the same steps, so they stay true); a drive taken over
- * at a step forgets those after it with `truncate`.
+ * state offered): 69 numbers, 552 bytes, where a cloned state took 2.2 KB, so an hour of
+ * keyframes is about 2.3 MB per car (npm run bench). The snapshots are kept 64 to a
+ * Float64Array (35 kB at 69 numbers): saving allocates only when a snapshot index is first
+ * reached and its block does not exist yet, so a drive allocates once every 64 snapshots (a
+ * minute at the default spacing), not once a snapshot. Later saves at the same index overwrite
+ * it in place and keep the later snapshots (a replay re-simulates the same steps, so they stay
+ * true); a drive taken over at a step forgets those after it with `truncate`.
  */
 import type { CarState } from 'car-physics-engine';
 
@@ -41,12 +43,111 @@ function layoutOf(state: CarState): Layout {
   return { keys, lengths, size };
 }
 
+/**
+ * Writes the state's number field `key` into `f[j]`, read by name: a read by computed name
+ * (`s[key]`) boxes the double it returns (16 B a field, 0.43 kB a snapshot), a named read in
+ * optimised code does not; and the number is written here rather than returned (a double
+ * returned from a call V8 does not inline is boxed too). A field not named here (added to the
+ * state later) is read by its computed name, boxed, as before.
+ */
+function writeNumberField(s: Readonly<CarState>, key: string, f: Float64Array, j: number): void {
+  switch (key) {
+    case 'timeS':
+      f[j] = s.timeS;
+      return;
+    case 'xM':
+      f[j] = s.xM;
+      return;
+    case 'yM':
+      f[j] = s.yM;
+      return;
+    case 'headingRad':
+      f[j] = s.headingRad;
+      return;
+    case 'vLongMps':
+      f[j] = s.vLongMps;
+      return;
+    case 'vLatMps':
+      f[j] = s.vLatMps;
+      return;
+    case 'yawRateRadps':
+      f[j] = s.yawRateRadps;
+      return;
+    case 'gear':
+      f[j] = s.gear;
+      return;
+    case 'shiftHoldS':
+      f[j] = s.shiftHoldS;
+      return;
+    case 'accelLongMps2':
+      f[j] = s.accelLongMps2;
+      return;
+    case 'accelLatMps2':
+      f[j] = s.accelLatMps2;
+      return;
+    case 'engineOmegaRadps':
+      f[j] = s.engineOmegaRadps;
+      return;
+    case 'clutchShiftS':
+      f[j] = s.clutchShiftS;
+      return;
+    case 'clutchSlipRpm':
+      f[j] = s.clutchSlipRpm;
+      return;
+    case 'absActive':
+      f[j] = s.absActive;
+      return;
+    case 'tcsActive':
+      f[j] = s.tcsActive;
+      return;
+    case 'escActive':
+      f[j] = s.escActive;
+      return;
+    case 'engineRpm':
+      f[j] = s.engineRpm;
+      return;
+    case 'steerAngleRad':
+      f[j] = s.steerAngleRad;
+      return;
+    case 'throttle':
+      f[j] = s.throttle;
+      return;
+    case 'brake':
+      f[j] = s.brake;
+      return;
+    case 'handbrake':
+      f[j] = s.handbrake;
+      return;
+    case 'slipAngleFrontRad':
+      f[j] = s.slipAngleFrontRad;
+      return;
+    case 'slipAngleRearRad':
+      f[j] = s.slipAngleRearRad;
+      return;
+    case 'driveForceN':
+      f[j] = s.driveForceN;
+      return;
+    case 'dragForceN':
+      f[j] = s.dragForceN;
+      return;
+    case 'rollingForceN':
+      f[j] = s.rollingForceN;
+      return;
+    default:
+      f[j] = (s as unknown as Record<string, number>)[key]!;
+  }
+}
+
 /** Default spacing of the snapshots, steps (1 s at the page's 1 ms step). */
 export const KEYFRAME_STEPS = 1000;
 
+/** Snapshots per block (one Float64Array holds 64 snapshots, one after the other). */
+const BLOCK_FRAMES = 64;
+
 /** The snapshots of one car. */
 export class Keyframes {
-  private readonly frames: Float64Array[] = [];
+  /** The snapshots, BLOCK_FRAMES to a block: snapshot i at (i % 64)·size in block ⌊i / 64⌋. */
+  private readonly blocks: Float64Array[] = [];
   private layout: Layout | null = null;
   /** Snapshots valid: indices 0 … count − 1 (× everySteps). */
   private count = 0;
@@ -72,19 +173,22 @@ export class Keyframes {
     const i = stepIndex / this.everySteps;
     if (i > this.count) return;
     const layout = (this.layout ??= layoutOf(state));
-    let f = this.frames[i];
+    const b = Math.floor(i / BLOCK_FRAMES);
+    let f = this.blocks[b];
     if (f === undefined) {
-      f = new Float64Array(layout.size);
-      this.frames[i] = f;
+      f = new Float64Array(BLOCK_FRAMES * layout.size);
+      this.blocks[b] = f;
     }
-    const s = state as unknown as Record<string, number | Float64Array>;
     const { keys, lengths } = layout;
-    let j = 0;
+    let j = (i - b * BLOCK_FRAMES) * layout.size;
     for (let k = 0; k < keys.length; k++) {
-      const v = s[keys[k]!]!;
+      const key = keys[k]!;
       const n = lengths[k]!;
-      if (n === 0) f[j++] = v as number;
-      else for (let e = 0; e < n; e++) f[j++] = (v as Float64Array)[e]!;
+      if (n === 0) writeNumberField(state, key, f, j++);
+      else {
+        const a = (state as unknown as Record<string, Float64Array>)[key]!;
+        for (let e = 0; e < n; e++) f[j++] = a[e]!;
+      }
     }
     if (i === this.count) this.count = i + 1;
   }
@@ -102,12 +206,13 @@ export class Keyframes {
   /** Writes the snapshot at `stepIndex` (a snapshot index kept) into `out`. */
   restore(stepIndex: number, out: CarState): void {
     const i = stepIndex / this.everySteps;
-    const f = Number.isInteger(i) && i < this.count ? this.frames[i] : undefined;
+    const b = Math.floor(i / BLOCK_FRAMES);
+    const f = Number.isInteger(i) && i >= 0 && i < this.count ? this.blocks[b] : undefined;
     if (f === undefined || this.layout === null)
       throw new RangeError(`Keyframes: no snapshot at step ${stepIndex}`);
     const o = out as unknown as Record<string, number | Float64Array>;
     const { keys, lengths } = this.layout;
-    let j = 0;
+    let j = (i - b * BLOCK_FRAMES) * this.layout.size;
     for (let k = 0; k < keys.length; k++) {
       const n = lengths[k]!;
       if (n === 0) o[keys[k]!] = f[j++]!;

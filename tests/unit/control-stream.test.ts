@@ -115,6 +115,39 @@ describe('the packed controls', () => {
     expect(o.throttle).toBe(1);
   });
 
+  it('appendNext writes what append writes, with the values in next', () => {
+    fc.assert(
+      fc.property(fc.array(stepRow, { minLength: 1, maxLength: 30 }), (rows) => {
+        const a = new ControlStream();
+        write(a, rows, []);
+        // The same records through next and appendNext.
+        const b = new ControlStream();
+        const viaNext = {
+          append(k: number, mask: number, ...rest: number[]): void {
+            for (let j = 0; j < 4; j++) b.next[j] = rest[j]!;
+            b.appendNext(k, mask, rest[4]!);
+          },
+        };
+        write(viaNext as unknown as ControlStream, rows, []);
+        expect(b.recordCount).toBe(a.recordCount);
+        expect(b.bytes.subarray(0, b.byteCount)).toEqual(a.bytes.subarray(0, a.byteCount));
+      }),
+      { numRuns: 100 },
+    );
+  });
+
+  it('changedMask: the values in next that differ from the last record (all at first)', () => {
+    const s = new ControlStream();
+    expect(s.changedMask()).toBe(15);
+    s.append(0, 15, 1, 0, 0.25, 0, NO_GEAR_REQUEST);
+    s.next.set([1, 0, 0.25, 0]);
+    expect(s.changedMask()).toBe(0);
+    s.next.set([1, 0.5, -0.25, 0]);
+    expect(s.changedMask()).toBe(2 | 4);
+    s.next.set([0, 0, 0.25, 1]);
+    expect(s.changedMask()).toBe(1 | 8);
+  });
+
   it('refuses a record that is not after the last one', () => {
     const s = new ControlStream();
     s.append(5, 1, 0.5, 0, 0, 0, NO_GEAR_REQUEST);

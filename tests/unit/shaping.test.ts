@@ -1,6 +1,7 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import { DriveAssist } from '../../src/input/drive-assist';
+import { DriverInput } from '../../src/input/driver';
 import { emptyIntent } from '../../src/input/intent';
 import {
   InputShaper,
@@ -223,5 +224,83 @@ describe('drive assist (auto-reverse)', () => {
     da.update(it0, -1, 0, DT, out);
     expect(out.brake).toBe(1);
     expect(out.throttle).toBe(0);
+  });
+});
+
+describe('the car read by name (no double passed to a call)', () => {
+  // Keys pressed and released, the speed crossing the stop and the steering's reference: the
+  // ramps, the auto-reverse and the speed scaling all act.
+  const phases = [
+    { accelerate: 1, brake: 0, steer: 1, handbrake: 0, speed: 3, gear: 1 },
+    { accelerate: 0, brake: 1, steer: -1, handbrake: 1, speed: 0.1, gear: 1 },
+    { accelerate: 0, brake: 1, steer: 0, handbrake: 0, speed: -0.2, gear: -1 },
+    { accelerate: 1, brake: 0, steer: 0.4, handbrake: 0, speed: 0, gear: -1 },
+    { accelerate: 1, brake: 1, steer: -0.7, handbrake: 0, speed: 45, gear: 4 },
+  ];
+
+  it('InputShaper.updateFor equals update at the same speed, bit for bit', () => {
+    const a = new InputShaper();
+    const b = new InputShaper();
+    const oa = neutralControls();
+    const ob = neutralControls();
+    for (const p of phases) {
+      const r = req({
+        throttle: p.accelerate,
+        brake: p.brake,
+        steer: p.steer,
+        handbrake: p.handbrake,
+      });
+      for (let i = 0; i < 400; i++) {
+        a.update(r, p.speed + i * 1e-3, DT, oa);
+        b.updateFor(r, { vLongMps: p.speed + i * 1e-3 }, DT, ob);
+        expect(ob).toStrictEqual(oa);
+      }
+    }
+  });
+
+  it('DriveAssist.updateFor equals update for the same gear and speed', () => {
+    const a = new DriveAssist();
+    const b = new DriveAssist();
+    const ra = req();
+    const rb = req();
+    const it0 = emptyIntent();
+    let ga = 1;
+    let gb = 1;
+    for (const p of phases) {
+      it0.accelerate = p.accelerate;
+      it0.brake = p.brake;
+      it0.steer = p.steer;
+      for (let i = 0; i < 400; i++) {
+        ga = a.update(it0, ga, p.speed, DT, ra);
+        gb = b.updateFor(it0, { gear: gb, vLongMps: p.speed }, DT, rb);
+        expect(gb).toBe(ga);
+        expect(rb).toStrictEqual(ra);
+      }
+    }
+    // The assist changed direction on the way (into reverse and back).
+    expect(ga).toBe(1);
+  });
+
+  it('DriverInput.stepControlsFor(state) equals stepControls(gear, speed)', () => {
+    const a = new DriverInput(null, null);
+    const b = new DriverInput(null, null);
+    const oa = neutralControls();
+    const ob = neutralControls();
+    const car = { gear: 1, vLongMps: 0 };
+    for (const p of phases) {
+      for (const d of [a, b]) {
+        d.intent.accelerate = p.accelerate;
+        d.intent.brake = p.brake;
+        d.intent.steer = p.steer;
+        d.intent.handbrake = p.handbrake;
+      }
+      car.vLongMps = p.speed;
+      for (let i = 0; i < 400; i++) {
+        const g = a.stepControls(car.gear, car.vLongMps, DT, oa);
+        expect(b.stepControlsFor(car, DT, ob)).toBe(g);
+        expect(ob).toStrictEqual(oa);
+        car.gear = g;
+      }
+    }
   });
 });
