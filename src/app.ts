@@ -579,7 +579,9 @@ export class App implements ReplayBarHost, LapSessionHost, ShadowCarsHost {
       return;
     }
     const s = this.state;
-    const gear = this.input.stepControls(s.gear, s.vLongMps, dtS, this.controls);
+    // The car itself, not its speed as an argument: a double argument is boxed (16 B) where V8
+    // does not inline the call.
+    const gear = this.input.stepControlsFor(s, dtS, this.controls);
     if (gear !== s.gear) this.selectGear(gear);
     // On the recording's grid, so that an hour packs into a few MB (src/sim/control-stream.ts).
     quantizeControls(this.controls);
