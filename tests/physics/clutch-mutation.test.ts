@@ -341,6 +341,29 @@ describe('the slipping clutch: the engine solved alone', () => {
     expect(d.x.wheelTorque).toBeCloseTo(0, 12);
   });
 
+  it('locked to a gearbox below idle at the end of the step, the engine still ends at idle', () => {
+    const cfg = clutchCar();
+    // Engine at idle off the throttle, the gearbox at 1500 rpm: the locked try would pull the
+    // engine up 52 rad/s in a step, so the clutch slips (σ = −1) and the engine stays at idle;
+    // the wheels' second solve ends the gearbox at 900 rpm, below the engine: the slip crossed
+    // zero, it locks, and the idle governor holds the engine at idle.
+    const s = start(cfg);
+    s.gear = 1;
+    s.engineOmegaRadps = 1000 / K;
+    s.wheelOmegaRadps.fill(1500 / (G * K));
+    const x = createStepContext();
+    x.dt = 0.001;
+    x.throttle = 0;
+    x.wheelInertia.fill(0.9);
+    x.omega0.fill(1500 / (G * K));
+    stageEngineDrive(s, cfg, x);
+    clutchBeforeWheels(cfg, x);
+    expect(clutchAfterWheels(s, cfg, x)).toBe(true);
+    s.wheelOmegaRadps.fill(900 / (G * K));
+    clutchEndStep(s, cfg, x);
+    expect(s.engineOmegaRadps).toBeCloseTo(1000 / K, 12);
+  });
+
   it('a slip that would cross zero over the step locks at the gearbox’s speed', () => {
     const cfg = clutchCar();
     const w0 = 2000 / (G * K);
