@@ -404,6 +404,16 @@ describe('solveAxle: a limited-slip axle', () => {
     }
   });
 
+  it('at rest with no brake and no drive: a spin of exactly 0 and shares of 0', () => {
+    const cfg = axleCar('limitedSlip', false, 100, 0.3);
+    const t: Tyre = { v: 0, om: 0, drive: 0 };
+    const { s, x } = setUp(cfg, 1, t, t);
+    expect(solveAxle(s, cfg, x, 1)).toBe(AXLE_LOCKED);
+    expect(s.wheelOmegaRadps[2]).toBe(0);
+    expect(x.driveNm[2]).toBe(0);
+    expect(x.driveNm[3]).toBe(0);
+  });
+
   it('held by its brakes it does not split at all', () => {
     const cfg = axleCar('limitedSlip', false, 0, 0);
     const t: Tyre = { v: 0.2, om: 0.2 / R, drive: 0, brake: 2000, a: 20 };
