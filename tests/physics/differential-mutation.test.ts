@@ -405,13 +405,14 @@ describe('solveAxle: a limited-slip axle', () => {
   });
 
   it('at rest with no brake and no drive: a spin of exactly 0 and shares of 0', () => {
-    const cfg = axleCar('limitedSlip', false, 100, 0.3);
-    const t: Tyre = { v: 0, om: 0, drive: 0 };
-    const { s, x } = setUp(cfg, 1, t, t);
-    expect(solveAxle(s, cfg, x, 1)).toBe(AXLE_LOCKED);
-    expect(s.wheelOmegaRadps[2]).toBe(0);
-    expect(x.driveNm[2]).toBe(0);
-    expect(x.driveNm[3]).toBe(0);
+    for (const cfg of [axleCar('limitedSlip', false, 100, 0.3), axleCar('locked')]) {
+      const t: Tyre = { v: 0, om: 0, drive: 0 };
+      const { s, x } = setUp(cfg, 1, t, t);
+      expect(solveAxle(s, cfg, x, 1)).toBe(AXLE_LOCKED);
+      expect(s.wheelOmegaRadps[2]).toBe(0);
+      expect(x.driveNm[2]).toBe(0);
+      expect(x.driveNm[3]).toBe(0);
+    }
   });
 
   it('held by its brakes it does not split at all', () => {
