@@ -136,8 +136,8 @@ describe('solveAxle: a locked axle on the lecture tyre', () => {
     expect(s.wheelOmegaRadps[3]).toBeCloseTo(om, 9);
     const f1 = 2000 * (om * R - 19);
     const f2 = 2000 * (om * R - 21);
-    expect(s.tyreForceLongN[2]).toBeCloseTo(f1, 6);
-    expect(s.tyreForceLongN[3]).toBeCloseTo(f2, 6);
+    expect(x.forceLong[2]).toBeCloseTo(f1, 6);
+    expect(x.forceLong[3]).toBeCloseTo(f2, 6);
     // What each wheel takes of the input: its spin's change and its tyre; t1 + t2 = τ_in.
     const d1 = I_DT * (om - ROLL) + R * f1;
     expect(x.driveNm[2]).toBeCloseTo(d1, 6);
@@ -199,8 +199,8 @@ describe('solveAxle: a locked axle on the lecture tyre', () => {
       const f = tIn > 0 ? 4000 : -4000;
       const om = (tIn + I_DT * 2 * ROLL - R * 2 * f) / (2 * I_DT);
       expect(s.wheelOmegaRadps[2]).toBeCloseTo(om, 9);
-      expect(s.tyreForceLongN[2]).toBe(f);
-      expect(s.tyreForceLongN[3]).toBe(f);
+      expect(x.forceLong[2]).toBe(f);
+      expect(x.forceLong[3]).toBe(f);
       // The secant F/u of a saturated tyre.
       expect(x.longC[2]).toBeCloseTo(f / (om * R - 20), 9);
     }
@@ -217,8 +217,8 @@ describe('solveAxle: a locked axle on the lecture tyre', () => {
     const om = bisect(t1, t2, false);
     expect(om).toBeCloseTo(ROLL + 2880 / 1980, 9);
     expect(s.wheelOmegaRadps[2]).toBeCloseTo(om, 9);
-    expect(s.tyreForceLongN[2]).toBe(400);
-    expect(s.tyreForceLongN[3]).toBeCloseTo(2000 * 0.3 * (2880 / 1980), 6);
+    expect(x.forceLong[2]).toBe(400);
+    expect(x.forceLong[3]).toBeCloseTo(2000 * 0.3 * (2880 / 1980), 6);
   });
 
   it('on the friction circle: the root of F = μ·W·s_x/max(1, |s|), and the demand |s|', () => {
@@ -235,8 +235,8 @@ describe('solveAxle: a locked axle on the lecture tyre', () => {
       solveAxle(s, cfg, x, 1);
       const om = bisect(t1, t2, true);
       expect(s.wheelOmegaRadps[2]).toBeCloseTo(om, 8);
-      expect(s.tyreForceLongN[2]).toBeCloseTo(lectureForce(t1, om * R - 19.5, true), 5);
-      expect(s.tyreForceLongN[3]).toBeCloseTo(lectureForce(t2, om * R - 20.5, true), 5);
+      expect(x.forceLong[2]).toBeCloseTo(lectureForce(t1, om * R - 19.5, true), 5);
+      expect(x.forceLong[3]).toBeCloseTo(lectureForce(t2, om * R - 20.5, true), 5);
       const sx1 = 0.5 * (om * R - 19.5);
       const sx2 = 0.5 * (om * R - 20.5);
       expect(s.gripDemand[2]).toBeCloseTo(Math.hypot(sx1, sy), 8);
@@ -274,7 +274,7 @@ describe('solveAxle: the brake on a locked axle', () => {
     expect(solveAxle(s, cfg, x, 1)).toBe(AXLE_LOCKED);
     expect(s.wheelOmegaRadps[2]).toBe(0);
     expect(s.wheelOmegaRadps[3]).toBe(0);
-    expect(s.tyreForceLongN[2]).toBe(-4000);
+    expect(x.forceLong[2]).toBe(-4000);
     // Held: the pair is not a unit for the body solve (its brake holds it), the drive stays.
     expect(x.pairOn[1]).toBe(0);
     expect(x.driveNm[2]).toBe(0);
@@ -294,7 +294,7 @@ describe('solveAxle: the brake on a locked axle', () => {
     const { s, x } = setUp(cfg, 1, slow(0.2, 1500), slow(0.2, 1500));
     solveAxle(s, cfg, x, 1);
     expect(s.wheelOmegaRadps[2]).toBeCloseTo(1 / 3, 9);
-    expect(s.tyreForceLongN[2]).toBe(-4000);
+    expect(x.forceLong[2]).toBe(-4000);
     // Each wheel takes 900·(1/3 − 2/3) − 1200 + 1500 = 0 of the input.
     expect(x.driveNm[2]).toBeCloseTo(0, 6);
     expect(x.driveNm[3]).toBeCloseTo(0, 6);
@@ -306,7 +306,7 @@ describe('solveAxle: the brake on a locked axle', () => {
     const { s, x } = setUp(cfg, 1, slow(-0.2, 1500), slow(-0.2, 1500));
     solveAxle(s, cfg, x, 1);
     expect(s.wheelOmegaRadps[2]).toBeCloseTo(-1 / 3, 9);
-    expect(s.tyreForceLongN[2]).toBe(4000);
+    expect(x.forceLong[2]).toBe(4000);
     expect(x.driveNm[2]).toBeCloseTo(0, 6);
   });
 
@@ -438,8 +438,8 @@ describe('solveAxle: a locked axle on the Magic Formula tyre’s secant', () => 
     expect(s.wheelOmegaRadps[2]).toBeCloseTo(om, 9);
     const f1 = 100 + 1500 * (om * R - 19);
     const f2 = -50 + 2500 * (om * R - 21);
-    expect(s.tyreForceLongN[2]).toBeCloseTo(f1, 6);
-    expect(s.tyreForceLongN[3]).toBeCloseTo(f2, 6);
+    expect(x.forceLong[2]).toBeCloseTo(f1, 6);
+    expect(x.forceLong[3]).toBeCloseTo(f2, 6);
     // No relaxation: the secants F/u (f_c makes them differ from k).
     expect(x.longC[2]).toBeCloseTo(f1 / (om * R - 19), 6);
     expect(x.longC[3]).toBeCloseTo(f2 / (om * R - 21), 6);
@@ -469,8 +469,8 @@ describe('solveAxle: a locked axle on the Magic Formula tyre’s secant', () => 
       const sg = tIn > 0 ? 1 : -1;
       const om = (tIn + I_DT * 2 * ROLL - R * sg * 4000) / (2 * I_DT);
       expect(s.wheelOmegaRadps[2]).toBeCloseTo(om, 9);
-      expect(s.tyreForceLongN[2]).toBe(sg * 3000);
-      expect(s.tyreForceLongN[3]).toBe(sg * 1000);
+      expect(x.forceLong[2]).toBe(sg * 3000);
+      expect(x.forceLong[3]).toBe(sg * 1000);
     }
   });
 
@@ -484,7 +484,7 @@ describe('solveAxle: a locked axle on the Magic Formula tyre’s secant', () => 
     solveAxle(s, cfg, x, 1);
     const om = (3000 + 2 * I_DT * ROLL - R * 200 + R * 2000 * 20) / (2 * I_DT + R * R * 2000);
     expect(s.wheelOmegaRadps[2]).toBeCloseTo(om, 9);
-    expect(s.tyreForceLongN[3]).toBe(200);
+    expect(x.forceLong[3]).toBe(200);
     // The secant of the capped tyre is cap/u, the other's k.
     expect(x.longC[3]).toBeCloseTo(200 / (om * R - 20), 9);
     expect(x.longC[2]).toBeCloseTo(2000, 6);

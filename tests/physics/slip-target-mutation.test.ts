@@ -320,7 +320,7 @@ function solveWith(
 ): [number[], number[]] {
   for (let k = 0; k < 4; k++) x.driveNm[k] = tau[k]!;
   stageWheels(s, cfg, x);
-  return [[...s.wheelOmegaRadps], [...s.tyreForceLongN]];
+  return [[...s.wheelOmegaRadps], [...x.forceLong]];
 }
 
 describe('netTorqueForSlip is dead-beat in the wheels stage', () => {

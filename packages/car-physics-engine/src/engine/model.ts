@@ -42,7 +42,7 @@ export {
   BLEND_RELAX_S,
   REST_EPS,
 } from '../physics/step';
-export type { StepContext } from '../physics/step-context';
+export type { ClutchWork, StepContext } from '../physics/step-context';
 export {
   CHANNELS,
   CHANNEL_COUNT,

@@ -47,8 +47,8 @@ export function stageBodySolve(s: CarState, cfg: CarConfig, x: StepContext): voi
   const { pairOn, pairDen } = x;
   const r = p.wheels.radiusM;
   const dynamic = x.dynamic;
-  const longF = s.tyreForceLongN;
-  const latF = s.tyreForceLatN;
+  const longF = x.forceLong;
+  const latF = x.forceLat;
   let dvx = 0;
   let dvy = 0;
   let dyr = 0;
@@ -251,7 +251,7 @@ function holdCentre(s: CarState, cfg: CarConfig, x: StepContext): boolean {
 function holdWheel(s: CarState, x: StepContext, k: number): void {
   const gs = x.groundSpeed[k]!;
   s.wheelOmegaRadps[k] = 0;
-  s.tyreForceLongN[k] = x.restForce[k]!;
+  x.forceLong[k] = x.restForce[k]!;
   x.longC[k] = x.relax
     ? x.restSlope[k]!
     : gs > 1e-9 || gs < -1e-9
@@ -271,7 +271,7 @@ export function stageEndForces(s: CarState, cfg: CarConfig, x: StepContext): voi
   const relax = x.relax;
   const { cosD, sinD, dvx, dvy, dyr } = x;
   const { ex2, longC, wheelResp, groundSpeed, relaxQc, relaxGain, dvWheel, pairOn, pairDen } = x;
-  const longF = s.tyreForceLongN;
+  const longF = x.forceLong;
   copyWheels(x.omegaSolve, s.wheelOmegaRadps);
   copyWheels(x.forceSolve, longF);
   for (let k = 0; k < WHEEL_COUNT; k++) {
@@ -333,7 +333,7 @@ export function stageIntegrate(s: CarState, cfg: CarConfig, x: StepContext): voi
   const dt = x.dt;
   const { vx, vy, yr, cosD, sinD, dvx, dvy, dyr, daF, daR, frontLat, rearLat } = x;
   const { latK, latRelax } = x;
-  const latF = s.tyreForceLatN;
+  const latF = x.forceLat;
   let alphaF = x.alphaF;
   let alphaR = x.alphaR;
 

@@ -182,8 +182,8 @@ export function solveAxle(s: CarState, cfg: CarConfig, x: StepContext, axle: num
   // where u = 0, as for a single wheel; the MF tyre with relaxation is affine: its tangent).
   s.wheelOmegaRadps[k1] = om;
   s.wheelOmegaRadps[k2] = om;
-  s.tyreForceLongN[k1] = held ? f01 : f1;
-  s.tyreForceLongN[k2] = held ? f02 : f2;
+  x.forceLong[k1] = held ? f01 : f1;
+  x.forceLong[k2] = held ? f02 : f2;
   const u1 = om * r - x.groundSpeed[k1]!;
   const u2 = om * r - x.groundSpeed[k2]!;
   const kk1 = x.relax ? d1 / r : u1 > 1e-9 || u1 < -1e-9 ? f1 / u1 : d1 / r;

@@ -35,8 +35,8 @@ export function stageLateral(s: CarState, cfg: CarConfig, x: StepContext): void 
   const { latK, latSecant, frictionN, latRelax, slideOn, slideRatio } = x;
   const loads = s.wheelLoadN;
   const demand = s.gripDemand;
-  const longF = s.tyreForceLongN;
-  const latF = s.tyreForceLatN;
+  const longF = x.forceLong;
+  const latF = x.forceLat;
   let kFront = 0;
   let kRear = 0;
   for (let k = 0; k < WHEEL_COUNT; k++) {
@@ -128,7 +128,7 @@ export function stageResistance(cfg: CarConfig, x: StepContext): void {
  * exceed it, as a sliding tyre's secant is. So the pull can never take the car past what its
  * tyres can give (the old unbounded relaxation stopped a spinning car at 6–8 g).
  */
-export function stageBlendPull(s: CarState, cfg: CarConfig, x: StepContext): void {
+export function stageBlendPull(cfg: CarConfig, x: StepContext): void {
   let pullF = 0;
   let pullR = 0;
   let errF = 0;
@@ -144,8 +144,8 @@ export function stageBlendPull(s: CarState, cfg: CarConfig, x: StepContext): voi
     const yk = x.yr - (x.vx * x.sinD) / L;
     errF = vy + b * yk;
     errR = vy - c * yk;
-    const longF = s.tyreForceLongN;
-    const latF = s.tyreForceLatN;
+    const longF = x.forceLong;
+    const latF = x.forceLat;
     const frictionN = x.frictionN;
     let remF = 0;
     let remR = 0;

@@ -133,11 +133,15 @@ export interface CarState {
   slipAngleFrontRad: number;
   /** Slip angle of the rear axle at the end of the step, rad (0 in the kinematic model). */
   slipAngleRearRad: number;
-  /** Tyre force of each wheel in its own frame, along its heading (+ forward), N. */
+  /**
+   * Tyre force of each wheel in its own frame, along its heading (+ forward), N, at the end of
+   * the step. The stages pass it in the working record (step-context.ts forceLong); step.ts
+   * writes it here at the end and takes it back at the next step's start.
+   */
   tyreForceLongN: Float64Array;
   /**
    * Tyre force of each wheel in its own frame, across it to its left, N (F_y = −K·α; 0 in the
-   * kinematic model).
+   * kinematic model), at the end of the step (the stages pass it in step-context.ts forceLat).
    */
   tyreForceLatN: Float64Array;
   /** Combined tyre demand of each wheel as a fraction of μ·W (> 1: sliding). */

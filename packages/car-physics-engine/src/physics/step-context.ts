@@ -10,12 +10,6 @@ import { type EngineEval, createEngineEval } from './engine';
 import { NO_GEAR_REQUEST } from './state';
 
 /**
- * The working record of one step (see the module's comment): the numbers one stage of `step()`
- * hands to a later one, and lastStepContext() shows to the equation inspector. Each field says
- * what it is, its unit, and which stage writes it and which read it; stages are named by module
- * and function (slip-angles.ts stageSlipAngles, …), in the order step.ts lists them.
- */
-/**
  * The clutch's work in a step (clutch.ts, with engine inertia): what stageEngineDrive (stage 3)
  * finds and the later stages use: the aids' trim (clutchBeforeWheels), the locked try's check
  * after the wheel solve (clutchAfterWheels) and the engine's new speed at the end
@@ -52,6 +46,12 @@ export interface ClutchWork {
   readonly engine: EngineEval;
 }
 
+/**
+ * The working record of one step (see the module's comment): the numbers one stage of `step()`
+ * hands to a later one, and lastStepContext() shows to the equation inspector. Each field says
+ * what it is, its unit, and which stage writes it and which read it; stages are named by module
+ * and function (slip-angles.ts stageSlipAngles, …), in the order step.ts lists them.
+ */
 export interface StepContext {
   /**
    * Time step, s, in (0, MAX_DT_S]. Written by step(); read by every stage that integrates over it
@@ -426,6 +426,20 @@ export interface StepContext {
    */
   ex2: Float64Array;
   /**
+   * Each tyre's force along its wheel, N (+ forward), within the step: taken from
+   * state.tyreForceLongN at its start (step.ts), written by the wheel solves (wheels.ts,
+   * differential.ts, body-solve.ts holdWheel) and the end-of-step response (body-solve.ts
+   * stageEndForces), read by lateral.ts (the friction circle) and body-solve.ts; written back to
+   * state.tyreForceLongN, the output, at the step's end.
+   */
+  forceLong: Float64Array;
+  /**
+   * Each tyre's force across its wheel, N (+ left), within the step: taken from
+   * state.tyreForceLatN at its start, written by lateral.ts stageLateral and body-solve.ts, read
+   * by body-solve.ts; written back to state.tyreForceLatN at the step's end.
+   */
+  forceLat: Float64Array;
+  /**
    * Per wheel: the longitudinal tyre force were the wheel held at ω = 0 by its brake, N. Written by
    * wheels.ts solveWheels and differential.ts solveAxle; read by body-solve.ts holdWheel.
    */
@@ -662,6 +676,8 @@ export function createStepContext(): StepContext {
     longC: wheels(),
     wheelResp: wheels(),
     ex2: wheels(),
+    forceLong: wheels(),
+    forceLat: wheels(),
     restForce: wheels(),
     restSlope: wheels(),
     frictionN: wheels(),

@@ -152,6 +152,10 @@ export function step(s: CarState, controls: Controls, cfg: CarConfig, dt: number
   x.vy = vy;
   x.yr = yr;
 
+  // The tyre forces pass between the stages in the working record; the state keeps them as the
+  // step's output (a stage that writes no force for a wheel this step leaves the last one).
+  copyWheels(x.forceLong, s.tyreForceLongN);
+  copyWheels(x.forceLat, s.tyreForceLatN);
   writeLoads(s, cfg, s.wheelLoadN);
   writeFrictionLimits(cfg, x.mfTyre, s.wheelLoadN, s.wheelGrip, x.frictionN);
   stagePatches(cfg, x);
@@ -163,11 +167,13 @@ export function step(s: CarState, controls: Controls, cfg: CarConfig, dt: number
   copyWheels(s.driveTorqueNm, x.driveNm);
   stageLateral(s, cfg, x);
   stageResistance(cfg, x);
-  stageBlendPull(s, cfg, x);
+  stageBlendPull(cfg, x);
   stageBodySolve(s, cfg, x);
   stageEndForces(s, cfg, x);
   stageIntegrate(s, cfg, x);
   stageGearbox(s, cfg, x);
+  copyWheels(s.tyreForceLongN, x.forceLong);
+  copyWheels(s.tyreForceLatN, x.forceLat);
 
   s.steerAngleRad = delta;
   s.throttle = throttle;

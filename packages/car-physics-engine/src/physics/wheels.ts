@@ -254,7 +254,7 @@ export function solveWheels(
     const om = w.omegaOutRadps;
     const force = w.forceN;
     s.wheelOmegaRadps[k] = om;
-    s.tyreForceLongN[k] = force;
+    x.forceLong[k] = force;
     s.gripDemand[k] = w.demand;
     // The tyre as a damper on the slip velocity u = ω·r − v: F_x = k·u with the secant
     // k = F_x/u frozen over the step (the tangent where u = 0). A sliding tyre then slows
@@ -288,7 +288,7 @@ function rollingWheels(s: CarState, cfg: CarConfig, x: StepContext): void {
   const circle = p.model.frictionCircle;
   const mfTyre = x.mfTyre;
   const loads = s.wheelLoadN;
-  const longF = s.tyreForceLongN;
+  const longF = x.forceLong;
   const demand = s.gripDemand;
   const { lateralDemand, driveNm, brakeNm, frictionN, latSecant, longC, wheelResp } = x;
   let bodyBrakeN = x.bodyBrakeN;
