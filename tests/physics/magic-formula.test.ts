@@ -25,11 +25,11 @@ function slidingValue(b: number, c: number, e: number): number {
 /** Combined forces (F_x, F_y) of one tyre at slips (σ, α) under friction limit D. */
 function combined(sigma: number, alpha: number, d: number, circle = true): [number, number] {
   const cfg = car('corvette', { model: { tyre: 'magicFormula' } });
-  MF_IO[0] = sigma;
-  MF_IO[1] = alpha;
-  MF_IO[2] = d;
+  MF_IO.sigma = sigma;
+  MF_IO.alpha = alpha;
+  MF_IO.peakN = d;
   mfSecants(cfg.mfLong, cfg.mfLat, circle);
-  return [MF_IO[3]! * sigma, -MF_IO[4]! * alpha];
+  return [MF_IO.gx * sigma, -MF_IO.gy * alpha];
 }
 
 describe('Magic Formula curve and combined slip', () => {

@@ -46,23 +46,61 @@ const {
 const { slideWeight } = slide;
 
 /**
- * In/out record of `mfSecants` and `mfSlopeRatio` (numbers pass through it so that no call
- * boxes one): [0] σ, slip ratio in; [1] α, slip angle in, rad; [2] D = μ(F_z)·F_z in, N;
- * [3] G_x out, N per unit slip; [4] G_y out, N/rad; [5] ρ out, the normalised combined slip;
- * [6] x in, a slip; [7] out, g'(x)/(B·C), the curve's local slope over its initial slope (≥ 0);
- * [8], [9] scratch.
+ * In/out record of `mfSecants` and `mfSlopeRatio`: numbers pass through its fields so that no
+ * call boxes one (a double argument or result of a call V8 does not inline is put on the heap;
+ * a write to a field that already holds a double is not).
  */
-export const MF_IO = new Float64Array(10);
+export interface MfIo {
+  /** In: σ, the slip ratio. */
+  sigma: number;
+  /** In: α, the slip angle, rad. */
+  alpha: number;
+  /** In: D = μ(F_z)·F_z, the peak force, N. */
+  peakN: number;
+  /** Out: G_x, the longitudinal secant, N per unit slip. */
+  gx: number;
+  /** Out: G_y, the lateral secant, N/rad. */
+  gy: number;
+  /** Out: ρ, the normalised combined slip (≥ 0). */
+  rho: number;
+  /** In of mfSlopeRatio: the slip x at which the curve's slope is taken. */
+  slopeAt: number;
+  /** Out of mfSlopeRatio: g'(|x|)/(B·C), the local slope over the initial one (≥ 0). */
+  slopeRatio: number;
+  /** Scratch of mfSecants: the normalised secants h(ρ) of the two curves. */
+  secantLong: number;
+  secantLat: number;
+  /** In and out of tableSecant: ρ, and h(ρ). */
+  secantIn: number;
+  secantOut: number;
+}
+
+/** The record (one for every car: the step is single-threaded and uses it within a call). */
+export const MF_IO: MfIo = {
+  sigma: 0.5,
+  alpha: 0.5,
+  peakN: 0.5,
+  gx: 0.5,
+  gy: 0.5,
+  rho: 0.5,
+  slopeAt: 0.5,
+  slopeRatio: 0.5,
+  secantLong: 0.5,
+  secantLat: 0.5,
+  secantIn: 0.5,
+  secantOut: 0.5,
+};
 
 /**
- * The relaxation length's factor at slip x = MF_IO[6] on `curve`: MF_IO[7] = max(0, g'(|x|)/(B·C)),
+ * The relaxation length's factor at slip x = MF_IO.slopeAt on `curve`: MF_IO.slopeRatio =
+ * max(0, g'(|x|)/(B·C)),
  * g the normalised curve. With g(x) = sin(C·atan ψ), ψ = B·x − E·(B·x − atan B·x):
  * g'(x) = C·cos(C·atan ψ)·ψ'/(1 + ψ²), ψ' = B·(1 − E + E/(1 + (B·x)²)). 1 at zero slip, 0 at and
  * past the peak.
  */
 export function mfSlopeRatio(curve: MfCurve): void {
   const io = MF_IO;
-  const x = io[6]! < 0 ? -io[6]! : io[6]!;
+  const x = io.slopeAt < 0 ? -io.slopeAt : io.slopeAt;
   const b = curve.b;
   const e = curve.e;
   const bx = b * x;
@@ -77,7 +115,7 @@ export function mfSlopeRatio(curve: MfCurve): void {
   dio[0] = curve.c * dio[0]!;
   detCosIO();
   const r = (dio[0]! * dpsi) / ((1 + psi * psi) * b);
-  io[7] = r > 0 ? r : 0;
+  io.slopeRatio = r > 0 ? r : 0;
 }
 
 /** A compiled Magic Formula curve: coefficients and the slip of its peak. */
@@ -136,12 +174,12 @@ function secantTable(b: number, c: number, e: number, xp: number): Float64Array 
 }
 
 /**
- * The normalised secant h(ρ) of `curve` at ρ = MF_IO[inSlot] (≥ 0) into MF_IO[outSlot]: cubic
+ * The normalised secant h(ρ) of `curve` at ρ = MF_IO.secantIn (≥ 0) into MF_IO.secantOut: cubic
  * Hermite between the table's points, the closed form beyond them.
  */
-function tableSecant(curve: MfCurve, inSlot: number, outSlot: number): void {
+function tableSecant(curve: MfCurve): void {
   const io = MF_IO;
-  const rho = io[inSlot]!;
+  const rho = io.secantIn;
   const u = rho / MF_TABLE_STEP;
   if (u < MF_TABLE_SIZE) {
     const i = u | 0;
@@ -153,7 +191,7 @@ function tableSecant(curve: MfCurve, inSlot: number, outSlot: number): void {
     const d1 = t[2 * i + 3]! * MF_TABLE_STEP;
     const f2 = f * f;
     const f3 = f2 * f;
-    io[outSlot] =
+    io.secantOut =
       (2 * f3 - 3 * f2 + 1) * h0 + (f3 - 2 * f2 + f) * d0 + (3 * f2 - 2 * f3) * h1 + (f3 - f2) * d1;
     return;
   }
@@ -166,7 +204,7 @@ function tableSecant(curve: MfCurve, inSlot: number, outSlot: number): void {
   detAtanIO();
   dio[0] = curve.c * dio[0]!;
   detSinIO();
-  io[outSlot] = dio[0]! / x;
+  io.secantOut = dio[0]! / x;
 }
 
 /** The normalised pure-slip curve g(x) = F(x)/D for any x (odd in x). Allocates nothing. */
@@ -243,50 +281,56 @@ export function mfPureForceN(
 
 /**
  * Combined-slip secants G_x (N per unit slip ratio) and G_y (N per rad) and the resultant
- * normalised slip ρ of one tyre, through `MF_IO` (in: sigma, alpha, dN; out: gx, gy, rho).
+ * normalised slip ρ of one tyre, through `MF_IO` (in: sigma, alpha, peakN; out: gx, gy, rho).
  * `circle` false evaluates the two curves independently. Allocates nothing: numbers go in and
  * out through the record, so the call boxes none.
  */
 export function mfSecants(lon: MfCurve, lat: MfCurve, circle: boolean): void {
   const io = MF_IO;
-  const d = io[2]!;
-  const sn = io[0]! / lon.peakSlip;
-  const an = io[1]! / lat.peakSlip;
+  const d = io.peakN;
+  const sn = io.sigma / lon.peakSlip;
+  const an = io.alpha / lat.peakSlip;
   // G = D·h(ρ)·(1 per unit slip): the secants from the curves' tables (see MfCurve).
   if (circle) {
-    io[5] = Math.sqrt(sn * sn + an * an);
-    tableSecant(lon, 5, 8);
-    tableSecant(lat, 5, 9);
-    io[3] = d * io[8]!;
-    io[4] = d * io[9]!;
+    io.rho = Math.sqrt(sn * sn + an * an);
+    io.secantIn = io.rho;
+    tableSecant(lon);
+    io.secantLong = io.secantOut;
+    io.secantIn = io.rho;
+    tableSecant(lat);
+    io.secantLat = io.secantOut;
+    io.gx = d * io.secantLong;
+    io.gy = d * io.secantLat;
     return;
   }
   const as = sn < 0 ? -sn : sn;
   const aa = an < 0 ? -an : an;
-  io[5] = as > aa ? as : aa;
-  io[8] = as;
-  tableSecant(lon, 8, 8);
-  io[9] = aa;
-  tableSecant(lat, 9, 9);
-  io[3] = d * io[8]!;
-  io[4] = d * io[9]!;
+  io.rho = as > aa ? as : aa;
+  io.secantIn = as;
+  tableSecant(lon);
+  io.secantLong = io.secantOut;
+  io.secantIn = aa;
+  tableSecant(lat);
+  io.secantLat = io.secantOut;
+  io.gx = d * io.secantLong;
+  io.gy = d * io.secantLat;
 }
 
 /**
- * Past the peak (ρ = MF_IO[5] > 1), turns the combined-slip force (G_x·σ, −G_y·α) towards the
+ * Past the peak (ρ = MF_IO.rho > 1), turns the combined-slip force (G_x·σ, −G_y·α) towards the
  * contact patch's sliding velocity (u, v_across) = (`slipMps`, `w.patchLatMps`) by the weight of
- * slide.ts, keeping its magnitude, and writes the secants that give it into MF_IO[3], MF_IO[4]
+ * slide.ts, keeping its magnitude, and writes the secants that give it into MF_IO.gx, MF_IO.gy
  * (docs/model.md#a-sliding-tyre). A secant stays ≥ 0 (a slip whose sign differs from its sliding
  * velocity's, as a relaxed slip can, keeps a force of its own sign, or none), so the tyre is a
  * damper still; where a slip is ~0 its secant is left as it was.
  */
 function slideSecants(w: WheelSolve, slipMps: number): void {
   const io = MF_IO;
-  const sw = slideWeight(io[5]!);
-  const sigma = io[0]!;
-  const alpha = io[1]!;
-  const fx = io[3]! * sigma;
-  const fy = io[4]! * alpha;
+  const sw = slideWeight(io.rho);
+  const sigma = io.sigma;
+  const alpha = io.alpha;
+  const fx = io.gx * sigma;
+  const fy = io.gy * alpha;
   const mag = Math.sqrt(fx * fx + fy * fy);
   const sv = w.patchLatMps;
   const sl = Math.sqrt(slipMps * slipMps + sv * sv);
@@ -297,11 +341,11 @@ function slideSecants(w: WheelSolve, slipMps: number): void {
   if (!(dn > 0)) return;
   if (sigma > 1e-12 || sigma < -1e-12) {
     const gx = (mag * dx) / (dn * sigma);
-    io[3] = gx > 0 ? gx : 0;
+    io.gx = gx > 0 ? gx : 0;
   }
   if (alpha > 1e-12 || alpha < -1e-12) {
     const gy = (mag * dy) / (dn * alpha);
-    io[4] = gy > 0 ? gy : 0;
+    io.gy = gy > 0 ? gy : 0;
   }
 }
 
@@ -349,9 +393,9 @@ export function mfWheel(w: WheelSolve, lon: MfCurve, lat: MfCurve): void {
   let gain = 0;
   let qc = 0;
   if (sigma > 0) {
-    io[6] = w.relaxSlip;
+    io.slopeAt = w.relaxSlip;
     mfSlopeRatio(lon);
-    const se = sigma * io[7]!;
+    const se = sigma * io.slopeRatio;
     const av = v < 0 ? -v : v;
     // At least the no-relaxation denominator dt·max(|v|, floor): σ → 0 gives that tyre back.
     const den0 = se + w.dt * av;
@@ -359,20 +403,20 @@ export function mfWheel(w: WheelSolve, lon: MfCurve, lat: MfCurve): void {
     const den = den0 > den1 ? den0 : den1;
     gain = w.dt / den;
     qc = (se * w.relaxSlip) / den;
-    io[0] = qc + gain * (w0 * r - v);
+    io.sigma = qc + gain * (w0 * r - v);
   } else {
-    io[0] = (w0 * r - v) / dSlip;
+    io.sigma = (w0 * r - v) / dSlip;
   }
-  io[1] = w.slipAngleRad;
-  io[2] = dN;
+  io.alpha = w.slipAngleRad;
+  io.peakN = dN;
   mfSecants(lon, lat, w.circle);
-  if (w.slideBlend && io[5]! > 1) slideSecants(w, w0 * r - v);
+  if (w.slideBlend && io.rho > 1) slideSecants(w, w0 * r - v);
   // F = fc + k·u: k N per m/s of slip velocity u = ω·r − v, fc N (the relaxed slip's memory).
-  const k = sigma > 0 ? io[3]! * gain + w.dampNsPerM : io[3]! / dSlip;
-  const fc = io[3]! * qc;
+  const k = sigma > 0 ? io.gx * gain + w.dampNsPerM : io.gx / dSlip;
+  const fc = io.gx * qc;
   w.relaxGain = gain;
   w.relaxQc = qc;
-  const gy = io[4]!;
+  const gy = io.gy;
   w.latSecantNPerRad = gy;
   const fy = gy * w.slipAngleRad;
   const cap2 = dN * dN - (w.circle ? fy * fy : 0);
@@ -424,5 +468,5 @@ export function mfWheel(w: WheelSolve, lon: MfCurve, lat: MfCurve): void {
   }
   w.omegaOutRadps = om;
   w.forceN = f;
-  w.demand = io[5]!;
+  w.demand = io.rho;
 }

@@ -41,9 +41,9 @@ export function relaxAxle(curve: MfCurve, at: number, out: Float64Array): void {
   const dt = relaxIn[4]!;
   DET_IO[0] = q;
   detAtanIO();
-  MF_IO[6] = DET_IO[0]!;
+  MF_IO.slopeAt = DET_IO[0]!;
   mfSlopeRatio(curve);
-  const se = (sigma * MF_IO[7]!) / (1 + q * q);
+  const se = (sigma * MF_IO.slopeRatio) / (1 + q * q);
   const av = along < 0 ? -along : along;
   // At least the no-relaxation denominator dt·max(|v|, floor): σ → 0 gives that tyre back.
   const den0 = se + dt * av;

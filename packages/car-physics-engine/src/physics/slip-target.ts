@@ -90,15 +90,15 @@ export function netTorqueForSlip(s: CarState, cfg: CarConfig, x: StepContext, k:
     let damp = 0;
     if (sigma > 0) {
       const q = s.relaxedSlipRatio[k]!;
-      MF_IO[6] = q;
+      MF_IO.slopeAt = q;
       mfSlopeRatio(cfg.mfLong);
-      const se = sigma * MF_IO[7]!;
+      const se = sigma * MF_IO.slopeRatio;
       const den0 = se + x.dt * av;
       const den1 = x.dt * floor;
       const den = den0 > den1 ? den0 : den1;
       gain = x.dt / den;
       qc = (se * q) / den;
-      MF_IO[0] = qc + gain * (om0 * r - v);
+      MF_IO.sigma = qc + gain * (om0 * r - v);
       damping[1] = dN;
       damping[2] = s.wheelLoadN[k]!;
       damping[3] = sigma;
@@ -107,14 +107,14 @@ export function netTorqueForSlip(s: CarState, cfg: CarConfig, x: StepContext, k:
       carcassDamping(cfg.mfLong);
       damp = damping[0]!;
     } else {
-      MF_IO[0] = (om0 * r - v) / d;
+      MF_IO.sigma = (om0 * r - v) / d;
     }
-    MF_IO[1] = alpha;
-    MF_IO[2] = dN;
+    MF_IO.alpha = alpha;
+    MF_IO.peakN = dN;
     mfSecants(cfg.mfLong, cfg.mfLat, circle);
-    const kk = sigma > 0 ? MF_IO[3]! * gain + damp : MF_IO[3]! / d;
-    const fc = MF_IO[3]! * qc;
-    const fy = MF_IO[4]! * alpha;
+    const kk = sigma > 0 ? MF_IO.gx * gain + damp : MF_IO.gx / d;
+    const fc = MF_IO.gx * qc;
+    const fy = MF_IO.gy * alpha;
     const cap2 = dN * dN - (circle ? fy * fy : 0);
     const cap = cap2 > 0 ? Math.sqrt(cap2) : 0;
     f = fc + kk * uT;

@@ -301,12 +301,12 @@ function rollingWheels(s: CarState, cfg: CarConfig, x: StepContext): void {
     s.slipRatio[k] = 0;
     if (mfTyre) {
       // A rolling wheel has no slip ratio: the pure lateral curve.
-      MF_IO[0] = 0;
-      MF_IO[1] = k < RL ? x.alphaF : x.alphaR;
-      MF_IO[2] = lim;
+      MF_IO.sigma = 0;
+      MF_IO.alpha = k < RL ? x.alphaF : x.alphaR;
+      MF_IO.peakN = lim;
       mfSecants(cfg.mfLong, cfg.mfLat, circle);
-      latSecant[k] = MF_IO[4]!;
-      demand[k] = MF_IO[5]!;
+      latSecant[k] = MF_IO.gy;
+      demand[k] = MF_IO.rho;
     } else {
       demand[k] = Math.abs(lateralDemand[k]!);
     }
