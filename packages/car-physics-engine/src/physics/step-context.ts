@@ -586,7 +586,7 @@ export interface StepContext {
   /**
    * Per wheel: the longitudinal tyre force, N, as the wheel solve and the body solve left it,
    * before the end-of-step response. Written by body-solve.ts stageEndForces (a copy of
-   * state.tyreForceLongN); read by no stage, only by the equation inspector (src/inspect).
+   * x.forceLong); read by no stage, only by the equation inspector (src/inspect).
    */
   forceSolve: Float64Array;
   /**
