@@ -34,7 +34,7 @@ import {
   type StepContext,
   createStepContext,
 } from '../../packages/car-physics-engine/src/physics/step-context';
-import { car, start } from './helpers';
+import { car, segmentedEngine, start } from './helpers';
 
 const K = 60 / (2 * Math.PI);
 const IE_DT = 200;
@@ -43,19 +43,7 @@ const G = 12;
 function clutchCar(patch: ParamPatch = {}): CarConfig {
   return car('corvette', {
     ...patch,
-    engine: {
-      torqueCurve: [
-        [1000, 300],
-        [3000, 400],
-        [5000, 350],
-        [6000, 300],
-      ],
-      idleRpm: 1000,
-      redlineRpm: 6000,
-      brakingTorqueNm: 50,
-      inertiaKgM2: 0.2,
-      ...patch.engine,
-    },
+    engine: { ...segmentedEngine(0.2), ...patch.engine },
     wheels: { radiusM: 0.3, massKg: 20 },
     gearbox: {
       ratios: [3, 2],

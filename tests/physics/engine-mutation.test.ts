@@ -26,24 +26,12 @@ import {
 import type { ParamPatch } from '../../packages/car-physics-engine/src/physics/schema';
 import { createStepContext } from '../../packages/car-physics-engine/src/physics/step-context';
 import { stageTorques } from '../../packages/car-physics-engine/src/physics/torques';
-import { car, start } from './helpers';
+import { car, segmentedEngine, start } from './helpers';
 
 function engineCar(patch: ParamPatch = {}): CarConfig {
   return car('corvette', {
     ...patch,
-    engine: {
-      torqueCurve: [
-        [1000, 300],
-        [3000, 400],
-        [5000, 350],
-        [6000, 300],
-      ],
-      idleRpm: 1000,
-      redlineRpm: 6000,
-      brakingTorqueNm: 50,
-      inertiaKgM2: 0,
-      ...patch.engine,
-    },
+    engine: { ...segmentedEngine(0), ...patch.engine },
   });
 }
 

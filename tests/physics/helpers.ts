@@ -22,6 +22,27 @@ import {
 
 export const G = 9.81;
 
+/**
+ * An engine whose torques a test computes by hand: a curve of straight segments (1000 rpm
+ * 300 N·m, 3000 rpm 400, 5000 rpm 350, 6000 rpm 300), idle 1000 rpm, redline 6000 rpm, 50 N·m of
+ * engine braking at the redline, and the given spin inertia, kg·m² (the clutch's tests and the
+ * engine's share it).
+ */
+export function segmentedEngine(inertiaKgM2: number): NonNullable<ParamPatch['engine']> {
+  return {
+    torqueCurve: [
+      [1000, 300],
+      [3000, 400],
+      [5000, 350],
+      [6000, 300],
+    ],
+    idleRpm: 1000,
+    redlineRpm: 6000,
+    brakingTorqueNm: 50,
+    inertiaKgM2,
+  };
+}
+
 /** A compiled car: a preset with a patch on top (validated like a scenario's params). */
 export function car(preset: string, patch: ParamPatch = {}): CarConfig {
   return compileConfig(applyPatch(presetParams(preset), parseParamPatch(patch)));
