@@ -1,6 +1,6 @@
-// `npm run lint` (part of it): no import circle among the modules under src/ and packages/car-physics-engine/src/ and the engine
-// package's packages/car-physics-engine/src (issue 25: layers
-// point one way). Reads every static import and re-export of each .ts file (type-only ones too,
+// `npm run lint` (part of it): no import circle among the modules under src/ and the engine
+// package's packages/car-physics-engine/src (issue 25: layers point one way), the package's
+// entries imported by name resolved to their source files. Reads every static import and re-export of each .ts file (type-only ones too,
 // as madge does; dynamic import() is lazy loading and creates no order of initialisation), and
 // reports each circle found by a depth-first search, exiting 1 if there is any.
 import { existsSync, readFileSync, readdirSync, statSync } from 'node:fs';
@@ -8,7 +8,6 @@ import { dirname, join, relative, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const root = resolve(dirname(fileURLToPath(import.meta.url)), '..');
-const src = root;
 const roots = [join(root, 'src'), join(root, 'packages', 'car-physics-engine', 'src')];
 
 function files(dir) {
@@ -62,7 +61,7 @@ for (const f of graph.keys()) if (!state.has(f)) visit(f);
 
 if (circles.length > 0) {
   for (const c of circles)
-    console.error(`import circle: ${c.map((f) => relative(src, f)).join(' → ')}`);
+    console.error(`import circle: ${c.map((f) => relative(root, f)).join(' → ')}`);
   process.exit(1);
 }
 console.log(

@@ -16,7 +16,7 @@ const tracked = execFileSync('git', ['ls-files'], { cwd: ROOT, encoding: 'utf8' 
   .filter((f) => /\.(ts|mts|mjs|js|md|json|html)$/.test(f) && existsSync(join(ROOT, f)));
 
 /** GitHub's anchor for a heading's text. */
-export function slug(heading: string): string {
+function slug(heading: string): string {
   return heading
     .trim()
     .toLowerCase()
