@@ -216,11 +216,6 @@ export interface StepContext {
    */
   rearLat: number;
   /**
-   * The front axle centre's velocity along the front wheels, m/s. Declared and initialised to 0
-   * in createStepContext; no stage of the step writes or reads it.
-   */
-  frontAlong: number;
-  /**
    * The front slip angle's denominator, max(|v along the front wheels|, tyres.slipSpeedFloorMps),
    * m/s (≥ the floor; the floor in the kinematic model). Written by slip-angles.ts
    * stageSlipAngles; read by lateral.ts stageLateral (the damper coefficient ∂α/∂v_across = 1/D
@@ -644,7 +639,6 @@ export function createStepContext(): StepContext {
     alphaR: 0,
     frontLat: 0,
     rearLat: 0,
-    frontAlong: 0,
     denomF: 1,
     denomR: 1,
     share: 1,
