@@ -144,6 +144,65 @@ describe('solveCentre: a locked centre on linear axles, by hand', () => {
     }
   });
 
+  it('reversing far outside the first bracket: it widens upwards from below 0', () => {
+    // τ_in = −1000, front carrier 0.05 behind, m = 1e-5: τ_f = −500 + 5000, far above a
+    // bracket around the rigid model's −455.
+    const cfg = awd('locked', 20, 0.01, 0.5);
+    const m = 1e-5;
+    const { s, x } = setUp(cfg, [-250, -250, -250, -250], [9.95, 9.95, 10, 10], [0, 0, 0, 0]);
+    solveCentre(s, cfg, x, axleSolver([m, m, m, m]));
+    expect(x.driveNm[0]! + x.driveNm[1]!).toBeCloseTo(-500 + 0.05 / m, 5);
+    expect(carrier(s, 0) - carrier(s, 1)).toBeCloseTo(0, 9);
+  });
+
+  it('a split μ or one wheel braked widens the bracket by its own friction or brake', () => {
+    // The first test's root (τ_f = 450) with the bracket's margins from one wheel only: the
+    // margin A = 1.5·r·ΣF_max + Σ τ_b of an axle counts every wheel's share with its sign +.
+    const cfg = awd('locked');
+    const cases: [number[], number[]][] = [
+      [
+        [0, 4000, 0, 0],
+        [0, 0, 0, 0],
+      ],
+      [
+        [4000, 0, 0, 0],
+        [0, 0, 0, 0],
+      ],
+      [
+        [0, 0, 0, 4000],
+        [0, 0, 0, 0],
+      ],
+      [
+        [0, 0, 4000, 0],
+        [0, 0, 0, 0],
+      ],
+      [
+        [0, 0, 0, 0],
+        [1000, 0, 0, 0],
+      ],
+      [
+        [0, 0, 0, 0],
+        [0, 1000, 0, 0],
+      ],
+      [
+        [0, 0, 0, 0],
+        [0, 0, 1000, 0],
+      ],
+      [
+        [0, 0, 0, 0],
+        [0, 0, 0, 1000],
+      ],
+    ];
+    for (const [fr, brake] of cases) {
+      const calls: number[] = [];
+      const { s, x } = setUp(cfg, [200, 200, 300, 300], [10.05, 10.05, 10, 10], fr, brake);
+      solveCentre(s, cfg, x, axleSolver([0.001, 0.001, 0.001, 0.001], 0, calls));
+      for (let k = 0; k < 4; k++) expect(x.driveNm[k]).toBeCloseTo([225, 225, 275, 275][k]!, 7);
+      // The root inside the bracket and g linear: its two ends, then false position, exact.
+      expect(calls.length).toBe(6);
+    }
+  });
+
   it('axles that are just the bracket’s model: found at once on the bracket’s end', () => {
     // m = dt/I_w = 1/900 per wheel, no friction and no brakes: the bracket is the root itself.
     const cfg = awd('locked', 20, 0.01, 0.5);
@@ -196,6 +255,26 @@ describe('solveCentre: a limited-slip centre', () => {
     solveCentre(s, cfg, x, axleSolver([0.001, 0.001, 0.001, 0.001]));
     expect(x.driveNm[0]! + x.driveNm[1]!).toBeCloseTo(-430, 7);
     expect(x.driveNm[2]! + x.driveNm[3]!).toBeCloseTo(-570, 7);
+  });
+
+  it('exactly at its bound it holds, either way (binary fractions: the root exact)', () => {
+    // dt = 2⁻¹⁰ s, I_w = 1: m = dt/I_w = 2⁻¹⁰, the bracket's own model, found on its end;
+    // leads of ±3/64 rad/s move τ_f by ∓48 from the even split 500, and the bound is 48.
+    const cfg = awd('limitedSlip', 48, 0, 0.5);
+    const m = 2 ** -10;
+    for (const lead of [3 / 64, -3 / 64]) {
+      const { s, x } = setUp(
+        cfg,
+        [250, 250, 250, 250],
+        [10 + lead, 10 + lead, 10, 10],
+        [0, 0, 0, 0],
+      );
+      x.dt = m;
+      x.wheelInertia.fill(1);
+      solveCentre(s, cfg, x, axleSolver([m, m, m, m]));
+      expect(x.driveNm[0]! + x.driveNm[1]!).toBe(500 - lead * 1024);
+      expect(x.centreHeld).toBe(true);
+    }
   });
 
   it('within the bound it holds, as locked', () => {

@@ -26,6 +26,7 @@ import {
   openClutch,
   stageEngineDrive,
   startEngine,
+  writeSpinningRpm,
 } from '../../packages/car-physics-engine/src/physics/clutch';
 import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
 import type { ParamPatch } from '../../packages/car-physics-engine/src/physics/schema';
@@ -76,13 +77,21 @@ interface Run {
  */
 function run(
   cfg: CarConfig,
-  o: { gear?: number; rpm: number; wheel0: number; wheel1: number; throttle: number },
+  o: {
+    gear?: number;
+    rpm: number;
+    /** The engine's start speed in rad/s, in place of rpm (for exact products). */
+    we?: number;
+    wheel0: number;
+    wheel1: number;
+    throttle: number;
+  },
   shiftLeft = 0,
   cut = 1,
 ): Run {
   const s = start(cfg);
   s.gear = o.gear ?? 1;
-  s.engineOmegaRadps = o.rpm / K;
+  s.engineOmegaRadps = o.we ?? o.rpm / K;
   s.clutchShiftS = shiftLeft;
   s.wheelOmegaRadps.fill(o.wheel0);
   const x = createStepContext();
@@ -373,5 +382,219 @@ describe('the slipping clutch: the engine solved alone', () => {
     s.wheelOmegaRadps.fill(20);
     clutchEndStep(s, cfg, x);
     expect(s.engineOmegaRadps).toBeCloseTo(240, 12);
+  });
+});
+
+describe('writeSpinningRpm', () => {
+  it('the engine’s rpm, and the clutch’s slip against G·ω̄ in gear; none in neutral', () => {
+    const cfg = clutchCar();
+    const s = start(cfg);
+    s.gear = 1;
+    s.engineOmegaRadps = 300;
+    s.wheelOmegaRadps.set([99, 99, 20, 24]);
+    writeSpinningRpm(s, cfg);
+    expect(s.engineRpm).toBeCloseTo(300 * K, 9);
+    expect(s.clutchSlipRpm).toBeCloseTo((300 - 22 * G) * K, 9);
+    s.gear = 0;
+    writeSpinningRpm(s, cfg);
+    expect(s.engineRpm).toBeCloseTo(300 * K, 9);
+    expect(s.clutchSlipRpm).toBe(0);
+  });
+});
+
+describe('the shift’s ramp of the capacity', () => {
+  const at2000 = (cfg: CarConfig, left: number): number => {
+    const s = start(cfg);
+    s.gear = 1;
+    s.engineOmegaRadps = 2000 / K;
+    s.clutchShiftS = left;
+    const x = createStepContext();
+    x.dt = 0.001;
+    x.throttle = 1;
+    x.wheelInertia.fill(0.9);
+    stageEngineDrive(s, cfg, x);
+    return x.wheelTorque;
+  };
+
+  it('a shift time of 0 keeps the clutch closed, whatever the clock says', () => {
+    const cfg = clutchCar({ gearbox: { shiftTimeS: 0 } });
+    // τ_e(2000 rpm) = 350 N·m through G = 12 and η = 0.8: the locked try's drive.
+    for (const left of [0, 0.1]) expect(at2000(cfg, left)).toBeCloseTo(350 * G * 0.8, 9);
+  });
+
+  it('a clock longer than the shift time (the time shortened mid-shift) counts as fully open', () => {
+    const cfg = clutchCar();
+    expect(at2000(cfg, 0.3)).toBe(0);
+    // The engine revs freely, as with no clutch: segment 3000–5000, τ = 475 − 0.025·ωK.
+    const w0 = 3500 / K;
+    const r = run(
+      cfg,
+      { rpm: 3500, wheel0: 2000 / (G * K), wheel1: 2000 / (G * K), throttle: 1 },
+      0.3,
+    );
+    expect(r.s.engineOmegaRadps).toBeCloseTo((IE_DT * w0 + 475) / (IE_DT + 0.025 * K), 9);
+  });
+
+  it('the shift’s clock stops at 0, not below', () => {
+    const cfg = clutchCar();
+    const w0 = 2000 / (G * K);
+    const r = run(cfg, { rpm: 2000, wheel0: w0, wheel1: w0, throttle: 1 }, 0.0004);
+    expect(r.s.clutchShiftS).toBe(0);
+  });
+});
+
+describe('the clutch fully open at a shift’s start: the engine on its own', () => {
+  const cfg = clutchCar();
+
+  it('ahead of the gearbox, on the throttle: it revs freely and does not lock', () => {
+    const w0 = 3500 / K;
+    const wheel = 2000 / (G * K);
+    const r = run(cfg, { rpm: 3500, wheel0: wheel, wheel1: wheel, throttle: 1 }, 0.2);
+    expect(r.slipped).toBe(false);
+    expect(r.s.engineOmegaRadps).toBeCloseTo((IE_DT * w0 + 475) / (IE_DT + 0.025 * K), 9);
+    expect(r.x.wheelTorque).toBe(0);
+  });
+
+  it('behind the gearbox, off the throttle: it slows on its engine braking alone', () => {
+    const w0 = 2000 / K;
+    const wheel = 3000 / (G * K);
+    const r = run(cfg, { rpm: 2000, wheel0: wheel, wheel1: wheel, throttle: 0 }, 0.2);
+    // 200·(ω − ω_e) = −0.01·(ωK − 1000).
+    expect(r.s.engineOmegaRadps).toBeCloseTo((IE_DT * w0 + 10) / (IE_DT + 0.01 * K), 9);
+  });
+
+  it('level with the gearbox, on the throttle: it revs up and away', () => {
+    // Wheels at 16 rad/s, G = 12: the gearbox at 192 rad/s, the engine too (1833 rpm).
+    const r = run(cfg, { rpm: 0, we: 192, wheel0: 16, wheel1: 16, throttle: 1 }, 0.2);
+    expect(r.s.engineOmegaRadps).toBeCloseTo((IE_DT * 192 + 250) / (IE_DT - 0.05 * K), 9);
+  });
+});
+
+describe('the slipping engine’s root, by hand', () => {
+  const cfg = clutchCar();
+
+  it('just below idle on the throttle, free: the root lies above idle (200·0.1 rad/s < 300 N·m)', () => {
+    const w0 = 999 / K;
+    const r = run(cfg, { gear: 0, rpm: 999, wheel0: 0, wheel1: 0, throttle: 1 });
+    const om = (IE_DT * w0 + 250) / (IE_DT - 0.05 * K);
+    expect(om * K).toBeGreaterThan(1000);
+    expect(r.s.engineOmegaRadps).toBeCloseTo(om, 9);
+  });
+
+  it('below idle, the aids’ trim 0 and the gearbox level: no torque asked of a capacity of 0, so it holds', () => {
+    // Engine and gearbox at 96 rad/s (917 rpm): the try asks τ_c = 0·τ_e − 200·0 = 0, and the
+    // capacity below idle is 0: |0| ≤ 0 holds; the engine ends at idle.
+    const r = run(cfg, { rpm: 0, we: 96, wheel0: 8, wheel1: 8, throttle: 1 }, 0, 0);
+    expect(r.slipped).toBe(false);
+    expect(r.s.engineOmegaRadps).toBeCloseTo(1000 / K, 12);
+  });
+
+  it('at 1500 rpm the clutch carries a third of 700: less than the engine’s 325 N·m, so it slips', () => {
+    const w0 = 1500 / K;
+    const wheel = 1500 / (G * K);
+    const r = run(cfg, { rpm: 1500, wheel0: wheel, wheel1: wheel, throttle: 1 });
+    expect(r.slipped).toBe(true);
+    const om = (IE_DT * w0 + 250 + 700 / 1.5) / (IE_DT - 0.05 * K + (700 / 1500) * K);
+    expect(r.s.engineOmegaRadps).toBeCloseTo(om, 9);
+    expect(r.x.wheelTorque).toBeCloseTo((G * 0.8 * 700 * (om * K - 1000)) / 1500, 6);
+  });
+
+  it('free revving across the curve’s kink at 3000 rpm: the root on the far segment', () => {
+    const w0 = 2995 / K;
+    const r = run(cfg, { gear: 0, rpm: 2995, wheel0: 0, wheel1: 0, throttle: 1 });
+    const om = (IE_DT * w0 + 475) / (IE_DT + 0.025 * K);
+    expect(om * K).toBeGreaterThan(3000);
+    expect(r.s.engineOmegaRadps).toBeCloseTo(om, 9);
+  });
+
+  it('slowing across the launch band’s edge at 2500 rpm: the root inside the band', () => {
+    const w0 = 2505 / K;
+    const r = run(cfg, { rpm: 2505, wheel0: 2505 / (G * K), wheel1: 10, throttle: 1 });
+    expect(r.slipped).toBe(true);
+    const om = (IE_DT * w0 + 250 + 700 / 1.5) / (IE_DT - 0.05 * K + (700 / 1500) * K);
+    expect(om * K).toBeLessThan(2500);
+    expect(r.x.clutch.engineOut).toBeCloseTo(om, 9);
+  });
+});
+
+describe('a light engine (I_e/dt below 1 N·m·s, or below the clutch’s pull): far roots', () => {
+  it('free revving at I_e = 0.0005 kg·m²: into the limiter, a quadratic root', () => {
+    // 0.5·(ω − ω_e) = (600 − 0.05·x)·(6000 − x)/100 with x = ωK in the limiter's band (the
+    // curve's last segment times the limiter): 0.05·x² − (900 + 50/K)·x + 3.6e6 + 50·x_e/K = 0.
+    const cfg = clutchCar({ engine: { inertiaKgM2: 0.0005 } });
+    const r = run(cfg, { gear: 0, rpm: 2000, wheel0: 0, wheel1: 0, throttle: 1 });
+    const b = 900 + 50 / K;
+    const c = 3.6e6 + (50 * 2000) / K;
+    const x = (b - Math.sqrt(b * b - 0.2 * c)) / 0.1;
+    expect(x).toBeGreaterThan(5900);
+    expect(x).toBeLessThan(6000);
+    expect(r.s.engineOmegaRadps * K).toBeCloseTo(x, 6);
+  });
+
+  it('off the throttle, the clutch pushing 700 N·m at I_e/dt = 0.5: the root near idle, far below', () => {
+    // Engine at 3000 rpm, the locked try's gearbox at 0: it slips (capacity 0 there), σ = +1.
+    // In the band: 0.5·(ω − ω_e) = −0.01·(ωK − 1000) − 700·(ωK − 1000)/1500.
+    const cfg = clutchCar({ engine: { inertiaKgM2: 0.0005 } });
+    const w0 = 3000 / K;
+    const r = run(cfg, { rpm: 3000, wheel0: 3000 / (G * K), wheel1: 0, throttle: 0 });
+    expect(r.slipped).toBe(true);
+    const om = (0.5 * w0 + 10 + 700 / 1.5) / (0.5 + 0.01 * K + (700 / 1500) * K);
+    expect(om * K).toBeGreaterThan(1000);
+    expect(om * K).toBeLessThan(2500);
+    expect(r.x.clutch.engineOut).toBeCloseTo(om, 9);
+    expect(r.x.wheelTorque).toBeCloseTo((G * 0.8 * 700 * (om * K - 1000)) / 1500, 6);
+    expect(r.s.engineOmegaRadps).toBeCloseTo(om, 9);
+  });
+
+  it('pulled up by the clutch at I_e/dt = 2 (its residual falls in the band): the root above it', () => {
+    // Engine at 1500 rpm, the gearbox at 5000: the try asks −5 − (2 + 0.01K)·366.5 < −700, so it
+    // slips with σ = −1. Above the band: 2·(ω − ω_e) + 0.01·(ωK − 1000) = 700.
+    const cfg = clutchCar({ engine: { inertiaKgM2: 0.002 } });
+    const w0 = 1500 / K;
+    const wheel = 5000 / (G * K);
+    const r = run(cfg, { rpm: 1500, wheel0: wheel, wheel1: wheel, throttle: 0 });
+    expect(r.slipped).toBe(true);
+    const om = (710 + 2 * w0) / (2 + 0.01 * K);
+    expect(om * K).toBeGreaterThan(2500);
+    expect(r.x.clutch.engineOut).toBeCloseTo(om, 9);
+    // The wheels drive the engine: no efficiency charged.
+    expect(r.x.wheelTorque).toBeCloseTo(-700 * G, 6);
+    expect(r.s.engineOmegaRadps).toBeCloseTo(om, 9);
+  });
+});
+
+describe('the slip’s direction and the end of the step', () => {
+  const cfg = clutchCar();
+
+  it('pulled up by the gearbox, which then falls below the engine: it locks there', () => {
+    const wheel = 2500 / (G * K);
+    const s = start(cfg);
+    s.gear = 1;
+    s.engineOmegaRadps = 1500 / K;
+    s.wheelOmegaRadps.fill(wheel);
+    const x = createStepContext();
+    x.dt = 0.001;
+    x.throttle = 0;
+    x.wheelInertia.fill(0.9);
+    x.omega0.fill(wheel);
+    stageEngineDrive(s, cfg, x);
+    clutchBeforeWheels(cfg, x);
+    expect(clutchAfterWheels(s, cfg, x)).toBe(true);
+    // The engine rose a little (≈ 1511 rpm); the gearbox ends at 1400 rpm, below it.
+    expect(x.clutch.engineOut * K).toBeGreaterThan(1500);
+    s.wheelOmegaRadps.fill(1400 / (G * K));
+    clutchEndStep(s, cfg, x);
+    expect(s.engineOmegaRadps).toBeCloseTo(1400 / K, 12);
+  });
+
+  it('a gearbox standing still takes no power (τ_c·ω_g = 0 ≥ 0): the efficiency is charged', () => {
+    // Wheels from rest to 30 rad/s in the try: the engine (2000 rpm) would have to rise far, so
+    // the clutch slips pulling it up (σ = −1): 200·(ω − ω_e) = −0.01·(ωK − 1000) + 700·(ωK − 1000)/1500.
+    const r = run(cfg, { rpm: 2000, wheel0: 0, wheel1: 30, throttle: 0 });
+    expect(r.slipped).toBe(true);
+    const om = (IE_DT * (2000 / K) + 10 - 700 / 1.5) / (IE_DT + 0.01 * K - (700 / 1500) * K);
+    expect(r.x.clutch.engineOut).toBeCloseTo(om, 9);
+    const tc = (-700 * (om * K - 1000)) / 1500;
+    expect(r.x.wheelTorque).toBeCloseTo(G * tc * 0.8, 6);
   });
 });

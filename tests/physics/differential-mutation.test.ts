@@ -108,10 +108,10 @@ function lectureForce(t: Tyre, u: number, circle: boolean): number {
 }
 
 /** The shared spin solving the axle's equation without brakes, by bisection. */
-function bisect(t1: Tyre, t2: Tyre, circle: boolean): number {
-  const rhs = t1.drive + t2.drive + I_DT * (t1.om + t2.om);
+function bisect(t1: Tyre, t2: Tyre, circle: boolean, iOverDt = I_DT): number {
+  const rhs = t1.drive + t2.drive + iOverDt * (t1.om + t2.om);
   const h = (w: number) =>
-    2 * I_DT * w +
+    2 * iOverDt * w +
     R * (lectureForce(t1, w * R - t1.v, circle) + lectureForce(t2, w * R - t2.v, circle)) -
     rhs;
   let lo = -1e4;
@@ -310,6 +310,20 @@ describe('solveAxle: the brake on a locked axle', () => {
     expect(x.driveNm[2]).toBeCloseTo(0, 6);
   });
 
+  it('a brake just too weak to hold: the pair turns on slowly, never backwards', () => {
+    // |h(0)| = 3600: brakes a hair below 1800 each leave a root of (3600 − τ_b)/1800 ≥ 0.
+    const cfg = axleCar('locked');
+    for (const brake of [1799, 1799.999, 1799.999999, 1799.99999999]) {
+      const f = setUp(cfg, 1, slow(0.2, brake), slow(0.2, brake));
+      solveAxle(f.s, cfg, f.x, 1);
+      expect(f.s.wheelOmegaRadps[2]).toBeGreaterThanOrEqual(0);
+      expect(f.s.wheelOmegaRadps[2]).toBeCloseTo((3600 - 2 * brake) / 1800, 9);
+      const b = setUp(cfg, 1, slow(-0.2, brake), slow(-0.2, brake));
+      solveAxle(b.s, cfg, b.x, 1);
+      expect(b.s.wheelOmegaRadps[2]).toBeLessThanOrEqual(0);
+    }
+  });
+
   it('a brake on one wheel only: the split carries the brake on its wheel', () => {
     // Wheel 2 braked 1000, wheel 3 not; drive 5000 at 20 m/s, linear tyres.
     const cfg = axleCar('locked');
@@ -384,6 +398,19 @@ describe('solveAxle: a limited-slip axle', () => {
     expect(x.pairOn[1]).toBe(1);
   });
 
+  it('exactly at its bound (900 + 0.3·1000 = 1200 = t1 − t2) it holds, either way round', () => {
+    const cfg = axleCar('limitedSlip', false, 900, 0.3);
+    for (const [a, b] of [
+      [t1, t2],
+      [t2, t1],
+    ] as const) {
+      const { s, x } = setUp(cfg, 1, a, b);
+      expect(solveAxle(s, cfg, x, 1)).toBe(AXLE_LOCKED);
+      expect(x.pairOn[1]).toBe(1);
+      expect(Math.abs(x.driveNm[2]! - x.driveNm[3]!)).toBeCloseTo(1200, 9);
+    }
+  });
+
   it('with brakes the shares carry each wheel’s brake by the spin’s sign', () => {
     const cfg = axleCar('limitedSlip', false, 5000, 0.3);
     for (const sgn of [1, -1]) {
@@ -412,6 +439,12 @@ describe('solveAxle: a limited-slip axle', () => {
       expect(s.wheelOmegaRadps[2]).toBe(0);
       expect(x.driveNm[2]).toBe(0);
       expect(x.driveNm[3]).toBe(0);
+      // No brake holds it: the pair is a unit for the body solve, with the tangent K at u = 0
+      // (no secant there), and 2·I/dt + r²·2K.
+      expect(x.pairOn[1]).toBe(1);
+      expect(x.longC[2]).toBeCloseTo(2000, 9);
+      expect(x.longC[3]).toBeCloseTo(2000, 9);
+      expect(x.pairDen[1]).toBeCloseTo(2 * I_DT + R * R * 4000, 9);
     }
   });
 
@@ -497,5 +530,119 @@ describe('solveAxle: a locked axle on the Magic Formula tyre’s secant', () => 
     s.gripDemand.fill(0.123);
     solveAxle(s, cfg, x, 1);
     expect(s.gripDemand[2]).toBe(0.123);
+  });
+});
+
+/**
+ * Counts the solve's tyre evaluations: each reads its wheel's ground speed once (as do the two
+ * stiffness lines at the end), so the reads are 2 (at ω = 0) + 2 per iteration + 2 + 2.
+ */
+function countReads(x: StepContext): { n: number } {
+  const c = { n: 0 };
+  const target = x.groundSpeed;
+  x.groundSpeed = new Proxy(target, {
+    get(t, key) {
+      if (typeof key === 'string' && /^[0-9]$/.test(key)) c.n++;
+      return Reflect.get(t, key, t) as unknown;
+    },
+  });
+  return c;
+}
+
+describe('solveAxle: more closed forms', () => {
+  it('reversing without a brake: ω = (τ_in + I/dt·Σω − r·ΣK·|v|)/(2·I/dt + r²·ΣK) < 0', () => {
+    const cfg = axleCar('locked');
+    const t1: Tyre = { v: -19, om: -ROLL, drive: -500 };
+    const t2: Tyre = { v: -21, om: -ROLL, drive: -500 };
+    const { s, x } = setUp(cfg, 1, t1, t2);
+    solveAxle(s, cfg, x, 1);
+    const om = (-1000 - I_DT * 2 * ROLL - R * 2000 * 40) / (2 * I_DT + R * R * 4000);
+    expect(s.wheelOmegaRadps[2]).toBeCloseTo(om, 9);
+    expect(x.pairOn[1]).toBe(1);
+  });
+
+  it('reversing, exactly at h(0) = +τ_b the brake holds too', () => {
+    const cfg = axleCar('locked');
+    const t: Tyre = { v: -0.2, om: -0.2 / R, drive: 0, brake: 1800, a: 20 };
+    const { s, x } = setUp(cfg, 1, t, t);
+    solveAxle(s, cfg, x, 1);
+    expect(s.wheelOmegaRadps[2]).toBe(0);
+    expect(x.pairOn[1]).toBe(0);
+  });
+
+  it('near rest on the friction circle: the force at ω = 0 and its slope ∂F/∂u = μW·a·s_y²/|s|³', () => {
+    // v = 0.1, a = 20: s_x = −2 at ω = 0, s_y = 0.5: |s|² = 4.25.
+    const cfg = axleCar('locked', true);
+    const t: Tyre = { v: 0.1, om: 0.1 / R, drive: 10, a: 20, sy: 0.5 };
+    const { s, x } = setUp(cfg, 1, t, { ...t, sy: 1.5 });
+    solveAxle(s, cfg, x, 1);
+    expect(x.restForce[2]).toBeCloseTo((4000 * -2) / Math.sqrt(4.25), 9);
+    expect(x.restSlope[2]).toBeCloseTo((4000 * 20 * 0.25) / 4.25 ** 1.5, 9);
+    expect(x.restSlope[3]).toBeCloseTo((4000 * 20 * 2.25) / 6.25 ** 1.5, 9);
+  });
+
+  it('a light axle on the friction circle (I/dt = 9): the tyres dominate, the root still found', () => {
+    const cfg = axleCar('locked', true);
+    for (const [drive, sy, om0] of [
+      [900, 0.8, ROLL],
+      [-900, 0.8, ROLL],
+      [2000, 0.3, ROLL + 30],
+      [-1500, 1.1, ROLL - 30],
+      [600, 0.05, ROLL + 5],
+    ] as const) {
+      const t1: Tyre = { v: 19.5, om: om0, drive, sy };
+      const t2: Tyre = { v: 20.5, om: om0, drive, sy: sy / 2 };
+      const { s, x } = setUp(cfg, 1, t1, t2);
+      x.wheelInertia.fill(0.009);
+      solveAxle(s, cfg, x, 1);
+      const om = bisect(t1, t2, true, 9);
+      expect(s.wheelOmegaRadps[2]).toBeCloseTo(om, 8);
+    }
+  });
+
+  it('a wheel far off its ground speed: Newton’s step lands on the bracket’s end, bisected', () => {
+    // Wheel 3 turns backwards against its ground (v = −15.49, ω0 = v/r + 0.3) under a drive of
+    // 4095 N·m on wheel 2: both tyres saturated at the root, F_2 = −4000 and F_3 = +400 N.
+    const cfg = axleCar('locked');
+    const t1: Tyre = { v: 0.05, om: 0.05 / R, drive: 4095 };
+    const t2: Tyre = { v: -15.49, om: -15.49 / R + 0.3, drive: 0, fmax: 400 };
+    const { s, x } = setUp(cfg, 1, t1, t2);
+    solveAxle(s, cfg, x, 1);
+    const rhs = 4095 + I_DT * (t1.om + t2.om);
+    const om = (rhs - R * (-4000 + 400)) / (2 * I_DT);
+    expect(bisect(t1, t2, false)).toBeCloseTo(om, 9);
+    expect(s.wheelOmegaRadps[2]).toBeCloseTo(om, 9);
+    expect(x.forceLong[2]).toBe(-4000);
+    expect(x.forceLong[3]).toBe(400);
+  });
+
+  it('a very light axle (I/dt = 0.9) on steep tyres: the root of the piecewise-linear equation', () => {
+    const cfg = axleCar('locked');
+    const t1: Tyre = { v: 0.09, om: 0.3, drive: 0, a: 5 };
+    const t2: Tyre = { v: 12.35, om: 12.35 / R - 18.5, drive: 184, a: 20 };
+    const { s, x } = setUp(cfg, 1, t1, t2);
+    x.wheelInertia.fill(0.0009);
+    solveAxle(s, cfg, x, 1);
+    expect(s.wheelOmegaRadps[2]).toBeCloseTo(bisect(t1, t2, false, 0.9), 9);
+  });
+
+  it('Newton on a linear axle: one step and one check (the tyres evaluated twice each)', () => {
+    const cfg = axleCar('locked');
+    // Linear tyres, saturated tyres, the MF tyre's secant: the equation is linear in ω.
+    const cases: [Tyre, Tyre, boolean][] = [
+      [{ v: 19, om: ROLL, drive: 500 }, { v: 21, om: ROLL, drive: 500 }, false],
+      [{ v: 20, om: ROLL, drive: 50000 }, { v: 20, om: ROLL, drive: 50000 }, false],
+      [
+        { v: 19, om: ROLL, drive: 400, fc: 100, k: 1500, cap: 5000 },
+        { v: 21, om: ROLL, drive: 600, fc: -50, k: 2500, cap: 5000 },
+        true,
+      ],
+    ];
+    for (const [t1, t2, mf] of cases) {
+      const { s, x } = setUp(cfg, 1, t1, t2, mf);
+      const reads = countReads(x);
+      solveAxle(s, cfg, x, 1);
+      expect(reads.n).toBeLessThanOrEqual(2 + 2 * 2 + 2 + 2);
+    }
   });
 });
