@@ -4,7 +4,8 @@ import { engineAliases } from './packages/car-physics-engine/source-alias.ts';
 // The Node tests that exercise src/sim, src/lab and packages/car-physics-engine/src/sim: the
 // test set Stryker runs against each of their mutants (stryker.sim-lab.config.json,
 // `npm run test:mutation:sim-lab`). No e2e, no browser, no CLI tests (those run the code in a
-// child process, where a mutant is not switched on and coverage is not seen).
+// child process, where a mutant is not switched on and coverage is not seen); the panels'
+// tests that drive the lab and the lap timer run in happy-dom.
 export default defineConfig({
   // The engine package by name, from its source, as the page imports it (vite.config.ts).
   resolve: { alias: engineAliases() },
@@ -26,6 +27,11 @@ export default defineConfig({
       'tests/telemetry/recorder.test.ts',
       'tests/inspect/recorded-moment.test.ts',
       'tests/setup/setup-codec.test.ts',
+      'tests/determinism/node.test.ts',
+      // The lab's and the lap timer's panels, in happy-dom (no browser).
+      'tests/ui/lab-panel.test.ts',
+      'tests/ui/lab-watch.test.ts',
+      'tests/ui/lap-panel.test.ts',
     ],
     exclude: [...configDefaults.exclude, 'tests/e2e/**'],
     environment: 'node',
