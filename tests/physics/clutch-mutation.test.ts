@@ -598,3 +598,67 @@ describe('the slip’s direction and the end of the step', () => {
     expect(r.x.wheelTorque).toBeCloseTo(G * tc * 0.8, 6);
   });
 });
+
+/** The segmented engine's torque at `rpm` and throttle u (helpers.ts segmentedEngine), by hand. */
+function torqueNm(rpm: number, u: number): number {
+  const at = rpm > 1000 ? rpm : 1000;
+  const pts: [number, number][] = [
+    [1000, 300],
+    [3000, 400],
+    [5000, 350],
+    [6000, 300],
+  ];
+  let curve = 300;
+  if (at >= 6000) curve = 300;
+  else {
+    for (let i = 0; i < 3; i++) {
+      const [x0, y0] = pts[i]!;
+      const [x1, y1] = pts[i + 1]!;
+      if (at >= x0 && at <= x1) curve = y0 + ((y1 - y0) * (at - x0)) / (x1 - x0);
+    }
+  }
+  const limiter = Math.max(0, Math.min(1, (6000 - at) / 100));
+  const braking = Math.max(0, Math.min(1, (rpm - 1000) / 5000));
+  return u * curve * limiter - (1 - u) * 50 * braking;
+}
+
+describe('light engines behind a slipping clutch: the root of the engine’s equation', () => {
+  // I_e/dt of 2 or 0.5 N·m·s against a clutch pull of C·K/1500 ≈ 0.64 N·m·s per rad/s: the
+  // Newton slope's terms all count. The engine ends at the root of
+  //   I_e/dt·(ω − ω_e) − τ_e(ω) + σ·C·clamp((ω·K − 1000)/1500, 0, 1) = 0,
+  // found here by bisection (the residual rises in ω for these numbers).
+  for (const [inertia, gear, rpm, w0, w1, throttle, left] of [
+    [0.002, 2, 2602.0187854766846, 40.49940347671509, 9.961445331573486, 0, 0],
+    [0.0005, 2, 3869.666528701782, 59.88681077957153, 49.6878719329834, 0.3755478858947754, 0],
+    [0.0005, 1, 2440.920305252075, 51.75752878189087, 34.34319734573364, 0.8450602293014526, 0],
+    [
+      0.0005, 2, 1546.0516929626465, 52.42374122142792, 57.78096914291382, 0.13349974155426025,
+      0.17290331330150366,
+    ],
+  ] as const) {
+    it(`I_e = ${inertia}, gear ${gear}, ${Math.round(rpm)} rpm`, () => {
+      const cfg = clutchCar({
+        engine: { inertiaKgM2: inertia },
+        gearbox: { clutchMaxTorqueNm: 100 },
+      });
+      const r = run(cfg, { gear, rpm, wheel0: w0, wheel1: w1, throttle }, left);
+      expect(r.slipped).toBe(true);
+      const iDt = inertia / 0.001;
+      const we = rpm / K;
+      const ramp = left > 0 ? Math.max(0, 1 - left / 0.2) : 1;
+      const c = r.x.clutch.sigma * 100 * ramp;
+      const res = (w: number) =>
+        iDt * (w - we) -
+        torqueNm(w * K, throttle) +
+        c * Math.max(0, Math.min(1, (w * K - 1000) / 1500));
+      let lo = 1000 / K;
+      let hi = 2000;
+      for (let i = 0; i < 200; i++) {
+        const m = 0.5 * (lo + hi);
+        if (res(m) > 0) hi = m;
+        else lo = m;
+      }
+      expect(r.x.clutch.engineOut).toBeCloseTo(0.5 * (lo + hi), 9);
+    });
+  }
+});
