@@ -55,6 +55,7 @@ export default tseslint.config(
       'packages/car-physics-engine/dist/',
       'dist-pack/',
       '.stryker-tmp/',
+      '.stryker-tmp-*/',
       'reports/',
       // TypeDoc's output (npm run docs:api), not in git.
       'docs/api/',
