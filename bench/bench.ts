@@ -38,7 +38,7 @@ import { replayBench } from './replay-bench';
 import { pageLoopBench } from './page-loop-bench';
 import { againstCommit } from './against';
 import { detMathCost, featureCosts } from './feature-cost';
-import { controlTable } from './physics-tree';
+import { controlTable, mixedDrive } from './physics-tree';
 import { execFileSync } from 'node:child_process';
 
 const quick = process.argv.includes('--quick');
@@ -49,15 +49,6 @@ if (againstAt >= 0 && (againstRev === undefined || againstRev.startsWith('--')))
   process.exit(2);
 }
 const DT = 0.001;
-
-/** A 20 s cycle of launch, corners, braking and coasting: the controls at step i. */
-function mixedDrive(i: number, c: Controls): void {
-  const t = (i * DT) % 20;
-  c.throttle = t < 5 ? 1 : t < 9 ? 0.4 : t < 12 ? 0 : t < 16 ? 0.6 : 0;
-  c.brake = t >= 9 && t < 12 ? 0.8 : 0;
-  c.steer = t < 5 ? 0 : t < 9 ? 0.25 : t < 12 ? 0 : t < 16 ? -0.3 : 0.1;
-  c.handbrake = 0;
-}
 
 /** Full throttle with the steering swapped every 4 s: rear tyres sliding most of the time. */
 function drift(i: number, c: Controls): void {

@@ -12,23 +12,9 @@ import { execFileSync } from 'node:child_process';
 import { mkdtempSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
-import {
-  alternatingNsPerStep,
-  controlTable,
-  loadPhysicsTree,
-  type TreeControls,
-} from './physics-tree';
+import { alternatingNsPerStep, controlTable, loadPhysicsTree, mixedDrive } from './physics-tree';
 
 const DT_S = 0.001;
-
-/** The bench's mixed drive (bench/bench.ts): launch, corners, braking and coasting, 20 s. */
-function mixedDrive(i: number, c: TreeControls): void {
-  const t = (i * DT_S) % 20;
-  c.throttle = t < 5 ? 1 : t < 9 ? 0.4 : t < 12 ? 0 : t < 16 ? 0.6 : 0;
-  c.brake = t >= 9 && t < 12 ? 0.8 : 0;
-  c.steer = t < 5 ? 0 : t < 9 ? 0.25 : t < 12 ? 0 : t < 16 ? -0.3 : 0.1;
-  c.handbrake = 0;
-}
 
 const revs = process.argv.slice(2);
 if (revs.length < 2) {

@@ -76,6 +76,18 @@ export async function loadPhysicsTree(root: string): Promise<PhysicsTree> {
   };
 }
 
+/**
+ * The bench's mixed drive at 1 kHz (bench/bench.ts, bench/history.ts): a 20 s cycle of launch,
+ * corners, braking and coasting, the controls at step i.
+ */
+export function mixedDrive(i: number, c: TreeControls): void {
+  const t = (i * 0.001) % 20;
+  c.throttle = t < 5 ? 1 : t < 9 ? 0.4 : t < 12 ? 0 : t < 16 ? 0.6 : 0;
+  c.brake = t >= 9 && t < 12 ? 0.8 : 0;
+  c.steer = t < 5 ? 0 : t < 9 ? 0.25 : t < 12 ? 0 : t < 16 ? -0.3 : 0.1;
+  c.handbrake = 0;
+}
+
 /** A script's controls for one cycle of `period` steps, as a table. */
 export function controlTable(
   script: (i: number, c: TreeControls) => void,
