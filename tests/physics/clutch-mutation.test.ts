@@ -468,6 +468,31 @@ describe('the clutch fully open at a shift’s start: the engine on its own', ()
     const r = run(cfg, { rpm: 0, we: 192, wheel0: 16, wheel1: 16, throttle: 1 }, 0.2);
     expect(r.s.engineOmegaRadps).toBeCloseTo((IE_DT * 192 + 250) / (IE_DT - 0.05 * K), 9);
   });
+
+  it('just behind the gearbox, on the throttle: it passes it without locking (nothing grabs)', () => {
+    // Engine at 191 rad/s, gearbox at 192: σ = −1. Alone it ends at (200·191 + 250)/(200 −
+    // 0.05·K) ≈ 195.0 rad/s, past the gearbox. A clutch of capacity 0 carries no torque, so it
+    // cannot lock the two together: the engine keeps its own speed, the wheels get nothing.
+    const r = run(cfg, { rpm: 0, we: 191, wheel0: 16, wheel1: 16, throttle: 1 }, 0.2);
+    const free = (IE_DT * 191 + 250) / (IE_DT - 0.05 * K);
+    expect(free).toBeGreaterThan(192);
+    expect(r.x.clutch.sigma).toBe(-1);
+    expect(r.s.engineOmegaRadps).toBeCloseTo(free, 9);
+    expect(Math.abs(r.x.wheelTorque)).toBe(0);
+  });
+
+  it('half a shift later, the same speeds lock: the clutch carries torque again', () => {
+    // 0.1 s of the 0.2 s shift left: capacity 350 N·m, times the launch factor at the gearbox's
+    // 192 rad/s, (192·K − 1000)/1500 ≈ 0.556, so about 194.5 N·m. The locked try asks
+    // τ_c = τ_e(191) + (0 − 200)·(192 − 191), τ_e(191) = 300 + 0.05·(191·K − 1000) ≈ 341.2 N·m
+    // (the curve rises there, so no slope term): 141.2 N·m, within it, so it holds.
+    const r = run(cfg, { rpm: 0, we: 191, wheel0: 16, wheel1: 16, throttle: 1 }, 0.1);
+    const tc = 300 + 0.05 * (191 * K - 1000) - IE_DT * 1;
+    const cap = 350 * ((192 * K - 1000) / 1500);
+    expect(tc).toBeLessThan(cap);
+    expect(r.slipped).toBe(false);
+    expect(r.s.engineOmegaRadps).toBe(192);
+  });
 });
 
 describe('the slipping engine’s root, by hand', () => {

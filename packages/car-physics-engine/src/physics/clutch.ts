@@ -282,7 +282,7 @@ function slip(cfg: CarConfig, x: StepContext): void {
 /**
  * The end of the step (gearbox.ts, before the automatic): the engine's new speed, locked
  * ω_e' = G·ω̄' from the wheels' final spins; slipping its own, unless the slip crossed zero
- * (then it locks); at least idle. The drive at the wheels for telemetry; the shift's clock.
+ * with some capacity at that speed (then it locks); at least idle. The drive at the wheels for telemetry; the shift's clock.
  */
 export function clutchEndStep(s: CarState, cfg: CarConfig, x: StepContext): void {
   const cw = x.clutch;
@@ -298,7 +298,14 @@ export function clutchEndStep(s: CarState, cfg: CarConfig, x: StepContext): void
       g * (p.gearbox.efficiency * cw.trim * cw.torque0 - (ie / x.dt) * (we - cw.engine0));
   } else {
     we = cw.engineOut;
-    if (g !== 0 && (cw.sigma > 0 ? we < wg : we > wg)) we = wg;
+    // The slip crossed zero: the clutch grabs and locks, as the brake does, if it can carry a
+    // torque at that speed at all; fully open (a shift's first step) or below its launch band,
+    // the engine keeps its own speed and passes the gearbox's.
+    if (g !== 0 && (cw.sigma > 0 ? we < wg : we > wg)) {
+      io.engineRadps = we;
+      launchFactor(cfg);
+      if (cw.capMax * io.launch > 0) we = wg;
+    }
   }
   const idle = p.engine.idleRpm / RADPS_TO_RPM;
   s.engineOmegaRadps = we > idle ? we : idle;
