@@ -16,7 +16,7 @@
  * - the locked try's wheels: I_k = I_w + share·G²·Î, Î = I_e − η·min(∂τ_e/∂ω, 0)·dt, and start
  *   spins shifted by J_k·(ω_e − G·ω̄)/(G·I_k).
  */
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import {
   LAUNCH_BAND_RPM,
   clutchAfterWheels,
@@ -36,6 +36,20 @@ import {
   createStepContext,
 } from '../../packages/car-physics-engine/src/physics/step-context';
 import { car, segmentedEngine, start } from './helpers';
+
+// Counts the engine's evaluations (the slipping engine's search cost) and passes them through.
+const evals = vi.hoisted(() => ({ n: 0 }));
+vi.mock('../../packages/car-physics-engine/src/physics/engine', async (importOriginal) => {
+  const real =
+    await importOriginal<typeof import('../../packages/car-physics-engine/src/physics/engine')>();
+  return {
+    ...real,
+    evalEngineTorqueSlope: (...a: Parameters<typeof real.evalEngineTorqueSlope>) => {
+      evals.n++;
+      real.evalEngineTorqueSlope(...a);
+    },
+  };
+});
 
 const K = 60 / (2 * Math.PI);
 const IE_DT = 200;
@@ -686,4 +700,41 @@ describe('light engines behind a slipping clutch: the root of the engine’s equ
       expect(r.x.clutch.engineOut).toBeCloseTo(0.5 * (lo + hi), 9);
     });
   }
+});
+
+describe('the slipping engine’s search: Newton on a piecewise-linear residual', () => {
+  const cfg = clutchCar();
+
+  // One evaluation in stageEngineDrive, one at idle in slip(); then Newton from the start,
+  // exact on a linear segment, lands on the root, whose own step is a rounding's: two more.
+  it('free revving on one segment of the curve: four evaluations of the engine', () => {
+    evals.n = 0;
+    const r = run(cfg, { rpm: 0, we: 192, wheel0: 16, wheel1: 16, throttle: 1 }, 0.2);
+    expect(r.s.engineOmegaRadps).toBeCloseTo((IE_DT * 192 + 250) / (IE_DT - 0.05 * K), 12);
+    expect(evals.n).toBe(4);
+  });
+
+  it('slipping inside the launch band on one segment: the same four', () => {
+    // The locked try (one more evaluation? no: it reuses stageEngineDrive's) asks too much at
+    // 1500 rpm; the engine alone is linear on the curve's first segment and inside the band.
+    evals.n = 0;
+    const w0 = 1500 / K;
+    const wheel = 1500 / (G * K);
+    const r = run(cfg, { rpm: 1500, wheel0: wheel, wheel1: wheel, throttle: 1 });
+    expect(r.slipped).toBe(true);
+    const om = (IE_DT * w0 + 250 + 700 / 1.5) / (IE_DT - 0.05 * K + (700 / 1500) * K);
+    expect(r.s.engineOmegaRadps).toBeCloseTo(om, 12);
+    expect(evals.n).toBe(4);
+  });
+
+  it('across the curve’s kink at 3000 rpm: a step or two more, not a bisection to 1e-12', () => {
+    // From 2995 rpm the first Newton step uses the lower segment's slope and overshoots or
+    // falls short of the far root; from there Newton on the far segment is exact. Halving a
+    // bracket of (u·max τ + |C|)/(I_e/dt) ≈ 2 rad/s to 1e-12·ω would take over 40 steps.
+    evals.n = 0;
+    const w0 = 2995 / K;
+    const r = run(cfg, { gear: 0, rpm: 2995, wheel0: 0, wheel1: 0, throttle: 1 });
+    expect(r.s.engineOmegaRadps).toBeCloseTo((IE_DT * w0 + 475) / (IE_DT + 0.025 * K), 12);
+    expect(evals.n).toBeLessThanOrEqual(6);
+  });
 });

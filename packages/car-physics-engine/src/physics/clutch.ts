@@ -258,10 +258,19 @@ function slip(cfg: CarConfig, x: StepContext): void {
       else lo = om;
       const scale = 1 + om;
       let next = der > 0 ? om - res / der : 0.5 * (lo + hi);
-      // The residual is piecewise linear: Newton is exact within a segment; bisect when it
-      // leaves the bracket (a kink between).
-      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-      const step = next > om ? next - om : om - next;
+      // The residual is piecewise linear: Newton is exact within a segment, so from the root
+      // its step is a rounding's. Stop on it before the bracket's guard: that step can land on
+      // the end just moved to om, which the guard would bisect away.
+      let step = next > om ? next - om : om - next;
+      if (step <= 1e-12 * scale) {
+        om = next;
+        break;
+      }
+      // Bisect when Newton leaves the bracket (a kink between).
+      if (!(next > lo && next < hi)) {
+        next = 0.5 * (lo + hi);
+        step = next > om ? next - om : om - next;
+      }
       om = next;
       if (step <= 1e-12 * scale || hi - lo <= 1e-12 * scale) break;
     }
