@@ -131,6 +131,7 @@ export function section(list) {
   const out = [BEGIN, ''];
   const errors = [];
   let count = 0;
+  let searchCost = 0;
   for (const dir of list.folders) {
     for (const file of tsFiles(dir)) {
       const r = marksIn(file, readFileSync(join(root, file), 'utf8'));
@@ -144,11 +145,18 @@ export function section(list) {
           `- \`${code.replace(/`/g, "'")}\`${span} (${mk.mutators.join(', ')}): ${mk.reason}`,
         );
         count++;
+        if (/^search cost/i.test(mk.reason)) searchCost++;
       }
       out.push('');
     }
   }
-  out.push(`${count} marks.`, '', END);
+  out.push(
+    `${count} marks; ${searchCost} of them (reasons starting "search cost") are a root finder's ` +
+      "mutants that end on the same root to the solver's tolerance by a longer or shorter " +
+      'search: equal as physics, not to the bit.',
+    '',
+    END,
+  );
   return { text: out.join('\n'), errors, count };
 }
 
