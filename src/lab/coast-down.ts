@@ -65,12 +65,14 @@ export function runCoastDown(
   const force: number[] = [];
   for (let k = 1; k + 1 < vs.length; k++) {
     const v = vs[k]!;
+    // Stryker disable next-line ConditionalExpression,LogicalOperator: never true: the record breaks at its first sample under COAST_TO_MPS, the last, which k + 1 < length leaves out, and falls from COAST_FROM_MPS at k = 0 (left out) under a road load > 0
     if (v < COAST_TO_MPS || v > COAST_FROM_MPS) continue;
     const dvdt = (vs[k + 1]! - vs[k - 1]!) / (ts[k + 1]! - ts[k - 1]!);
     speed.push(v);
     force.push(-mEq * dvdt);
   }
   const theory = roadLoadCoefficients(cfg);
+  // Stryker disable next-line ArrayDeclaration: with [] the coefficients are undefined instead of NaN; Number.isFinite gives null and a + b·v + c·v² NaN either way
   let fit: number[] = [NaN, NaN, NaN];
   if (speed.length >= 3) fit = polyFit(speed, force, 2);
   const [a, b, cc] = fit as [number, number, number];

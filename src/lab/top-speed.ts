@@ -40,11 +40,14 @@ export function runTopSpeed(
   if (why) throw new LabError(`topSpeed: ${why}`);
   const dt = setup.dtS;
   const theory = theoreticalTopSpeed(cfg);
+  // Stryker disable next-line ObjectLiteral: createState's defaults (DEFAULT_INITIAL) are speed 0 in gear 1, the same start
   const s = createState(cfg, { speedMps: 0, gear: 1 });
   const c: Controls = { ...neutralControls(), throttle: 1 };
   // The speed once a second, to compare with the one TOP_SPEED_WINDOW_S earlier.
+  // Stryker disable next-line ArithmeticOperator: the run starts from rest, and 0·3.6 = 0/3.6
   const perSecond: number[] = [s.vLongMps * 3.6];
   const rec = new SeriesRecorder(['tS', 'speedKmh', 'gear'], 1);
+  // Stryker disable next-line ArithmeticOperator: the run starts from rest, and 0·3.6 = 0/3.6
   rec.add(0, s.vLongMps * 3.6, s.gear);
   let nextMark = 1;
   let settled = false;
@@ -74,6 +77,7 @@ export function runTopSpeed(
         }
       }
       if (
+        // Stryker disable next-line ConditionalExpression: before the first window perSecond[k − 10] is undefined, the difference NaN and the test below false anyway
         k >= TOP_SPEED_WINDOW_S &&
         Math.abs(v - perSecond[k - TOP_SPEED_WINDOW_S]!) < TOP_SPEED_SETTLED_KMH
       ) {
