@@ -35,7 +35,12 @@ export class ValidationError extends Error {
 export function show(v: unknown): string {
   let s: string;
   if (typeof v === 'number') s = Number.isNaN(v) ? 'NaN' : String(v);
-  else if (v === undefined) s = 'undefined';
+  // (The directive sits inside the condition: a comment before `else` belongs to no node.)
+  else if (
+    /* Stryker disable next-line ConditionalExpression: without this branch JSON.stringify(undefined) gives undefined and `?? String(v)` writes the same 'undefined' */ v ===
+    undefined
+  )
+    s = 'undefined';
   else {
     try {
       s = JSON.stringify(v) ?? String(v);
@@ -66,6 +71,7 @@ export function checkNumber(
   max: number,
   unit: string,
 ): number {
+  // Stryker disable next-line ConditionalExpression: Number.isFinite is false for every non-number (it does not coerce), so the type test alone decides nothing
   if (typeof v !== 'number' || !Number.isFinite(v)) {
     fail(path, v, `a number from ${rangeText(min, max, unit)}`);
   }
@@ -110,6 +116,7 @@ export function checkValue(path: string, spec: ParamSpec, v: unknown): unknown {
       if (typeof v !== 'boolean') fail(path, v, 'true or false');
       return v;
     case 'choice':
+      // Stryker disable next-line ConditionalExpression: the options are all strings, so includes() is false for every non-string and the type test alone decides nothing
       if (typeof v !== 'string' || !spec.options.includes(v)) {
         fail(path, v, `one of ${spec.options.map((o) => `"${o}"`).join(', ')}`);
       }
