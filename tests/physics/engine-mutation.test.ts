@@ -11,7 +11,7 @@
  * drive τ·x_g·x_d·η shared by driveShare, the lecture's constant force u·F·r, and the brakes
  * split by the front bias with the handbrake on the rear.
  */
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
 import {
   LIMITER_BAND_RPM,
@@ -365,5 +365,81 @@ describe('stageTorques: the drive and the brakes (lecture engine, torques.ts)', 
     expect(x.clutchOn).toBe(true);
     // The locked try: share·η·G·τ_e(ω_e) = 0.5·0.8·12·350 per rear wheel.
     expect(x.driveNm[2]).toBeCloseTo(1680, 6);
+  });
+});
+
+describe('evalEngineTorqueSlope at the kinks: where a held (flat) part begins, its slope 0', () => {
+  // Each kink has two one-sided slopes; the module takes the flat side's at the points where a
+  // part is held (the curve's ends, idle, the limiter's band edges, the redline), and the
+  // segment above at the curve's inner points (tested above).
+  it('at idle: no braking slope yet, and the curve’s slope (0.08 on a curve from 500 rpm) held', () => {
+    const cfg = engineCar({
+      engine: {
+        torqueCurve: [
+          [500, 200],
+          [3000, 400],
+        ],
+      },
+    });
+    // u = 0.5 at 1000 rpm: braking (1000 − 1000)/5000 = 0 is held below idle.
+    const [t, d] = slope(cfg, 1000, 0.5);
+    expect(t).toBeCloseTo(0.5 * 240, 9);
+    expect(d).toBe(0);
+  });
+
+  it('at idle inside the limiter’s band (redline 1050): the limiter’s slope does not act yet', () => {
+    const cfg = engineCar({ engine: { redlineRpm: 1050 } });
+    // Limiter (1050 − 1000)/100 = 0.5: τ = 300·0.5; one rpm above, −3 N·m/rpm would act.
+    const [t, d] = slope(cfg, 1000, 1);
+    expect(t).toBeCloseTo(150, 9);
+    expect(d).toBe(0);
+  });
+
+  it('at the band’s start, 5900 rpm: the limiter still 1 and flat, the curve’s −0.05 alone', () => {
+    const cfg = engineCar();
+    const [t, d] = slope(cfg, 5900, 1);
+    expect(t).toBeCloseTo(305, 9);
+    expect(d).toBeCloseTo(-0.05, 12);
+  });
+
+  it('at the redline: the limiter at 0 and braking at 1, both flat from there on', () => {
+    const cfg = engineCar();
+    const [t, d] = slope(cfg, 6000, 0.5);
+    expect(t).toBeCloseTo(-25, 9);
+    expect(d).toBe(0);
+  });
+
+  it('at the curve’s first and last points inside the engine’s range: the held side, 0', () => {
+    // The curve 1500…5000 rpm with idle 1000 and the redline 6000: above 5000 and below 1500
+    // the curve is flat.
+    const cfg = engineCar({
+      engine: {
+        torqueCurve: [
+          [1500, 300],
+          [3000, 400],
+          [5000, 350],
+        ],
+      },
+    });
+    let [t, d] = slope(cfg, 1500, 1);
+    expect(t).toBeCloseTo(300, 9);
+    expect(d).toBe(0);
+    [t, d] = slope(cfg, 5000, 1);
+    expect(t).toBeCloseTo(350, 9);
+    expect(d).toBe(0);
+    // Inside, the segments' slopes.
+    expect(slope(cfg, 2000, 1)[1]).toBeCloseTo(100 / 1500, 12);
+    expect(slope(cfg, 4000, 1)[1]).toBeCloseTo(-0.025, 12);
+  });
+});
+
+describe('engine.ts: the module constant, read from a fresh import', () => {
+  it('rad/s → rpm: one turn a second is 60 rpm', async () => {
+    // Evaluated while the test runs (not at this file's import), so that a changed constant
+    // shows here (stryker-js #6144: a constant evaluated at import is switched on too late).
+    vi.resetModules();
+    const fresh = await import('../../packages/car-physics-engine/src/physics/engine');
+    expect(fresh.RADPS_TO_RPM * 2 * Math.PI).toBeCloseTo(60, 12);
+    expect(fresh.RADPS_TO_RPM).toBeCloseTo(9.549296585513721, 12);
   });
 });

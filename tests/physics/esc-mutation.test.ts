@@ -416,3 +416,35 @@ describe('stageEsc: when it does nothing', () => {
     expect(x.brakeNm[1]).toBeGreaterThan(0);
   });
 });
+
+describe('stageEsc: oversteer is told by the signs of r and its error alone', () => {
+  it('the least positive yaw rate with a positive error of 3 rad/s is oversteer: the right front', () => {
+    // μ = 2 at 5.5 m/s: r_ref may reach μ·g/v = 3.57 rad/s. A hard right lock (δ = −1.5 rad)
+    // asks for r_ref = 5.5·(−1.5)/(L + K·5.5²) ≈ −3.0 rad/s; the car yaws left at the least
+    // double, 5e-324 rad/s, so e = r − r_ref ≈ +3.0 has the sign of r: oversteer, and the moment
+    // to the right comes from the right front (a zero yaw rate would be understeer, the right rear).
+    const cfg = escCar({ tyres: { frictionCoefficient: 2 } });
+    const v = 5.5;
+    const k = (1 / 20 - 1 / 30) / G;
+    const rRef = (v * -1.5) / (L + k * v * v);
+    expect(rRef).toBeLessThan(-2.9);
+    expect(rRef).toBeGreaterThan((-2 * G) / v);
+    for (const [yr, wheel] of [
+      [Number.MIN_VALUE, 1],
+      [0, 3],
+    ] as const) {
+      const { s, x } = setUp(cfg, yr, -1.5);
+      x.vx = v;
+      for (let w = 0; w < 4; w++) {
+        x.groundSpeed[w] = v;
+        s.wheelOmegaRadps[w] = v / R;
+      }
+      stageEsc(s, cfg, x);
+      const got = braked(x);
+      for (let w = 0; w < 4; w++) {
+        if (w === wheel) expect(got[w], `wheel ${w}, r = ${yr}`).toBeGreaterThan(0);
+        else expect(got[w], `wheel ${w}, r = ${yr}`).toBe(0);
+      }
+    }
+  });
+});

@@ -31,6 +31,7 @@ import {
 } from '../../packages/car-physics-engine/src/physics/step-context';
 import { stageWheels } from '../../packages/car-physics-engine/src/physics/wheels';
 import { writeFrictionLimits } from '../../packages/car-physics-engine/src/physics/loads';
+import { MF_IO, mfSecants } from '../../packages/car-physics-engine/src/physics/magic-formula';
 import { car, start } from './helpers';
 
 const R = 0.3;
@@ -374,4 +375,62 @@ describe('netTorqueForSlip is dead-beat in the wheels stage', () => {
       }
     });
   }
+});
+
+describe('netTorqueForSlip without relaxation: the slip at the start is u/d, to the bit', () => {
+  it('σ = 0: the secants at (ω·r − v)/max(|v|, v_floor), the number the wheels stage takes', () => {
+    // The expectation written out with mfSecants: G_x, G_y at the start slip u/d and α,
+    // F = clamp(G_x/d·σ*·d, ±√(D² − (G_y·α)²)), τ = I_w/dt·(ω* − ω) + r·F. The relaxed form of
+    // the same slip, dt/(dt·d)·u, differs from u/d in the last bits on about one wheel in 40.
+    const cfg = mfCar(true);
+    const { s, x } = setUp(cfg, { v: 20, om: 20 / R });
+    expect(x.sigma).toBe(0);
+    let seed = 20261224;
+    const rnd = (): number => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648;
+    const wrong: number[] = [];
+    for (let i = 0; i < 800; i++) {
+      const v = (rnd() - 0.5) * 60;
+      const om0 = (v * (1 + (rnd() - 0.5) * 0.4)) / R;
+      const sig = (rnd() - 0.5) * 0.4;
+      const alpha = (rnd() - 0.5) * 0.3;
+      x.dt = [0.001, 1 / 60, 1 / 30, 0.0037][i % 4]!;
+      x.groundSpeed[0] = v;
+      s.wheelOmegaRadps[0] = om0;
+      x.alphaF = alpha;
+      const dN = x.frictionN[0]!;
+      const d = Math.max(Math.abs(v), 0.5);
+      MF_IO.sigma = (om0 * R - v) / d;
+      MF_IO.alpha = alpha;
+      MF_IO.peakN = dN;
+      mfSecants(cfg.mfLong, cfg.mfLat, true);
+      const fy = MF_IO.gy * alpha;
+      const cap2 = dN * dN - fy * fy;
+      const cap = cap2 > 0 ? Math.sqrt(cap2) : 0;
+      const raw = (MF_IO.gx / d) * (sig * d);
+      const f = raw > cap ? cap : raw < -cap ? -cap : raw;
+      const tau = (cfg.wheelInertiaKgM2 / x.dt) * ((v + sig * d) / R - om0) + R * f;
+      if (target(cfg, s, x, sig)[0] !== tau) wrong.push(i);
+    }
+    expect(wrong).toEqual([]);
+  });
+});
+
+describe('netTorqueForSlip at the lateral peak on the friction circle', () => {
+  it('α at the lateral curve’s peak takes all the grip: no longitudinal force is left', () => {
+    // A free-rolling wheel (ρ = 1 exactly): |F_y| = D, so √(D² − F_y²) = 0 and F = 0 whatever
+    // the target; D² − F_y² may round to a little below 0 there.
+    const cfg = mfCar(true);
+    const alpha = cfg.mfLat.peakSlip;
+    const wrong: number[] = [];
+    for (const load of [1000, 2345.678, 3000, 3999.9, 4000, 5123.25, 6000, 7777.7]) {
+      const { s, x } = setUp(cfg, { v: 20, om: 20 / R, w: load }, alpha, alpha);
+      for (const sig of [0.05, -0.05, 0.2]) {
+        const [tau, omT, f] = target(cfg, s, x, sig);
+        // ω* − ω = σ*·20/0.3, I_w/dt = 900.
+        const ok = Math.abs(f) < 1e-3 && Math.abs(tau - I_DT * (omT - 20 / R)) < 1e-3;
+        if (!ok) wrong.push(load);
+      }
+    }
+    expect(wrong).toEqual([]);
+  });
 });

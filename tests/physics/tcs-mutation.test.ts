@@ -477,3 +477,65 @@ describe('stageTcs on the Magic Formula tyre: the want against its linearisation
     expect([...x.brakeNm]).toEqual([0, 0, 0, 0]);
   });
 });
+
+describe('stageTcs: no drive torque with the throttle on', () => {
+  it('a wheel over its target with no torque to take: nothing trimmed, activity 0 (not 0/0)', () => {
+    // RL at ω = 50 wants 900·(72 − 50) + 960 < 0… with T = 0 its want would be 0 of the 0 it
+    // has, a trim of 0 out of |T| = 0: the stage must return before it divides by |T|.
+    const { s, x } = setUp(open, 0, { 2: { v: V, om: 50, w: 4000 } });
+    stageTcs(s, open, x);
+    expect(x.wheelTorque).toBe(0);
+    expect([...x.driveNm]).toEqual([0, 0, 0, 0]);
+    expect([...x.brakeNm]).toEqual([0, 0, 0, 0]);
+    expect(s.tcsActive).toBe(0);
+  });
+});
+
+describe('stageTcs: a wheel exactly at its want is not spinning', () => {
+  // Round binary numbers so that the want is exact: r = 0.25 m, wheel mass 32 kg (I_w = 1),
+  // dt = 1/1024 s (I_w/dt = 1024), μ = 1, C_t = 8 (σ_p = 1/8), f = 0.5 (σ* = 1/16). At v = 16
+  // m/s, ω* = (16 + 1)/0.25 = 68 and F_x(σ*) = 4096·(8/16) = 2048 N at W = 4096 N, r·F_x = 512.
+  // FL spins at ω* with a brake of (T·0.1 − 512): its want 512 + τ_b is its drive T·0.1 to the
+  // bit. Counting it as spinning would start a trim T′ = max τ_want/share where none is due, and
+  // T·share/share is not always T (shares 0.1 and 0.4): the drive must stay as it was.
+  let awd: CarConfig;
+  beforeAll(() => {
+    awd = car('corvette', {
+      wheels: { radiusM: 0.25, massKg: 32 },
+      tyres: { frictionCoefficient: 1, tractionStiffness: 8 },
+      aids: { tcs: true, tcsSlipFactor: 0.5 },
+      model: { frictionCircle: false },
+      drivetrain: { layout: 'awd', frontTorqueShare: 0.2, differential: 'open' },
+    });
+  });
+
+  it('on 5120…10 240 N·m the drive is left as it was, bit for bit', () => {
+    expect(awd.wheelInertiaKgM2).toBe(1);
+    expect([...awd.driveShare]).toEqual([0.1, 0.1, 0.4, 0.4]);
+    const moved: number[] = [];
+    // Totals at which a trim to max T·s/s would have moved the drive (the test's own check
+    // that it reaches the case, from the shares alone).
+    let reach = 0;
+    for (let total = 5120; total <= 10240; total += 7) {
+      const have = total * 0.1;
+      const rolling16: Wheel = { v: 16, om: 64, w: 4096 };
+      const { s, x } = setUp(awd, total, {
+        0: { v: 16, om: 68, w: 4096, b: have - 512 },
+        1: rolling16,
+        2: rolling16,
+        3: rolling16,
+      });
+      x.dt = 1 / 1024;
+      // The brake makes the want exact: 512 + (have − 512) = have (Sterbenz, have ∈ [512, 1024]).
+      expect(512 + (have - 512)).toBe(have);
+      if (Math.max((total * 0.1) / 0.1, (total * 0.4) / 0.4) < total) reach++;
+      stageTcs(s, awd, x);
+      let same = x.wheelTorque === total && s.tcsActive === 0;
+      for (let k = 0; k < 4; k++) same &&= x.driveNm[k] === total * awd.driveShare[k]!;
+      same &&= x.brakeNm[0] === have - 512 && x.brakeNm[1] === 0 && x.brakeNm[2] === 0;
+      if (!same) moved.push(total);
+    }
+    expect(reach).toBeGreaterThan(10);
+    expect(moved).toEqual([]);
+  });
+});

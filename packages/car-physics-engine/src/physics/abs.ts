@@ -56,15 +56,19 @@ export function writeBrakeLimit(s: CarState, cfg: CarConfig, x: StepContext, k: 
   }
   writePeakSlip(cfg, x.mfTyre);
   const target = cfg.params.aids.absSlipFactor * SLIP_IO[0]!;
+  // Stryker disable next-line EqualityOperator: v = 0 has returned above (|v| > 1.5 m/s here)
   SLIP_IO[0] = v > 0 ? -target : target;
   netTorqueForSlip(s, cfg, x, k);
   const omT = SLIP_IO[2]!;
   // A target at or past a standing wheel (f·σ_p ≥ 1): no rolling target, no limit.
+  // Stryker disable next-line ArithmeticOperator: v ≠ 0 here (|v| > 1.5 m/s), and a quotient has the sign of the product (|ω*| is 0 or at least an ulp of |v|/r, far from underflow)
   if (!(omT * v > 0)) {
     brakeLimitNm[k] = Infinity;
     return;
   }
+  // Stryker disable next-line EqualityOperator: ω* ≠ 0 here (the line above requires ω*·v > 0)
   const lim = (omT > 0 ? 1 : -1) * (x.driveNm[k]! - SLIP_IO[1]!);
+  // Stryker disable next-line EqualityOperator: they differ only at lim = ±0, giving −0 for 0, which compares and adds as 0 everywhere brakeLimitNm is read (stageAbs, esc.ts)
   brakeLimitNm[k] = lim > 0 ? lim : 0;
 }
 
@@ -76,6 +80,7 @@ export function stageAbs(s: CarState, cfg: CarConfig, x: StepContext): void {
   const hbWheel = 0.5 * x.handbrake * cfg.params.brakes.handbrakeTorqueNm;
   const brakeNm = x.brakeNm;
   let active = 0;
+  // Stryker disable next-line EqualityOperator: brakeNm[4] is undefined, so the service brake is NaN and `!(service > 0)` skips the extra pass
   for (let k = 0; k < WHEEL_COUNT; k++) {
     const total = brakeNm[k]!;
     const hb = k < RL ? 0 : hbWheel;
@@ -83,11 +88,15 @@ export function stageAbs(s: CarState, cfg: CarConfig, x: StepContext): void {
     if (!(service > 0)) continue;
     writeBrakeLimit(s, cfg, x, k);
     const lim = brakeLimitNm[k]!;
+    // Stryker disable next-line EqualityOperator: at lim = total the capped brake is max(total, hb) = total (hb < total here) and its share 0, so nothing changes
     if (lim >= total) continue;
+    // Stryker disable next-line EqualityOperator: at lim = hb both branches are the same number
     const next = lim > hb ? lim : hb;
     brakeNm[k] = next;
     const share = (total - next) / service;
+    // Stryker disable next-line EqualityOperator: at share = active it assigns an equal value
     if (share > active) active = share;
   }
+  // Stryker disable next-line ConditionalExpression,EqualityOperator: every share is ≤ 1 (next ≥ hb, so total − next ≤ total − hb = service, and rounding is monotone), so the clamp never acts
   s.absActive = active > 1 ? 1 : active;
 }

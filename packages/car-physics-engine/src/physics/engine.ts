@@ -38,6 +38,7 @@ function lookupCurve(cfg: CarConfig, io: EngineEval): void {
     return;
   }
   let lo = 0;
+  // Stryker disable next-line ArithmeticOperator: rpm < xs[n − 1] here, so every probe at or past n − 1 (xs[n] undefined, `undefined <= rpm` false) moves hi down: the bisection ends on the same segment
   let hi = n - 1;
   while (hi - lo > 1) {
     const mid = (lo + hi) >> 1;
@@ -97,6 +98,7 @@ export interface EngineEval {
 
 /** A fresh in/out record for `evalEngineTorque` (one per caller, made once, reused). */
 export function createEngineEval(): EngineEval {
+  // Stryker disable next-line ObjectLiteral: every field of the record is written before it is read (the caller writes the crank rpm and throttle, evalEngineTorque the torque and the lookup, evalEngineTorqueSlope the slope; the inspector reads x.engine only in gear, after stage 3 wrote it)
   return {
     coupledRpm: 0,
     throttle: 0,
@@ -115,10 +117,13 @@ export function evalEngineTorque(cfg: CarConfig, io: EngineEval): void {
   const e = cfg.params.engine;
   const coupled = io.coupledRpm;
   const throttle = io.throttle;
+  // Stryker disable next-line EqualityOperator: at coupled = idle both branches are the same number
   const rpm = coupled > e.idleRpm ? coupled : e.idleRpm;
   let limiter = (e.redlineRpm - rpm) / LIMITER_BAND_RPM;
+  // Stryker disable next-line EqualityOperator: at limiter = 0 or 1 the clamp gives the value it clamps
   limiter = limiter < 0 ? 0 : limiter > 1 ? 1 : limiter;
   let braking = (coupled - e.idleRpm) / (e.redlineRpm - e.idleRpm);
+  // Stryker disable next-line EqualityOperator: at braking = 0 or 1 the clamp gives the value it clamps
   braking = braking < 0 ? 0 : braking > 1 ? 1 : braking;
   io.lookupRpm = rpm;
   lookupCurve(cfg, io);
@@ -141,6 +146,7 @@ export function evalEngineTorqueSlope(cfg: CarConfig, io: EngineEval): void {
   const e = cfg.params.engine;
   const coupled = io.coupledRpm;
   const throttle = io.throttle;
+  // Stryker disable next-line ConditionalExpression,EqualityOperator: at coupled = idle both branches agree; below idle this limiter enters the slope only as dCurve·limiter and τ_max·dLimiter·below, and dCurve = below = 0 there (for a finite crank speed; a NaN one makes the torque NaN already)
   const rpm = coupled > e.idleRpm ? coupled : e.idleRpm;
   let limiter = (e.redlineRpm - rpm) / LIMITER_BAND_RPM;
   let dLimiter = -1 / LIMITER_BAND_RPM;

@@ -53,6 +53,7 @@ let kFor: CarConfig | null = null;
  * μ·g/v (see the module's comment).
  */
 export function writeYawReference(cfg: CarConfig, x: StepContext): void {
+  // Stryker disable next-line ConditionalExpression: computing K on every call gives the same number (it depends on the config alone)
   if (kFor !== cfg) writeUndersteerGradient(cfg);
   const t = cfg.params.tyres;
   const v = x.vx;
@@ -60,6 +61,7 @@ export function writeYawReference(cfg: CarConfig, x: StepContext): void {
   const rMax = (t.frictionCoefficient * GRAVITY_MPS2) / v;
   const den = cfg.wheelbaseM + ESC_IO[1]! * v * v;
   let ref = den > 0 ? (v * delta) / den : delta > 0 ? rMax : delta < 0 ? -rMax : 0;
+  // Stryker disable next-line EqualityOperator: at ref = ±rMax the clamp gives the value it clamps
   ref = ref > rMax ? rMax : ref < -rMax ? -rMax : ref;
   ESC_IO[0] = ref;
 }
@@ -82,7 +84,9 @@ function writeUndersteerGradient(cfg: CarConfig): void {
     const z0 = t.nominalLoadN;
     const sf = 1 - (t.loadSensitivity * (wf / 2 - z0)) / z0;
     const sr = 1 - (t.loadSensitivity * (wr / 2 - z0)) / z0;
+    // Stryker disable next-line EqualityOperator: at sf = 0.2 both branches are the same number
     cf = bc * t.frictionCoefficient * (sf > 0.2 ? sf : 0.2) * wf;
+    // Stryker disable next-line EqualityOperator: at sr = 0.2 both branches are the same number
     cr = bc * t.frictionCoefficient * (sr > 0.2 ? sr : 0.2) * wr;
   } else {
     cf = t.corneringStiffnessFront * wf;
@@ -99,20 +103,24 @@ export function stageEsc(s: CarState, cfg: CarConfig, x: StepContext): void {
   writeYawReference(cfg, x);
   const yr = x.yr;
   const e = yr - ESC_IO[0]!;
+  // Stryker disable next-line EqualityOperator: at e = ±0 only the sign of |e| = 0 changes, and ±0 − deadband is not > 0 either way
   const ae = e < 0 ? -e : e;
   const over = ae - a.escDeadbandRadps;
   if (!(over > 0)) return;
   // The moment asked for turns against e: left wheels (+y) for e < 0, right ones for e > 0.
+  // Stryker disable next-line EqualityOperator: e ≠ 0 here (|e| > deadband ≥ 0)
   const right = e > 0 ? 1 : 0;
   const oversteer = yr * e > 0;
   const k = (oversteer ? FL : RL) + right;
   const demand = a.escGainNmPerRadps * over;
   writeBrakeLimit(s, cfg, x, k);
   const room = brakeLimitNm[k]! - x.brakeNm[k]!;
+  // Stryker disable next-line ConditionalExpression,EqualityOperator: at demand = room both branches agree; a room ≤ 0 gives a torque ≤ 0, and the next line returns on it either way
   const torque = demand < room ? demand : room > 0 ? room : 0;
   if (!(torque > 0)) return;
   x.brakeNm[k] = x.brakeNm[k]! + torque;
   const grip = cfg.params.wheels.radiusM * x.frictionN[k]!;
   const share = grip > 0 ? torque / grip : 1;
+  // Stryker disable next-line EqualityOperator: at share = 1 both branches are the same number
   s.escActive = share > 1 ? 1 : share;
 }

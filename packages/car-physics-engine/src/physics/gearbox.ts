@@ -39,6 +39,7 @@ export function writeEngineRpm(s: CarState, cfg: CarConfig): void {
   let w = 0;
   for (let k = 0; k < WHEEL_COUNT; k++) w += cfg.driveShare[k]! * s.wheelOmegaRadps[k]!;
   const rpm = w * ratio * RADPS_TO_RPM;
+  // Stryker disable next-line ConditionalExpression,EqualityOperator: in neutral the rpm is ω̄·0·60/(2π) = ±0 (NaN for a spin that is not finite), never above idle (≥ 300 rpm), so idle either way; at rpm = idle both branches are the same number
   s.engineRpm = ratio !== 0 && rpm > idle ? rpm : idle;
   // The engine's speed follows, so that inertia switched on later starts from it.
   s.engineOmegaRadps = s.engineRpm / RADPS_TO_RPM;
@@ -48,6 +49,7 @@ export function writeEngineRpm(s: CarState, cfg: CarConfig): void {
 /** The automatic's hold after a shift, s: AUTO_SHIFT_HOLD_S, or a longer clutch's closing. */
 function shiftHold(cfg: CarConfig): number {
   const t = cfg.params.gearbox.shiftTimeS;
+  // Stryker disable next-line EqualityOperator: at t = AUTO_SHIFT_HOLD_S both branches are the same number
   return engineSpins(cfg) && t > AUTO_SHIFT_HOLD_S ? t : AUTO_SHIFT_HOLD_S;
 }
 
@@ -86,6 +88,7 @@ export function stageGearbox(s: CarState, cfg: CarConfig, x: StepContext): void 
       s.gear = g + 1;
       s.shiftHoldS = shiftHold(cfg);
     } else if (
+      // Stryker disable next-line ConditionalExpression,EqualityOperator: g ≥ 1 here; in first gear the lower gear's ratio is ratios[−1], undefined, so its rpm is NaN and `NaN < upshiftRpm` is false: no downshift either way
       g > 1 &&
       rpm < p.gearbox.downshiftRpm &&
       (rpm * cfg.ratios[g - 2]!) / cfg.ratios[g - 1]! < p.gearbox.upshiftRpm

@@ -30,12 +30,15 @@ export function writeLoads(s: CarState, cfg: CarConfig, out: Float64Array): void
   const w = cfg.weightN;
   const L = cfg.wheelbaseM;
   let front = (c / L) * w - (h / L) * m * s.accelLongMps2;
+  // Stryker disable next-line EqualityOperator: at front = 0 or W the clamp gives the value it clamps (front = (c/L)·W − (h/L)·m·a is never −0: (c/L)·W ≥ +0)
   front = front < 0 ? 0 : front > w ? w : front;
   const rear = w - front;
   const lat = (s.accelLatMps2 * h) / (GRAVITY_MPS2 * t);
   let fl = front * (0.5 - lat);
+  // Stryker disable next-line EqualityOperator: at fl = front both give the axle's load; at a zero load only its sign may differ (−0 from a lifted axle's 0·(0.5 − lat) with lat > 0.5, +0 with the mutant), which every reader (products, sums, comparisons; nothing divides by a load) takes as 0
   fl = fl < 0 ? 0 : fl > front ? front : fl;
   let rl = rear * (0.5 - lat);
+  // Stryker disable next-line EqualityOperator: at rl = rear both give the axle's load; at a zero load only its sign may differ (−0 from 0·(0.5 − lat) with lat > 0.5, +0 with the mutant), which every reader (products, sums, comparisons; nothing divides by a load) takes as 0
   rl = rl < 0 ? 0 : rl > rear ? rear : rl;
   out[FL] = fl;
   out[FR] = front - fl;
@@ -61,11 +64,13 @@ export function writeFrictionLimits(
   if (mfTyre) {
     const ks = t.loadSensitivity;
     const z0 = t.nominalLoadN;
+    // Stryker disable next-line EqualityOperator: the pass at k = 4 writes out[4], past the end of the 4-element Float64Array of friction limits, which a typed array ignores
     for (let k = 0; k < WHEEL_COUNT; k++) {
       const z = loads[k]!;
       out[k] = loadSensitiveMu(mu * grip[k]!, ks, z0, z) * z;
     }
   } else {
+    // Stryker disable next-line EqualityOperator: the pass at k = 4 writes out[4], past the end of the 4-element Float64Array of friction limits, which a typed array ignores
     for (let k = 0; k < WHEEL_COUNT; k++) out[k] = mu * grip[k]! * loads[k]!;
   }
 }

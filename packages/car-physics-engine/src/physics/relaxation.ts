@@ -44,10 +44,12 @@ export function relaxAxle(curve: MfCurve, at: number, out: Float64Array): void {
   MF_IO.slopeAt = DET_IO[0]!;
   mfSlopeRatio(curve);
   const se = (sigma * MF_IO.slopeRatio) / (1 + q * q);
+  // Stryker disable next-line EqualityOperator: at along = ±0 only the sign of |along| = 0 changes, which adds and compares as 0 (dt·|v|, the damping's fade)
   const av = along < 0 ? -along : along;
   // At least the no-relaxation denominator dt·max(|v|, floor): σ → 0 gives that tyre back.
   const den0 = se + dt * av;
   const den1 = dt * floor;
+  // Stryker disable next-line EqualityOperator: at den0 = den1 both branches are the same number
   const den = den0 > den1 ? den0 : den1;
   out[at] = (se * q) / den;
   out[at + 1] = dt / den;
@@ -76,6 +78,7 @@ export function carcassDamping(curve: MfCurve): void {
   const speed = damping[4]!;
   const floor = damping[5]!;
   const fade = 1 - speed / floor;
+  // Stryker disable next-line EqualityOperator: at fade = 0 the damping below is 0·min(critical, B·C·D/floor) = 0, the minimum being finite (the floor is ≥ 0.05 m/s)
   if (fade <= 0) {
     damping[0] = 0;
     return;
@@ -84,5 +87,6 @@ export function carcassDamping(curve: MfCurve): void {
   const slip = (curve.b * curve.c * frictionN) / floor;
   const critical =
     2 * Math.sqrt(((curve.b * curve.c * frictionN) / sigma) * (loadN / GRAVITY_MPS2));
+  // Stryker disable next-line EqualityOperator: at critical = slip both branches are the same number
   damping[0] = fade * (critical < slip ? critical : slip);
 }

@@ -36,12 +36,14 @@ export function slideDemands(s: CarState, cfg: CarConfig, x: StepContext): void 
   const grip = s.wheelGrip;
   const demand = s.gripDemand;
   const lateral = x.lateralDemand;
+  // Stryker disable next-line EqualityOperator: demand[4] is undefined, slideWeight(undefined) is 0 and the extra pass stops at the continue
   for (let k = 0; k < WHEEL_COUNT; k++) {
     const sw = slideWeight(demand[k]!);
     if (sw === 0) continue;
     const sy = lateral[k]!;
     if (!(sy > 1e-12 || sy < -1e-12)) continue;
     const gs = x.groundSpeed[k]!;
+    // Stryker disable next-line EqualityOperator: at |v| = floor both branches are the floor
     const d = gs > floor ? gs : gs < -floor ? -gs : floor;
     // a·v_across with a = C_t/(d·μ_k), as wheels.ts forms a: (C_t/μ_k)/d differs by rounding
     // only (μ_k = μ·g_k, the surface's).
@@ -49,6 +51,7 @@ export function slideDemands(s: CarState, cfg: CarConfig, x: StepContext): void 
     const blended = (1 - sw) * sy + sw * slideSy;
     const ratio = blended / sy;
     lateral[k] = blended;
+    // Stryker disable next-line EqualityOperator: at a ratio of ±0 it writes −0 or 0 instead of 0, which scales a stiffness to a zero all the same (compared and added as 0)
     x.slideRatio[k] = ratio > 0 ? ratio : 0;
     x.slideOn[k] = 1;
   }

@@ -31,7 +31,10 @@ export const SLIDE_FULL = 2;
 
 /** The weight of the sliding direction at combined slip ρ (in peaks), 0…1: 0 up to the peak. */
 export function slideWeight(rho: number): number {
+  // Stryker disable next-line EqualityOperator: at ρ = 1, u = 0 and the smoothstep 0·0·3 is the 0 returned here
   if (!(rho > 1)) return 0;
+  // Stryker disable next-line ArithmeticOperator: SLIDE_FULL − 1 = 1, and x/1 = x·1 exactly
   const u = (rho - 1) / (SLIDE_FULL - 1);
+  // Stryker disable next-line EqualityOperator: at u = 1 the smoothstep is 1·1·(3 − 2) = 1
   return u >= 1 ? 1 : u * u * (3 - 2 * u);
 }

@@ -73,7 +73,9 @@ export function netTorqueForSlip(s: CarState, cfg: CarConfig, x: StepContext, k:
   const floor = p.tyres.slipSpeedFloorMps;
   const circle = p.model.frictionCircle;
   const v = x.groundSpeed[k]!;
+  // Stryker disable next-line EqualityOperator: at v = ±0 only the sign of |v| = 0 changes, which is below the floor either way and adds as 0 (dt·|v|, the damping's fade 1 − |v|/floor)
   const av = v < 0 ? -v : v;
+  // Stryker disable next-line EqualityOperator: at |v| = floor both branches are the same number
   const d = av > floor ? av : floor;
   const sigmaT = SLIP_IO[0]!;
   const uT = sigmaT * d; // target slip velocity ω*·r − v, m/s
@@ -95,6 +97,7 @@ export function netTorqueForSlip(s: CarState, cfg: CarConfig, x: StepContext, k:
       const se = sigma * MF_IO.slopeRatio;
       const den0 = se + x.dt * av;
       const den1 = x.dt * floor;
+      // Stryker disable next-line EqualityOperator: at den0 = den1 both branches are the same number
       const den = den0 > den1 ? den0 : den1;
       gain = x.dt / den;
       qc = (se * q) / den;
@@ -118,6 +121,7 @@ export function netTorqueForSlip(s: CarState, cfg: CarConfig, x: StepContext, k:
     const cap2 = dN * dN - (circle ? fy * fy : 0);
     const cap = cap2 > 0 ? Math.sqrt(cap2) : 0;
     f = fc + kk * uT;
+    // Stryker disable next-line EqualityOperator: at f = ±cap the clamp gives the value it clamps
     f = f > cap ? cap : f < -cap ? -cap : f;
   } else {
     // The lecture tyre at s_x = C_t·σ*/μ with the lateral demand s_y (tyre.ts longForceN).
@@ -127,8 +131,10 @@ export function netTorqueForSlip(s: CarState, cfg: CarConfig, x: StepContext, k:
     if (circle) {
       const sy = x.lateralDemand[k]!;
       const m2 = sx * sx + sy * sy;
+      // Stryker disable next-line EqualityOperator: at |s|² = 1, √1 = 1 and F·s_x/1 = F·s_x
       f = m2 > 1 ? (fmax * sx) / Math.sqrt(m2) : fmax * sx;
     } else {
+      // Stryker disable next-line EqualityOperator: at s_x = ±1 the clamp gives the value it clamps
       f = fmax * (sx > 1 ? 1 : sx < -1 ? -1 : sx);
     }
   }

@@ -35,7 +35,9 @@ export function stageTcs(s: CarState, cfg: CarConfig, x: StepContext): void {
   const total = x.wheelTorque;
   // Only a drive the driver asks for: the engine's drag with the throttle released is left alone.
   if (total === 0 || !(x.throttle > 0)) return;
+  // Stryker disable next-line EqualityOperator: total = 0 has returned above, so total > 0 and total >= 0 agree
   const sd = total > 0 ? 1 : -1;
+  // Stryker disable next-line EqualityOperator: total = 0 has returned above, so total > 0 and total >= 0 agree
   const absT = total > 0 ? total : -total;
   const share = cfg.driveShare;
   const driveNm = x.driveNm;
@@ -46,20 +48,27 @@ export function stageTcs(s: CarState, cfg: CarConfig, x: StepContext): void {
   const floor = cfg.params.tyres.slipSpeedFloorMps;
   const iOverDt = cfg.wheelInertiaKgM2 / x.dt;
   let spinning = false;
+  // Stryker disable next-line EqualityOperator: the pass at k = 4 writes want[4] and spinSign[4], past the ends of 4-element Float64Arrays (ignored), and share[4] is undefined, so it stops at the continue
   for (let k = 0; k < WHEEL_COUNT; k++) {
     want[k] = 0;
     spinSign[k] = 0;
+    // Stryker disable next-line ConditionalExpression,EqualityOperator: an undriven wheel's want is never read (the loops below skip it); it can only set `spinning`, and undriven wheels exist only with driven shares of 0.5 (config.ts: rwd, fwd, awd with 0 or 1 to the front), where T·0.5/0.5 = T exactly, so the trim it starts gives x.driveNm = T·share back bit for bit
     if (!(share[k]! > 0)) continue;
     // A quick bound first: the tyre force at the target is at least −F_max (at least 0 on the
     // lecture tyre, whose force has the sign of its slip), so τ_want ≥ I/dt·(ω* − ω) − r·F_max
     // + τ_brake. A wheel whose torque is below that cannot pass the target this step.
     const v = x.groundSpeed[k]!;
+    // Stryker disable next-line ConditionalExpression,EqualityOperator,UnaryOperator: shortcut: the quick bound's speed becomes v, −v or the floor, each ≤ max(|v|, floor), so Sign(τ)·ω_quick ≤ Sign(τ)·ω* and the bound is lower or skipped, never higher; where it fires the long way gives the same want and Sign(ω*) (w ≥ low in floating point, ω* computed the same way)
     const d = v > floor ? v : v < -floor ? -v : floor;
     const have = sd * driveNm[k]!;
+    // Stryker disable next-line ArithmeticOperator: shortcut: v − σ*·d, or ·r for /r (r ≤ 1 m, the schema's range), give Sign(τ)·ω_quick ≤ Sign(τ)·ω*, a lower bound or none, and where the bound fires the long way gives the same want and Sign(ω*)
     const omQuick = (v + target * d) / r;
+    // Stryker disable next-line ConditionalExpression,ArithmeticOperator,BlockStatement: shortcut: sd = ±1, so ω·sd and ω/sd are the same number; never taking the bound sends the wheel the long way, which gives the same want and Sign(ω*) where the bound fires (w ≥ low in floating point)
     if (omQuick * sd > 0) {
       const fLow = x.mfTyre ? x.frictionN[k]! : 0;
+      // Stryker disable next-line ArithmeticOperator: shortcut: − τ_b for + τ_b lowers the bound (a brake torque is ≥ 0), and where a bound fires the long way gives the same want and Sign(ω*)
       const low = sd * iOverDt * (omQuick - s.wheelOmegaRadps[k]!) - r * fLow + brakeNm[k]!;
+      // Stryker disable next-line ConditionalExpression,EqualityOperator,BlockStatement: shortcut: at low = have, or with the bound never firing, the long way gives want = have too (w ≥ low in floating point: r·F_x ≥ −r·F_max, the same ω*) and Sign(ω*) = Sign(τ)
       if (low >= have) {
         want[k] = have;
         spinSign[k] = sd;
@@ -73,6 +82,7 @@ export function stageTcs(s: CarState, cfg: CarConfig, x: StepContext): void {
     const w = sd * (SLIP_IO[1]! + brakeNm[k]! * sg);
     spinSign[k] = sg;
     if (w < have) {
+      // Stryker disable next-line EqualityOperator: at w = ±0 both give a zero want, and a want of −0 divides, compares and subtracts as 0 below
       want[k] = w > 0 ? w : 0;
       spinning = true;
     } else {
@@ -82,7 +92,9 @@ export function stageTcs(s: CarState, cfg: CarConfig, x: StepContext): void {
   if (!spinning) return;
   const locked = cfg.params.drivetrain.differential === 'locked';
   if (locked) {
+    // Stryker disable next-line EqualityOperator: share[4] is undefined, so the pass at k = 4 stops at the continue
     for (let k = 0; k < WHEEL_COUNT; k += 2) {
+      // Stryker disable next-line ConditionalExpression,EqualityOperator: an undriven axle's two wants are 0, and pooled they stay 0
       if (!(share[k]! > 0)) continue;
       const pooled = 0.5 * (want[k]! + want[k + 1]!);
       want[k] = pooled;
@@ -90,24 +102,33 @@ export function stageTcs(s: CarState, cfg: CarConfig, x: StepContext): void {
     }
   }
   let need = 0;
+  // Stryker disable next-line EqualityOperator: share[4] is undefined, so the pass at k = 4 stops at the continue
   for (let k = 0; k < WHEEL_COUNT; k++) {
+    // Stryker disable next-line ConditionalExpression,EqualityOperator: an undriven wheel's q is 0/0 = NaN, and NaN > need is false
     if (!(share[k]! > 0)) continue;
     const q = want[k]! / share[k]!;
+    // Stryker disable next-line EqualityOperator: at q = need it assigns an equal value
     if (q > need) need = q;
   }
+  // Stryker disable next-line EqualityOperator: at need = |T| both branches are the same number
   const trimmed = need < absT ? need : absT;
   let active = 1 - trimmed / absT;
+  // Stryker disable next-line EqualityOperator: share[4] is undefined, so the pass at k = 4 stops at the continue
   for (let k = 0; k < WHEEL_COUNT; k++) {
+    // Stryker disable next-line ConditionalExpression,EqualityOperator: an undriven wheel gets Sign(τ)·T′·0, the ±0 of T's sign torques.ts and clutch.ts wrote (T·0), and extra = 0 − 0 brakes nothing
     if (!(share[k]! > 0)) continue;
     const dk = trimmed * share[k]!;
     driveNm[k] = sd * dk;
     const extra = dk - want[k]!;
+    // Stryker disable next-line EqualityOperator: at extra = 0 it adds 0 to the brake, and its share 0/dk (0, or NaN at dk = 0) is not above the activity (≥ 0)
     if (!locked && extra > 0 && spinSign[k] === sd) {
       brakeNm[k] = brakeNm[k]! + extra;
       const a = extra / dk;
+      // Stryker disable next-line EqualityOperator: at a = active it assigns an equal value
       if (a > active) active = a;
     }
   }
   x.wheelTorque = sd * trimmed;
+  // Stryker disable next-line ConditionalExpression,EqualityOperator: 0 ≤ active ≤ 1 always (0 ≤ T′ ≤ |T|, and extra ≤ dk as a want is ≥ 0), so the clamps never act
   s.tcsActive = active > 1 ? 1 : active < 0 ? 0 : active;
 }

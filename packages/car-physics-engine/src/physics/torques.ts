@@ -26,6 +26,7 @@ export function stageTorques(s: CarState, cfg: CarConfig, x: StepContext): void 
   // locked clutch I_w + its share of the engine's (clutch.ts); the aids may read it.
   const iw = cfg.wheelInertiaKgM2;
   const inertia = x.wheelInertia;
+  // Stryker disable next-line EqualityOperator: the pass at k = 4 writes past the end of a 4-element Float64Array, which ignores it
   for (let k = 0; k < WHEEL_COUNT; k++) inertia[k] = iw;
   if (x.spinning) {
     // An engine with inertia behind a clutch (clutch.ts, beyond the lecture).
@@ -47,6 +48,7 @@ function stageLectureDrive(s: CarState, cfg: CarConfig, x: StepContext): void {
   let wheelTorque = 0;
   if (p.model.drive === 'engine') {
     // τ_drive = τ_engine · x_g · x_d · n (lecture, engine force)
+    // Stryker disable next-line ConditionalExpression: in neutral the crank is at ±0 rpm, where the engine's torque u·τ_max·limiter − (1 − u)·τ_eb·0 is ≥ 0, and times the ratio 0 it is +0, the drive it had (for a finite spin; NaN spins make the step NaN anyway); the record x.engine is read only in gear
     if (ratio !== 0) {
       const engineIo = x.engine;
       engineIo.coupledRpm = coupledRpm;
@@ -60,6 +62,7 @@ function stageLectureDrive(s: CarState, cfg: CarConfig, x: StepContext): void {
     wheelTorque = dir * throttle * p.engine.constantForceN * p.wheels.radiusM;
   }
   const driveNm = x.driveNm;
+  // Stryker disable next-line EqualityOperator: the pass at k = 4 writes past the end of a 4-element Float64Array, which ignores it
   for (let k = 0; k < WHEEL_COUNT; k++) driveNm[k] = wheelTorque * cfg.driveShare[k]!;
   x.wheelTorque = wheelTorque;
 }
