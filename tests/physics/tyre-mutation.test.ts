@@ -346,3 +346,37 @@ describe('solveWheelOmega: the brake', () => {
     }
   });
 });
+
+describe('solveWheelOmega: exactly on the friction circle (|s| = 1)', () => {
+  // 0.6² + 0.8² rounds to exactly 1, so these wheels sit on the kink of F_x = μW·s_x/max(1, |s|).
+  // There the force is μW·s_x from either side, and the solver reports the gripping side's slope
+  // μW·a: the circle is the last point where the tyre grips (max(1, |s|) = 1).
+  it('held at rest on the circle: F(0) = μW·s_x(0) and the slope at rest the grip μW·a', () => {
+    // s_x(0) = −a·v = 0.6, s_y = 0.8; h(0) = −I/dt·ω0 + r·F(0) = 0.3·2400 = 720 ≤ τ_b.
+    const w = solve({ v: -1.2, om: 0, drive: 0, brake: 5000, sy: 0.8, circle: true });
+    expect(w.held).toBe(true);
+    expect(w.forceAtRestN).toBeCloseTo(4000 * 0.6, 9);
+    expect(w.slopeAtRestNPerMps).toBeCloseTo(4000 * 0.5, 9);
+    expect(w.slopeNPerMps).toBeCloseTo(4000 * 0.5, 9);
+  });
+
+  it('the linear root landing on the circle: ω = τ/(I/dt + r²·μW·a) = 0.6, the slope the grip', () => {
+    // r = 1, μW = 1, a = 1, I/dt = 1, v = 0, ω0 = 0, τ = 1.2: ω = 1.2/2 = 0.6, s_x = 0.6.
+    const w = wheel({ v: 0, om: 0, drive: 1.2, a: 1, load: 1, sy: 0.8, circle: true, iOverDt: 1 });
+    w.radiusM = 1;
+    solveWheelOmega(w);
+    expect(w.omegaOutRadps).toBeCloseTo(0.6, 12);
+    expect(w.slopeNPerMps).toBeCloseTo(1, 9);
+    expect(w.forceN).toBeCloseTo(0.6, 12);
+    expect(w.demand).toBeCloseTo(1, 12);
+  });
+  it('a slip so small that s_x² underflows: the demand is still |s_x| (straight on, no square root)', () => {
+    // ω0 = 1e-170 rad/s, v = 0: the gripping root ω = I/dt·ω0/(I/dt + r²·μW·a) and s_x = a·ω·r,
+    // about 2e-172, whose square is 0 in doubles.
+    const w = solve({ v: 0, om: 1e-170, drive: 0, circle: true });
+    const om = (I_DT * 1e-170) / (I_DT + R * R * 2000);
+    expect(w.omegaOutRadps / om).toBeCloseTo(1, 12);
+    expect(w.demand / (0.5 * om * R)).toBeCloseTo(1, 12);
+    expect(w.forceN / (2000 * om * R)).toBeCloseTo(1, 12);
+  });
+});
