@@ -738,3 +738,32 @@ describe('the slipping engine’s search: Newton on a piecewise-linear residual'
     expect(evals.n).toBeLessThanOrEqual(6);
   });
 });
+
+describe('a crossing below the launch band: no capacity, no lock', () => {
+  it('the engine idling, the gearbox passing it: the engine stays at idle', () => {
+    // Engine at idle (1000 rpm), off the throttle; the locked try's wheels end with the gearbox
+    // at 100 rad/s (955 rpm, below idle): the try asks τ_c = 0 − 200·(100 − 1000/K) ≈ +944 N·m
+    // of a capacity 700·0 (below idle), so it slips, σ = +1, and the engine alone stays at idle.
+    // The wheel solve after the slip ends the gearbox at 120 rad/s: the slip crossed zero, but
+    // at idle the clutch carries nothing, so it cannot lock the engine up to 120 rad/s.
+    const cfg = clutchCar();
+    const idle = 1000 / K;
+    const s = start(cfg);
+    s.gear = 1;
+    s.engineOmegaRadps = idle;
+    s.clutchShiftS = 0;
+    s.wheelOmegaRadps.fill(100 / G);
+    const x = createStepContext();
+    x.dt = 0.001;
+    x.throttle = 0;
+    x.wheelInertia.fill(cfg.wheelInertiaKgM2);
+    x.omega0.fill(100 / G);
+    stageEngineDrive(s, cfg, x);
+    clutchBeforeWheels(cfg, x);
+    expect(clutchAfterWheels(s, cfg, x)).toBe(true);
+    expect(x.clutch.sigma).toBe(1);
+    s.wheelOmegaRadps.fill(120 / G);
+    clutchEndStep(s, cfg, x);
+    expect(s.engineOmegaRadps).toBe(idle);
+  });
+});

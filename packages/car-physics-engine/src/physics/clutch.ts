@@ -48,6 +48,7 @@ interface ClutchIo {
   drivenRadps: number;
 }
 
+// Stryker disable next-line ObjectLiteral: every field of io is written before it is read (drivenSpin, launchFactor, the callers' io.engineRadps)
 const io: ClutchIo = { engineRadps: 0, launch: 0, launchSlope: 0, drivenRadps: 0 };
 
 /** Σ share_k·ω_k over the driven wheels, rad/s, into io.drivenRadps. */
@@ -63,6 +64,7 @@ export function startEngine(s: CarState, cfg: CarConfig): void {
   const ratio = cfg.overallRatioByGear[s.gear + 1] ?? 0;
   drivenSpin(s, cfg);
   const w = io.drivenRadps * ratio;
+  // Stryker disable next-line ConditionalExpression,EqualityOperator: in neutral w = ω̄·0 = ±0 is never above idle, and at w = idle both give idle
   s.engineOmegaRadps = ratio !== 0 && w > idle ? w : idle;
   s.clutchShiftS = 0;
   s.clutchSlipRpm = 0;
@@ -85,9 +87,11 @@ export function openClutch(s: CarState, cfg: CarConfig): void {
 /** The clutch's rpm factor at io.engineRadps into io.launch, its slope per rad/s into io.launchSlope. */
 function launchFactor(cfg: CarConfig): void {
   const f = (io.engineRadps * RADPS_TO_RPM - cfg.params.engine.idleRpm) / LAUNCH_BAND_RPM;
+  // Stryker disable next-line EqualityOperator: search cost: at f = 0 the factor is 0 either way; only its one-sided slope differs, which steers the slipping engine's Newton alone (same root)
   if (f <= 0) {
     io.launch = 0;
     io.launchSlope = 0;
+    // Stryker disable next-line EqualityOperator: search cost: at f = 1 the factor is 1 either way; only its one-sided slope differs, which steers the slipping engine's Newton alone (same root)
   } else if (f >= 1) {
     io.launch = 1;
     io.launchSlope = 0;
@@ -115,30 +119,37 @@ export function stageEngineDrive(s: CarState, cfg: CarConfig, x: StepContext): v
   evalEngineTorqueSlope(cfg, engineIo);
   const slope = engineIo.slopeNmPerRpm * RADPS_TO_RPM;
   let ramp = 1;
+  // Stryker disable next-line ConditionalExpression,EqualityOperator: a clock of 0 gives ramp = 1 − 0/T = 1 either way (T > 0 still guarded), and the clock is never below 0
   if (s.clutchShiftS > 0 && gb.shiftTimeS > 0) {
+    // Below 1 for a clock > 0; below 0 when the clock outlasts T (T shortened mid-shift).
     ramp = 1 - s.clutchShiftS / gb.shiftTimeS;
-    ramp = ramp < 0 ? 0 : ramp > 1 ? 1 : ramp;
+    // Stryker disable next-line EqualityOperator: at a ramp of 0 both give 0
+    ramp = ramp < 0 ? 0 : ramp;
   }
   cw.ratio = ratio;
   cw.engine0 = we;
   drivenSpin(s, cfg);
   cw.gearbox0 = io.drivenRadps * ratio;
   cw.torque0 = engineIo.torqueNm;
+  // Stryker disable next-line EqualityOperator: at a slope of ±0 both give a zero, which multiplies and adds as 0
   cw.slope = slope < 0 ? slope : 0;
   cw.capMax = gb.clutchMaxTorqueNm * ramp;
   cw.tried = ratio !== 0 && cw.capMax > 0;
+  // Stryker disable next-line BooleanLiteral: every path writes cw.locked again before clutchEndStep reads it (the hold writes true, slip() false)
   cw.locked = false;
   cw.trim = 1;
   const wheelTorque = cw.tried ? engineIo.torqueNm * ratio * gb.efficiency : 0;
   if (cw.tried) {
     // The locked try's inertia of the driven wheels, for the aids (refined after them).
     const iHat = p.engine.inertiaKgM2 - gb.efficiency * cw.slope * x.dt;
+    // Stryker disable next-line EqualityOperator: the pass at k = 4 reads driveShare[4], undefined, and writes past a 4-element Float64Array, which ignores it
     for (let k = 0; k < WHEEL_COUNT; k++) {
       const share = cfg.driveShare[k]!;
       if (share > 0) x.wheelInertia[k] = cfg.wheelInertiaKgM2 + share * ratio * ratio * iHat;
     }
   }
   const driveNm = x.driveNm;
+  // Stryker disable next-line EqualityOperator: the pass at k = 4 writes past a 4-element Float64Array, which ignores it
   for (let k = 0; k < WHEEL_COUNT; k++) driveNm[k] = wheelTorque * cfg.driveShare[k]!;
   cw.driveSum = wheelTorque;
   x.wheelTorque = wheelTorque;
@@ -158,8 +169,10 @@ export function clutchBeforeWheels(cfg: CarConfig, x: StepContext): void {
   let sum = 0;
   for (let k = 0; k < WHEEL_COUNT; k++) sum += x.driveNm[k]!;
   const trim = cw.driveSum !== 0 ? sum / cw.driveSum : 1;
+  // Stryker disable next-line EqualityOperator: at a trim of ±0 it keeps −0 rather than 0, which multiplies and adds as 0
   cw.trim = trim > 0 ? trim : 0;
   if (!cw.tried) {
+    // Stryker disable next-line EqualityOperator: without a try the capacity is 0 (neutral or fully open), so c = σ·0 and no crossing can lock: σ at equality changes nothing
     cw.sigma = cw.engine0 >= cw.gearbox0 ? 1 : -1;
     slip(cfg, x);
     return;
@@ -170,8 +183,10 @@ export function clutchBeforeWheels(cfg: CarConfig, x: StepContext): void {
   // The engine's lead over the gearbox, as a wheel spin (0 once locked): its momentum is shared
   // out as the same shift of every driven wheel's start spin, not a pull towards their mean.
   const lead = (cw.engine0 - cw.gearbox0) / g;
+  // Stryker disable next-line EqualityOperator: the pass at k = 4 reads driveShare[4], undefined, and writes past a 4-element Float64Array, which ignores it
   for (let k = 0; k < WHEEL_COUNT; k++) {
     const share = cfg.driveShare[k]!;
+    // Stryker disable next-line ConditionalExpression: an undriven wheel gets j = 0: the same inertia I_w and start spin + 0
     if (share === 0) continue;
     const j = share * g * g * iHat;
     const ik = iw + j;
@@ -203,9 +218,11 @@ export function clutchAfterWheels(s: CarState, cfg: CarConfig, x: StepContext): 
     cw.locked = true;
     return false;
   }
+  // Stryker disable next-line EqualityOperator: tc = 0 has held above (the capacity is ≥ 0), so tc is not 0 here
   cw.sigma = tc > 0 ? 1 : -1;
   copyWheels(x.omega0, spin0);
   const iw = cfg.wheelInertiaKgM2;
+  // Stryker disable next-line EqualityOperator: the pass at k = 4 writes past a 4-element Float64Array, which ignores it
   for (let k = 0; k < WHEEL_COUNT; k++) x.wheelInertia[k] = iw;
   slip(cfg, x);
   return true;
@@ -237,15 +254,22 @@ function slip(cfg: CarConfig, x: StepContext): void {
   evalEngineTorqueSlope(cfg, engineIo);
   // At idle the clutch carries nothing (its rpm factor is 0).
   const gIdle = iOverDt * (idle - w0) - trim * engineIo.torqueNm;
+  // Stryker disable next-line ConditionalExpression,EqualityOperator: the residual at idle is gIdle ≥ 0, so a search ends at or below idle, where the rpm factor and the drive are 0 and the end holds the engine at idle
   if (gIdle < 0) {
     // A root above idle: the torque is at most u·max(curve) + |C|, which brackets it.
     let top = 0;
     const ys = cfg.curveNm;
+    // Stryker disable next-line EqualityOperator: ys[n] is undefined and undefined > top is false; >= assigns an equal value
     for (let i = 0; i < ys.length; i++) if (ys[i]! > top) top = ys[i]!;
     let lo = idle;
+    // Stryker disable next-line EqualityOperator: at c = ±0 both give a zero
     let hi = w0 + (trim * x.throttle * top + (c < 0 ? -c : c)) / iOverDt;
+    // Stryker disable next-line ConditionalExpression,EqualityOperator: a rounding guard: with gIdle < 0, I/dt·(idle − ω_e) < trim·τ_e(idle) ≤ trim·u·max(curve), so hi > lo in exact arithmetic
     if (hi < lo) hi = lo;
-    om = w0 < lo ? lo : w0 > hi ? hi : w0;
+    // The start: ω_e, raised to idle; hi ≥ ω_e already (a sum ≥ 0 added to it).
+    // Stryker disable next-line ConditionalExpression,EqualityOperator: search cost: the start at idle or at ω_e below it, whose residual only moves lo (same root)
+    om = w0 < lo ? lo : w0;
+    // Stryker disable next-line EqualityOperator,UpdateOperator: search cost: the iteration cap, which the tolerances reach first (same root)
     for (let iter = 0; iter < 60; iter++) {
       engineIo.coupledRpm = om * RADPS_TO_RPM;
       evalEngineTorqueSlope(cfg, engineIo);
@@ -253,25 +277,33 @@ function slip(cfg: CarConfig, x: StepContext): void {
       launchFactor(cfg);
       const res = iOverDt * (om - w0) - trim * engineIo.torqueNm + c * io.launch;
       const der = iOverDt - trim * engineIo.slopeNmPerRpm * RADPS_TO_RPM + c * io.launchSlope;
+      // Stryker disable next-line ConditionalExpression: at a residual of 0 Newton's step is 0 and the stop below ends on the same ω
       if (res === 0) break;
+      // Stryker disable next-line EqualityOperator: a residual of 0 has stopped the search just above
       if (res > 0) hi = om;
       else lo = om;
       const scale = 1 + om;
+      // Stryker disable next-line ConditionalExpression,EqualityOperator,ArithmeticOperator: search cost: a Newton step on a slope ≤ 0, or a midpoint below lo, is bisected by the bracket's guard (same root)
       let next = der > 0 ? om - res / der : 0.5 * (lo + hi);
       // The residual is piecewise linear: Newton is exact within a segment, so from the root
       // its step is a rounding's. Stop on it before the bracket's guard: that step can land on
       // the end just moved to om, which the guard would bisect away.
+      // Stryker disable next-line EqualityOperator,ArithmeticOperator: search cost: a step measured too long only skips the stop on Newton's step (same root, more steps)
       let step = next > om ? next - om : om - next;
+      // Stryker disable next-line EqualityOperator,ArithmeticOperator: search cost: the Newton stop, stricter or looser by its scale (same root to the tolerance)
       if (step <= 1e-12 * scale) {
         om = next;
         break;
       }
       // Bisect when Newton leaves the bracket (a kink between).
+      // Stryker disable next-line ConditionalExpression,EqualityOperator: search cost: the bracket's guard, stronger or weaker; each iterate still moves an end by its residual's sign (same root)
       if (!(next > lo && next < hi)) {
         next = 0.5 * (lo + hi);
+        // Stryker disable next-line EqualityOperator,ArithmeticOperator: search cost: the bisection's step, read only by the stop below (same root, more steps)
         step = next > om ? next - om : om - next;
       }
       om = next;
+      // Stryker disable next-line ConditionalExpression,LogicalOperator,EqualityOperator,ArithmeticOperator: search cost: the stops after a bisection, stricter or gone; Newton's own stop ends the search (same root)
       if (step <= 1e-12 * scale || hi - lo <= 1e-12 * scale) break;
     }
   }
@@ -279,11 +311,13 @@ function slip(cfg: CarConfig, x: StepContext): void {
   launchFactor(cfg);
   const tc = c * io.launch;
   cw.engineOut = om;
+  // Stryker disable next-line BooleanLiteral: every path writes cw.locked again before clutchEndStep reads it (the hold writes true, slip() false)
   cw.locked = false;
   // Power into the gearbox τ_c·ω_g ≥ 0: the engine drives the wheels, through the efficiency.
   const eta = tc * cw.gearbox0 >= 0 ? p.gearbox.efficiency : 1;
   const wheelTorque = g * tc * eta;
   const driveNm = x.driveNm;
+  // Stryker disable next-line EqualityOperator: the pass at k = 4 writes past a 4-element Float64Array, which ignores it
   for (let k = 0; k < WHEEL_COUNT; k++) driveNm[k] = wheelTorque * cfg.driveShare[k]!;
   x.wheelTorque = wheelTorque;
 }
@@ -310,6 +344,7 @@ export function clutchEndStep(s: CarState, cfg: CarConfig, x: StepContext): void
     // The slip crossed zero: the clutch grabs and locks, as the brake does, if it can carry a
     // torque at that speed at all; fully open (a shift's first step) or below its launch band,
     // the engine keeps its own speed and passes the gearbox's.
+    // Stryker disable next-line ConditionalExpression,EqualityOperator: in neutral σ = +1 and the engine ≥ idle > 0 = G·ω̄, so no crossing; σ is ±1; at we = wg both give wg
     if (g !== 0 && (cw.sigma > 0 ? we < wg : we > wg)) {
       io.engineRadps = we;
       launchFactor(cfg);
@@ -317,9 +352,12 @@ export function clutchEndStep(s: CarState, cfg: CarConfig, x: StepContext): void
     }
   }
   const idle = p.engine.idleRpm / RADPS_TO_RPM;
+  // Stryker disable next-line EqualityOperator: at an engine speed of idle both give idle
   s.engineOmegaRadps = we > idle ? we : idle;
+  // Stryker disable next-line ConditionalExpression,EqualityOperator: a clock of 0 gives max(0 − dt, 0) = 0 again
   if (s.clutchShiftS > 0) {
     const left = s.clutchShiftS - x.dt;
+    // Stryker disable next-line EqualityOperator: at a time left of 0 both give 0
     s.clutchShiftS = left > 0 ? left : 0;
   }
 }
