@@ -646,3 +646,60 @@ describe('solveAxle: more closed forms', () => {
     }
   });
 });
+
+describe('solveAxle: the tyres exactly on their kinks, and the secant’s threshold', () => {
+  // A tyre exactly at its limit still grips: the saturated branch starts past it, so the force
+  // and the slope at ω = 0 are the linear ones there (F = μW·s_x with s_x = −a·v, slope μW·a
+  // per m/s; the MF tyre's f_c + k·u at |F| = cap, slope k).
+  it('the lecture tyre at |s| = 1 at rest: straight on (s_x = ±1) and with s_y (0.6² + 0.8² = 1)', () => {
+    for (const circle of [false, true]) {
+      const cfg = axleCar('locked', circle);
+      // v = ∓2, a = 0.5: s_x(0) = ±1.
+      const { s, x } = setUp(cfg, 1, { v: -2, om: 0, drive: 0 }, { v: 2, om: 0, drive: 0 });
+      solveAxle(s, cfg, x, 1);
+      expect(x.restForce[2]).toBeCloseTo(4000, 9);
+      expect(x.restForce[3]).toBeCloseTo(-4000, 9);
+      expect(x.restSlope[2]).toBeCloseTo(2000, 9);
+      expect(x.restSlope[3]).toBeCloseTo(2000, 9);
+    }
+    const cfg = axleCar('locked', true);
+    // v = ∓1.2: s_x(0) = ±0.6, s_y = 0.8, |s|² = 1 to the bit.
+    const { s, x } = setUp(
+      cfg,
+      1,
+      { v: -1.2, om: 0, drive: 0, sy: 0.8 },
+      { v: 1.2, om: 0, drive: 0, sy: 0.8 },
+    );
+    solveAxle(s, cfg, x, 1);
+    expect(x.restForce[2]).toBeCloseTo(2400, 9);
+    expect(x.restForce[3]).toBeCloseTo(-2400, 9);
+    expect(x.restSlope[2]).toBeCloseTo(2000, 9);
+    expect(x.restSlope[3]).toBeCloseTo(2000, 9);
+  });
+
+  it('the MF tyre exactly at its cap at rest: F = ±cap, the slope still k', () => {
+    const cfg = axleCar('locked');
+    // f_c = 0, k = 2000, v = ∓2: f(0) = ±4000 = ±cap.
+    const { s, x } = setUp(cfg, 1, { v: -2, om: 0, drive: 0 }, { v: 2, om: 0, drive: 0 }, true);
+    solveAxle(s, cfg, x, 1);
+    expect(x.restForce[2]).toBe(4000);
+    expect(x.restForce[3]).toBe(-4000);
+    expect(x.restSlope[2]).toBeCloseTo(2000, 9);
+    expect(x.restSlope[3]).toBeCloseTo(2000, 9);
+  });
+
+  it('at |u| = 1e-9 exactly the stiffness is the tangent, not the secant F/u', () => {
+    // A pair held at ω = 0 by its brakes, ground speeds ∓1e-9: u = ±1e-9 to the bit. With an
+    // offset f_c = 10 N (no relaxation) the secant would be (10 + k·u)/u ≈ 1e10; the tangent is k.
+    const cfg = axleCar('locked');
+    for (const sgn of [1, -1]) {
+      const t1: Tyre = { v: -sgn * 1e-9, om: 0, drive: 0, brake: 1e5, fc: 10, k: 1500 };
+      const t2: Tyre = { v: sgn * 1e-9, om: 0, drive: 0, brake: 1e5, fc: 10, k: 2500 };
+      const { s, x } = setUp(cfg, 1, t1, t2, true);
+      solveAxle(s, cfg, x, 1);
+      expect(s.wheelOmegaRadps[2]).toBe(0);
+      expect(x.longC[2]).toBeCloseTo(1500, 6);
+      expect(x.longC[3]).toBeCloseTo(2500, 6);
+    }
+  });
+});

@@ -57,7 +57,9 @@ function tyreForce(x: StepContext, k: number): void {
   const sy = x.sySlip[k]!;
   const sy2 = sy * sy;
   const m2 = sx * sx + sy2;
+  // Stryker disable next-line ConditionalExpression: the shortcut for a tyre sliding straight on: the general branch gives μW·s_x/√(s_x²) = ±μW (√(x²) = |x| in IEEE arithmetic) and the slope μW·a·r·0/… = 0, the same numbers
   if (sy2 === 0 && !(m2 <= 1)) {
+    // Stryker disable next-line EqualityOperator: sliding straight on, |s_x| > 1 here, so s_x ≠ 0
     io[0] = sx > 0 ? fmax : -fmax;
     io[1] = 0;
   } else if (m2 > 1) {
@@ -105,20 +107,29 @@ export function solveAxle(s: CarState, cfg: CarConfig, x: StepContext, axle: num
   if (tb > 0 && h0 <= tb && h0 >= -tb) {
     held = true;
   } else {
+    // Stryker disable next-line ConditionalExpression,EqualityOperator,UnaryOperator: `forward` is read only with a brake (after a `tb > 0` test) that does not hold, |h0| > τ_b: there h0 < −τ_b, h0 ≤ −τ_b and h0 < +τ_b agree
     const forward = !(tb > 0) || h0 < -tb;
+    // Stryker disable next-line ConditionalExpression,EqualityOperator: without a brake τ_b = 0 (never negative), and base ± 0 is base
     const rhs = base + (tb > 0 ? (forward ? -tb : tb) : 0);
     // Bracket: |ΣF| ≤ Σ F_max (the MF cap or μ·W).
     const fm = x.mfTyre ? x.mfCap[k1]! + x.mfCap[k2]! : x.fmaxN[k1]! + x.fmaxN[k2]!;
     const two = 2 * iOverDt;
     let lo = (rhs - r * fm) / two;
     let hi = (rhs + r * fm) / two;
+    // Stryker disable next-line ConditionalExpression,EqualityOperator: search cost: the clamp at 0 only narrows a bracket around a root strictly above 0 (20,000 axles, same root to 1e-8; equivalent-mutants.md)
     if (tb > 0 && forward && lo < 0) lo = 0;
+    // Stryker disable next-line ConditionalExpression,EqualityOperator: search cost: the clamp at 0 only narrows a bracket around a root strictly below 0 (20,000 axles, same root to 1e-8)
     if (tb > 0 && !forward && hi > 0) hi = 0;
+    // Stryker disable next-line ConditionalExpression,EqualityOperator: never true: unbraked r·ΣF_max ≥ 0; braked forward h(0) < −τ_b gives rhs > r·ΣF(0) ≥ −r·ΣF_max, so hi > 0 = lo; reversing the mirror (dead code)
     if (hi < lo) hi = lo;
     om = 0.5 * (w01 + w02);
+    // Stryker disable ConditionalExpression,EqualityOperator: at om = lo or hi the clamp assigns the same value; search cost: a start above hi left unclamped is bisected at once (20,000 axles, same root)
     if (om < lo) om = lo;
     else if (om > hi) om = hi;
+    // Stryker restore ConditionalExpression,EqualityOperator
+    // Stryker disable next-line ArithmeticOperator: search cost: the first step's limit for the halving test (20,000 axles, same root to 1e-8)
     let lastStep = hi - lo;
+    // Stryker disable next-line EqualityOperator,UpdateOperator: search cost: the iteration cap, which the tolerances reach first (20,000 axles, same root to 1e-8)
     for (let iter = 0; iter < 60; iter++) {
       io[2] = om;
       tyreForce(x, k1);
@@ -127,23 +138,31 @@ export function solveAxle(s: CarState, cfg: CarConfig, x: StepContext, axle: num
       tyreForce(x, k2);
       g += r * io[0]!;
       slope += r * io[1]!;
+      // Stryker disable next-line ConditionalExpression: g = 0 gives dOm = 0, and the converged branch below subtracts 0 and stops
       if (g === 0) break;
+      // Stryker disable next-line EqualityOperator: g = 0 has stopped at the `g === 0` test
       if (g > 0) hi = om;
       else lo = om;
       const dOm = g / slope;
+      // Stryker disable next-line ConditionalExpression,EqualityOperator,UnaryOperator: search cost: the tolerance's scale 1 + |ω| for ω < 0, smaller or negative (no early stop; the bracket's test ends it); 20,000 axles
       const scale = 1 + (om < 0 ? -om : om);
+      // Stryker disable next-line EqualityOperator,ArithmeticOperator: search cost: a stricter Newton stop (20,000 axles, same root to 1e-8)
       if (dOm <= 1e-9 * scale && dOm >= -1e-9 * scale) {
         om -= dOm;
         break;
       }
       let next = om - dOm;
+      // Stryker disable next-line LogicalOperator,ConditionalExpression,EqualityOperator,UnaryOperator: search cost: the bisection guard, weaker or stronger (its mutants that change the answer, 3,000 to 5,000 of 20,000 axles, are killed); same root to 1e-8
       if (!(next > lo && next < hi) || 2 * (dOm < 0 ? -dOm : dOm) > lastStep) {
         next = 0.5 * (lo + hi);
       }
+      // Stryker disable next-line ConditionalExpression,EqualityOperator,ArithmeticOperator: search cost: the last step's size, read only by the halving test (20,000 axles, same root to 1e-8)
       lastStep = next > om ? next - om : om - next;
       om = next;
+      // Stryker disable next-line ConditionalExpression,EqualityOperator,ArithmeticOperator: search cost: the bracket's stop, stricter or gone (Newton's stop or the cap ends it); 20,000 axles, same root
       if (hi - lo <= 1e-13 * scale) break;
     }
+    // Stryker disable next-line ConditionalExpression,EqualityOperator: a guard that never acted: the bracket is clamped at 0 and Newton's last step is below 1e-9·(1 + |ω|); no test and none of 12,000 pairs braked within 1e-15..1e-9 of their hold crossed 0
     if (tb > 0 && (forward ? om < 0 : om > 0)) om = 0;
   }
 
@@ -158,14 +177,18 @@ export function solveAxle(s: CarState, cfg: CarConfig, x: StepContext, axle: num
   const f2 = io[0]!;
   const d2 = io[1]!;
   if (!held && p.drivetrain.differential === 'limitedSlip') {
+    // Stryker disable next-line ConditionalExpression,EqualityOperator: differ only at a spin of exactly 0, which a brake that does not hold never leaves (the root is strictly on its side), and without a brake the term is ±0
     const b1 = x.brakeNm[k1]! * (om > 0 ? 1 : om < 0 ? -1 : 0);
+    // Stryker disable next-line ConditionalExpression,EqualityOperator: differ only at a spin of exactly 0, which a brake that does not hold never leaves (the root is strictly on its side), and without a brake the term is ±0
     const b2 = x.brakeNm[k2]! * (om > 0 ? 1 : om < 0 ? -1 : 0);
     const t1 = iOverDt * (om - w01) + r * f1 + b1;
     const t2 = iOverDt * (om - w02) + r * f2 + b2;
     const diff = t1 - t2;
+    // Stryker disable next-line EqualityOperator: |±0| is 0 either way
     const bound = p.drivetrain.lsdPreloadNm + p.drivetrain.lsdLockingRatio * (tIn < 0 ? -tIn : tIn);
     if (diff > bound || diff < -bound) {
       // The clutches slip: they carry their bound, from the faster wheel to the slower.
+      // Stryker disable next-line EqualityOperator: |diff| > bound ≥ 0 here, so diff ≠ 0
       const half = 0.5 * (diff > 0 ? bound : -bound);
       x.driveNm[k1] = 0.5 * tIn + half;
       x.driveNm[k2] = 0.5 * tIn - half;
@@ -174,6 +197,7 @@ export function solveAxle(s: CarState, cfg: CarConfig, x: StepContext, axle: num
     x.driveNm[k1] = t1;
     x.driveNm[k2] = t2;
   } else if (!held) {
+    // Stryker disable next-line ConditionalExpression,EqualityOperator: differ only at a spin of exactly 0, which a brake that does not hold never leaves (the root is strictly on its side), and without a brake the term is ±0
     x.driveNm[k1] = iOverDt * (om - w01) + r * f1 + x.brakeNm[k1]! * (om > 0 ? 1 : om < 0 ? -1 : 0);
     x.driveNm[k2] = tIn - x.driveNm[k1]!;
   }
@@ -209,6 +233,7 @@ export function solveAxle(s: CarState, cfg: CarConfig, x: StepContext, axle: num
       const l1 = x.lateralDemand[k1]!;
       const l2 = x.lateralDemand[k2]!;
       s.gripDemand[k1] = l1 < 0 ? -l1 : l1;
+      // Stryker disable next-line EqualityOperator: |±0| is 0 either way
       s.gripDemand[k2] = l2 < 0 ? -l2 : l2;
     }
   }
