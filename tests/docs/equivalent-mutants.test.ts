@@ -64,6 +64,18 @@ describe('scripts/equivalent-mutants.mjs reads the marks', () => {
     expect(r.marks[0]!.reason).toBe(REASON);
   });
 
+  it('a block comment inside a line marks the code after it on that line', () => {
+    const r = marksIn(
+      'a.ts',
+      [
+        `else if (/* Stryker disable next-line ConditionalExpression: ${REASON} */ v ===`,
+        '  undefined)',
+      ].join('\n'),
+    );
+    expect(r.errors).toEqual([]);
+    expect(r.marks.map((m) => [m.line, m.code])).toEqual([[1, 'v === undefined)']]);
+  });
+
   it('a block runs from the line after its disable to its restore', () => {
     const r = marksIn(
       'a.ts',
