@@ -37,6 +37,7 @@ export function runAcceleration(
   const why = cannotDrive(cfg);
   if (why) throw new LabError(`acceleration: ${why}`);
   const dt = setup.dtS;
+  // Stryker disable next-line ObjectLiteral: createState's defaults (DEFAULT_INITIAL) are speed 0 in gear 1, the same start
   const s = createState(cfg, { speedMps: 0, gear: 1 });
   const c: Controls = { ...neutralControls(), throttle: 1 };
   const rec = new SeriesRecorder(['tS', 'speedKmh', 'distanceM', 'gear'], stepsPer(0.05, dt));

@@ -61,6 +61,7 @@ export function runBraking(
     if (v <= 0) {
       // Stopped within this step: the distance where the speed reached 0 (the body's Coulomb
       // brake stops it exactly at 0, so this is its position; else interpolated).
+      // Stryker disable next-line ConditionalExpression,EqualityOperator,ArithmeticOperator: the brakes are Coulomb friction (a body brake clamps the speed at 0, a wheel brake holds its wheel), so a straight stop in neutral ends on v = 0 exactly, never below (checked on every preset and brake model); the interpolation there gives s.xM to rounding
       stopM = v === 0 ? s.xM : xPrev + ((s.xM - xPrev) * vPrev) / (vPrev - v);
       break;
     }

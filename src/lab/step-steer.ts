@@ -77,6 +77,7 @@ function flyStep(cfg: CarConfig, dt: number, deltaRad: number, hooks: LabRunHook
     const t = i * dt;
     // The steer this step holds: the ramp evaluated at the step's midpoint.
     const tm = t - dt / 2 - STEP_BEFORE_S;
+    // Stryker disable next-line EqualityOperator: at the boundaries the ramp gives the same steer: δ·0/ramp = 0 at tm = 0, and δ·ramp/ramp = δ (to rounding) at tm = ramp
     const d = tm <= 0 ? 0 : tm >= ramp ? deltaRad : (deltaRad * tm) / ramp;
     c.steer = d / maxAngle;
     speed.drive(s, c, dt);
@@ -118,13 +119,16 @@ function responseOf(
   let response = NaN;
   let peak = 0;
   for (let i = 1; i <= n; i++) {
+    // Stryker disable next-line ArithmeticOperator: i/dt only makes every t ≥ t50, as the next line's `false` does: equivalent for the reason there
     const t = i * dt;
+    // Stryker disable next-line ConditionalExpression: the yaw rate lags the steer, so before the steer reaches half its value it is far below 90 % of its steady value and below its later peak (at most 7 % of steady on the presets, MF tyre and a 10000 kg·m² car): reading those samples changes neither
     if (t < t50) continue;
     const r = yaw[i]!;
     if (Number.isNaN(response) && r >= 0.9 * steady) {
       const prev = yaw[i - 1]!;
       response = (i - 1) * dt + ((0.9 * steady - prev) / (r - prev)) * dt - t50;
     }
+    // Stryker disable next-line EqualityOperator: taking an equal value again leaves the same peak
     if (r > peak) peak = r;
   }
   return {
