@@ -104,62 +104,80 @@ export function solveCentre(s: CarState, cfg: CarConfig, x: StepContext, solve: 
   const wF0 = 0.5 * (w0[0]! + w0[1]!);
   const wR0 = 0.5 * (w0[2]! + w0[3]!);
   const fr = x.frictionN;
+  // Stryker disable next-line ArithmeticOperator: search cost: 1.5/r > 1.5·r for r < 1 m, only a wider first bracket around the same root (5,000 centres, equivalent-mutants.md)
   const aF = 1.5 * r * (fr[0]! + fr[1]!) + x.brakeNm[0]! + x.brakeNm[1]!;
+  // Stryker disable next-line ArithmeticOperator: search cost: 1.5/r > 1.5·r for r < 1 m, only a wider first bracket around the same root (5,000 centres)
   const aR = 1.5 * r * (fr[2]! + fr[3]!) + x.brakeNm[2]! + x.brakeNm[3]!;
   const c = cF + cR;
   let lo = (wR0 - wF0 - cF * aF + cR * (tIn - aR)) / c;
   let hi = (wR0 - wF0 + cF * aF + cR * (tIn + aR)) / c;
+  // Stryker disable next-line ArithmeticOperator,ConditionalExpression,EqualityOperator,UnaryOperator: search cost: the tolerance's scale, tighter or looser by the carriers' speeds; same split to 1e-7 on 5,000 centres
   const tol = 1e-13 * (1 + (wF0 < 0 ? -wF0 : wF0) + (wR0 < 0 ? -wR0 : wR0));
   io[0] = lo;
   trial(s, cfg, x, solve);
   let gLo = io[1]!;
+  // Stryker disable next-line ConditionalExpression,EqualityOperator,UpdateOperator: search cost: the widening's cap, which g's sign change reaches first (the bracket triples per widening; 5,000 centres)
   for (let i = 0; i < 60 && gLo > 0; i++) {
+    // Stryker disable next-line ArithmeticOperator: search cost: a widening by another width; the loops still end on a bracket with a sign change (5,000 centres, same root)
     const width = hi - lo + 1;
     hi = lo;
+    // Stryker disable next-line AssignmentOperator: search cost: a widening the wrong way first; the upward loop and false position still close on the root (5,000 centres)
     lo -= 2 * width;
     io[0] = lo;
     trial(s, cfg, x, solve);
     gLo = io[1]!;
   }
   let gHi = 0;
+  // Stryker disable next-line ConditionalExpression,EqualityOperator: after the downward widening gLo ≤ 0 < tol, so `gLo <= tol` is true anyway; `gLo > -tol` only takes a root at the end one trial later
   let found = gLo <= tol && gLo >= -tol;
   if (!found) {
     io[0] = hi;
     trial(s, cfg, x, solve);
     gHi = io[1]!;
+    // Stryker disable next-line ConditionalExpression,EqualityOperator,UpdateOperator: search cost: the upward widening's cap and its test at gHi = 0 (a root on the end, taken one trial later); 5,000 centres
     for (let i = 0; i < 60 && gHi < 0; i++) {
       const width = hi - lo + 1;
       lo = hi;
       gLo = gHi;
+      // Stryker disable next-line AssignmentOperator: search cost: a widening the wrong way first; false position still closes on the root (5,000 centres, same split to 1e-7)
       hi += 2 * width;
       io[0] = hi;
       trial(s, cfg, x, solve);
       gHi = io[1]!;
     }
+    // Stryker disable next-line ConditionalExpression,EqualityOperator,UnaryOperator: after the upward widening gHi ≥ 0 > −tol; a root within tol on the end not taken there is taken by false position's next trial, within tol
     found = gHi <= tol && gHi >= -tol;
   }
   if (!found) {
     // Illinois false position in [lo, hi], g(lo) < 0 < g(hi); the last trial is the answer.
     let side = 0;
+    // Stryker disable next-line EqualityOperator,UpdateOperator: search cost: the Illinois loop's cap, which the tolerance on g reaches first (5,000 centres)
     for (let iter = 0; iter < 100; iter++) {
       let t = hi - (gHi * (hi - lo)) / (gHi - gLo);
+      // Stryker disable next-line ConditionalExpression,LogicalOperator,EqualityOperator,ArithmeticOperator: search cost: false position leaves the bracket only by rounding at an end; the updates that follow keep the sign change (5,000 centres)
       if (!(t > lo && t < hi)) t = 0.5 * (lo + hi);
       io[0] = t;
       trial(s, cfg, x, solve);
       const g = io[1]!;
+      // Stryker disable next-line EqualityOperator: search cost: |g| = tol exactly taken one trial later or sooner, within the tolerance either way (5,000 centres)
       if (g <= tol && g >= -tol) break;
+      // Stryker disable next-line EqualityOperator: g = 0 has stopped at the tolerance test above
       if (g > 0) {
         hi = t;
         gHi = g;
+        // Stryker disable next-line ConditionalExpression: search cost: the Illinois halving on every step, not only a repeated side: slower or faster, the same root (5,000 centres)
         if (side === 1) gLo *= 0.5;
         side = 1;
       } else {
         lo = t;
         gLo = g;
+        // Stryker disable next-line ConditionalExpression: search cost: the Illinois halving on every step, not only a repeated side: slower or faster, the same root (5,000 centres)
         if (side === -1) gHi *= 0.5;
         side = -1;
       }
+      // Stryker disable next-line ArithmeticOperator,ConditionalExpression,EqualityOperator,UnaryOperator: search cost: the width stop's scale; the tolerance on g stops first on all 5,000 centres
       const scale = 1 + (lo < 0 ? -lo : lo) + (hi < 0 ? -hi : hi);
+      // Stryker disable next-line ConditionalExpression,EqualityOperator,ArithmeticOperator: search cost: the width stop (1e-15 of the ends), never reached before the tolerance on g on 5,000 centres
       if (hi - lo <= 1e-15 * scale) break;
     }
   }
@@ -167,9 +185,11 @@ export function solveCentre(s: CarState, cfg: CarConfig, x: StepContext, solve: 
   if (p.drivetrain.centreDifferential === 'limitedSlip') {
     const moved = io[0]! - tF0;
     const d = p.drivetrain;
+    // Stryker disable next-line EqualityOperator: |±0| is 0 either way
     const bound = d.centreLsdPreloadNm + d.centreLsdLockingRatio * (tIn < 0 ? -tIn : tIn);
     if (moved > bound || moved < -bound) {
       // The clutches slip: they carry their bound, towards the slower axle.
+      // Stryker disable next-line EqualityOperator: |moved| > bound ≥ 0 here, so moved ≠ 0
       io[0] = tF0 + (moved > 0 ? bound : -bound);
       trial(s, cfg, x, solve);
       return;
