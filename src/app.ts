@@ -10,21 +10,16 @@
  *    are the only ways to stop and start it, and each is announced to `onLoop` listeners
  *    (the telemetry follows them; views only draw);
  *  - the car's state is the physics step's.
- * Other parts of the page plug in through a small API:
- *  - `onStep(fn)`: after every physics step (1 kHz by default), with the state; record here.
- *  - `onFrame(fn)`: after every drawn frame; redraw charts here (at a lower rate).
- *  - `onReset(fn)`, `onLoop(fn)`: after a reset; on pause, resume and single steps.
- *  - `onRecordingStart(fn)`: a new recording starts (reset, setup change): step index 0 is
- *    the car's state now.
- *  - `onSeek(fn)`: the replay restored the car to the state after `stepIndex` steps of the
- *    recording (a keyframe index, src/sim/keyframes.ts); a listener that follows the recording
- *    (a shadow car) restores its own state at that index, then follows the steps re-simulated
- *    from there through `onStep` like any other steps.
- *  - `onInputAction(fn)`: after the App ran a one-shot key, gamepad or touch action (the
- *    equation inspector's key, which the App leaves to its panel).
- * Replay (`app.replay`, src/sim/replay.ts): in its "replay" mode the steps take their controls
- * from the recording instead of the input and the recording is not extended; play and pause
- * are the loop's `resume()` and `pause()`, `stepFrame()` steps it one frame forward.
+ * Other parts of the page plug in through a small API, whose listener lists are ./app-events
+ * (what each event means is said there; each returns its unsubscribe function):
+ *  - `onStep(fn)`: after every physics step; `onFrame(fn)`: after every drawn frame;
+ *  - `onReset(fn)`, `onLoop(fn)`: after a reset; on pause, resume and single steps;
+ *  - `onRecordingStart(fn)`, `onSeek(fn)`: a new recording starts; the replay jumped;
+ *  - `onInputAction(fn)`: after the App ran a one-shot key, gamepad or touch action.
+ * The recording and its replay (`app.recording`, `app.replay`) are the drive session's
+ * (./app-session): `loadRecording`, `enterReplay`, `driveFromHere`, `seekReplay`, `replayMode`,
+ * `replayAtEnd`, `replaySpeed` and `keyframeEverySteps` reach it; play and pause are the
+ * loop's `resume()` and `pause()`, `stepFrame()` steps the replay one frame forward.
  * `app.state` and `app.controls` are the same objects for the App's whole life (a reset
  * rewrites them in place), so a listener may keep references to them.
  */
@@ -54,7 +49,6 @@ import {
   type InitialState,
   LIMITER_BAND_RPM,
   neutralControls,
-  ScenarioRun,
   step,
   writeSnapshot,
 } from 'car-physics-engine/model';
@@ -67,17 +61,18 @@ import { Renderer } from './render/renderer';
 import { ACTIONS } from './ui/actions';
 import { HelpOverlay } from './ui/help-overlay';
 import { type SetupChange, SetupStore } from './setup/setup-store';
-import { DriveRecording } from './sim/drive-recording';
-import { Replay, type ReplayMode } from './sim/replay';
+import type { DriveRecording } from './sim/drive-recording';
+import type { Replay, ReplayMode } from './sim/replay';
 import type { ViewLayer } from './render/view-layer';
 import type { LapSessionHost, ReplayBarHost, ShadowCarsHost } from './ui/session-hosts';
 import { quantizeControls } from './sim/control-stream';
-import { type SetupFile, setupToObject } from './setup/setup-codec';
-import { setupOf } from './setup/setup-core';
+import type { SetupFile } from './setup/setup-codec';
 import type { AppElements, AppEnv, AppOptions, FrameInfo, FrameListener } from './app-types';
+import { AppEvents } from './app-events';
 import { attachPageEvents } from './app-page-events';
+import { DriveSession } from './app-session';
 import type { LoopEvent, StepListener } from './app-types';
-import { ordinal, subscribe } from './app-util';
+import { ordinal } from './app-util';
 
 export type * from './app-types';
 
@@ -131,13 +126,8 @@ export class App implements ReplayBarHost, LapSessionHost, ShadowCarsHost {
   private readonly start0: InitialState;
   private readonly win: Window;
   private readonly now: () => number;
-  private readonly stepListeners: StepListener[] = [];
-  private readonly frameListeners: FrameListener[] = [];
-  private readonly resetListeners: (() => void)[] = [];
-  private readonly loopListeners: ((e: LoopEvent) => void)[] = [];
-  private readonly recordingListeners: ((from: Readonly<InitialState>) => void)[] = [];
-  private readonly seekListeners: ((stepIndex: number) => void)[] = [];
-  private readonly actionListeners: ((action: InputAction) => void)[] = [];
+  /** The listeners of the App's events (./app-events). */
+  private readonly events = new AppEvents();
   private readonly view: FrameView;
   private readonly frameInfo: FrameInfo = {
     nowMs: 0,
@@ -147,12 +137,11 @@ export class App implements ReplayBarHost, LapSessionHost, ShadowCarsHost {
     workMs: 0,
     chartRate: 1,
   };
-  /**
-   * The drive since the last reset or setup change, as a scenario the CLI reproduces bit for
-   * bit (src/sim/drive-recording.ts; the hook's `run.scenario()`).
-   */
-  readonly recording = new DriveRecording();
-  /** The replay of the recording (modes live and replay, the transport, keyframes). */
+  /** The recording and its replay (./app-session). */
+  private readonly session: DriveSession;
+  /** The drive since the last reset or setup change (the session's; ./app-session). */
+  readonly recording: DriveRecording;
+  /** The replay of the recording (the session's; ./app-session). */
   readonly replay: Replay;
   private simSinceDrawS = 0;
   private rafId = 0;
@@ -173,19 +162,22 @@ export class App implements ReplayBarHost, LapSessionHost, ShadowCarsHost {
     this.state = createState(this.cfgValue, this.start0);
     this.view = new FrameView(this.state, this.cfgValue);
     this.loop = new FixedStepLoop({ dtS: DEFAULT_DT_S, ...options.loop });
-    this.replay = new Replay({
+    this.session = new DriveSession({
+      setup: this.setup,
       state: this.state,
       controls: this.controls,
-      recording: this.recording,
+      loop: this.loop,
+      events: this.events,
       takeStep: (dtS) => this.takeStep(dtS),
-      emitSeek: (j) => this.emitSeek(j),
       afterJump: () => this.afterJump(),
-      seeked: () => {
-        this.afterJump();
-        this.emitLoop('step');
-      },
+      restarted: () => this.restarted(),
+      releaseInput: () => this.input.reset(),
+      pause: () => this.pause(),
+      resume: () => this.resume(),
     });
-    this.startRecording(this.start0);
+    this.recording = this.session.recording;
+    this.replay = this.session.replay;
+    this.session.startRecording(this.start0);
 
     this.keyboard = new KeyboardInput(
       { window: this.win, document: this.win.document },
@@ -256,7 +248,7 @@ export class App implements ReplayBarHost, LapSessionHost, ShadowCarsHost {
     this.fitShaping();
     // The car's whole state goes with the recording (its wheel spins and yaw), so that the file
     // replays exactly in the CLI too.
-    this.startRecording(
+    this.session.startRecording(
       { speedMps: s.vLongMps, gear: s.gear, xM: s.xM, yM: s.yM, headingRad: s.headingRad },
       writeSnapshot(s),
     );
@@ -273,66 +265,28 @@ export class App implements ReplayBarHost, LapSessionHost, ShadowCarsHost {
     );
   }
 
-  /**
-   * Starts a new recording from `from` on the current setup. A setup change mid-drive starts
-   * one from the car as it is, with its whole state as `snapshot` (a scenario's
-   * initial.snapshot), so that the recording reproduces exactly.
-   */
-  private startRecording(from: InitialState, snapshot?: Float64Array): void {
-    const file = setupToObject(this.setup.setup);
-    this.recording.start(file.preset, file.params, from, this.loop.options.dtS, snapshot);
-    this.replay.restart();
-    // Listeners subscribe after construction: the first recording is announced to nobody.
-    for (const fn of this.recordingListeners) fn(from);
-  }
-
-  /**
-   * Tells the `onSeek` listeners that the car now is at step `stepIndex` of the recording (the
-   * replay calls it after restoring the car's state from a keyframe).
-   */
+  /** Tells the `onSeek` listeners that the car now is at step `stepIndex` of the recording. */
   emitSeek(stepIndex: number): void {
-    for (const fn of this.seekListeners.slice()) fn(stepIndex);
+    this.events.emitSeek(stepIndex);
   }
 
   /**
    * Replaces the recording by a parsed scenario file `sc` (`file`: its preset and params as
-   * written): the page's setup becomes the file's (cause 'recording'), the car its start state
-   * (as the runner builds it), and the replay starts, paused at step 0. Throws the setup
+   * written) and replays it on its setup, paused at step 0 (./app-session). Throws the setup
    * store's ValidationError, changing nothing, when the setup is refused.
    */
   loadRecording(sc: Scenario, file: SetupFile): void {
-    const start = new ScenarioRun(sc).state;
-    this.setup.apply(
-      { kind: 'setup', setup: setupOf(sc.presetId, sc.params) },
-      'recording',
-      `The setup of the recording: ${sc.presetId}`,
-    );
-    this.replay.leave();
-    this.recording.load(sc, file);
-    copyState(this.state, start);
-    Object.assign(this.controls, neutralControls());
-    this.replay.restart();
-    for (const fn of this.recordingListeners) fn(this.recording.initialState);
-    this.restarted();
-    this.enterReplay();
+    this.session.load(sc, file);
   }
 
   /** Enters replay, paused, where the car is (at the end of the drive, coming from live). */
   enterReplay(): void {
-    this.pause();
-    this.replay.enter();
+    this.session.enter();
   }
 
-  /**
-   * Leaves the replay at the car's step and drives on live from there: the recording is cut
-   * there and extended, so it stays a scenario of the whole drive.
-   */
+  /** Leaves the replay at the car's step and drives on live from there (./app-session). */
   driveFromHere(): void {
-    if (this.replay.mode !== 'replay') return;
-    this.replay.driveFromHere();
-    this.input.reset();
-    this.loop.resync();
-    this.resume();
+    this.session.driveFromHere();
   }
 
   /** The car jumped (a seek, a load): no interpolation from the old pose, no trail across. */
@@ -347,7 +301,7 @@ export class App implements ReplayBarHost, LapSessionHost, ShadowCarsHost {
     this.replay.leave();
     copyState(this.state, createState(this.cfgValue, this.start0));
     Object.assign(this.controls, neutralControls());
-    this.startRecording(this.start0);
+    this.session.startRecording(this.start0);
     this.restarted();
   }
 
@@ -356,7 +310,7 @@ export class App implements ReplayBarHost, LapSessionHost, ShadowCarsHost {
     this.input.reset();
     this.loop.clear();
     this.afterJump();
-    for (const fn of this.resetListeners) fn();
+    this.events.emitReset();
   }
 
   pause(): void {
@@ -373,17 +327,13 @@ export class App implements ReplayBarHost, LapSessionHost, ShadowCarsHost {
     if (paused === this.loop.paused) return;
     this.loop.setPaused(paused);
     this.replay.resync();
-    this.emitLoop(paused ? 'pause' : 'resume');
+    this.events.emitLoop(paused ? 'pause' : 'resume');
   }
 
   /** Advances one frame's worth of simulated time (1/60 s), paused or not. */
   stepFrame(): void {
     this.loop.stepFrame(this.stepFn);
-    this.emitLoop('step');
-  }
-
-  private emitLoop(e: LoopEvent): void {
-    for (const fn of this.loopListeners.slice()) fn(e);
+    this.events.emitLoop('step');
   }
 
   /**
@@ -405,7 +355,6 @@ export class App implements ReplayBarHost, LapSessionHost, ShadowCarsHost {
     this.controls.gearRequest = Math.max(-1, Math.min(this.cfgValue.gearCount, Math.trunc(gear)));
   }
 
-  /** Subscribes to every physics step; returns the unsubscribe function. */
   /** The physics step's length, s (the loop's fixed dt). */
   get stepS(): number {
     return this.loop.options.dtS;
@@ -460,32 +409,33 @@ export class App implements ReplayBarHost, LapSessionHost, ShadowCarsHost {
     this.renderer.setHudTopInset(px);
   }
 
+  /** Subscribes to every physics step; returns the unsubscribe function. */
   onStep(fn: StepListener): () => void {
-    return subscribe(this.stepListeners, fn);
+    return this.events.onStep(fn);
   }
   /** Subscribes to every drawn frame; returns the unsubscribe function. */
   onFrame(fn: FrameListener): () => void {
-    return subscribe(this.frameListeners, fn);
+    return this.events.onFrame(fn);
   }
   /** Subscribes to resets; returns the unsubscribe function. */
   onReset(fn: () => void): () => void {
-    return subscribe(this.resetListeners, fn);
+    return this.events.onReset(fn);
   }
   /** Subscribes to the start of each new recording; returns the unsubscribe function. */
   onRecordingStart(fn: (from: Readonly<InitialState>) => void): () => void {
-    return subscribe(this.recordingListeners, fn);
+    return this.events.onRecordingStart(fn);
   }
-  /** Subscribes to the replay's jumps (see the class comment); returns the unsubscribe function. */
+  /** Subscribes to the replay's jumps (./app-events); returns the unsubscribe function. */
   onSeek(fn: (stepIndex: number) => void): () => void {
-    return subscribe(this.seekListeners, fn);
+    return this.events.onSeek(fn);
   }
   /** Subscribes to the one-shot actions, after the App ran them; returns the unsubscribe function. */
   onInputAction(fn: (action: InputAction) => void): () => void {
-    return subscribe(this.actionListeners, fn);
+    return this.events.onInputAction(fn);
   }
   /** Subscribes to the loop's pause, resume and single steps; returns the unsubscribe function. */
   onLoop(fn: (e: LoopEvent) => void): () => void {
-    return subscribe(this.loopListeners, fn);
+    return this.events.onLoop(fn);
   }
 
   /** Starts the frame loop. */
@@ -521,7 +471,7 @@ export class App implements ReplayBarHost, LapSessionHost, ShadowCarsHost {
     const t0 = this.now();
     this.input.sample(this.onAction);
     const steps =
-      this.replay.mode === 'live' ? this.loop.frame(nowMs, this.stepFn) : this.replayFrame(nowMs);
+      this.replay.mode === 'live' ? this.loop.frame(nowMs, this.stepFn) : this.session.frame(nowMs);
     const s = this.state;
     const cfg = this.cfgValue;
     this.sound.update(s.engineRpm, s.throttle, cfg.params.engine.redlineRpm, LIMITER_BAND_RPM);
@@ -538,7 +488,7 @@ export class App implements ReplayBarHost, LapSessionHost, ShadowCarsHost {
     fi.workMs = work;
     fi.chartRate = this.renderScale.chartRate;
     try {
-      for (let i = 0; i < this.frameListeners.length; i++) this.frameListeners[i]!(fi);
+      this.events.emitFrame(fi);
     } finally {
       // The whole frame on the page's clock: input, physics, drawing and the frame listeners
       // (telemetry charts, panel), so that what they cost shows in the figures.
@@ -563,15 +513,6 @@ export class App implements ReplayBarHost, LapSessionHost, ShadowCarsHost {
       }
     }
   };
-
-  /** A replay frame: the steps due at the replay's speed while playing; pauses at the end. */
-  private replayFrame(nowMs: number): number {
-    this.loop.resync();
-    if (this.loop.paused) return 0;
-    const n = this.replay.frame(nowMs);
-    if (this.replay.atEnd) this.pause();
-    return n;
-  }
 
   private readonly stepFn = (dtS: number): void => {
     if (this.replay.mode === 'replay') {
@@ -600,8 +541,7 @@ export class App implements ReplayBarHost, LapSessionHost, ShadowCarsHost {
     step(s, this.controls, this.cfgValue, dtS);
     this.view.afterStep();
     this.simSinceDrawS += dtS;
-    for (let i = 0; i < this.stepListeners.length; i++)
-      this.stepListeners[i]!(s, this.cfgValue, dtS, this.controls);
+    this.events.emitStep(s, this.cfgValue, dtS, this.controls);
     this.controls.gearRequest = NO_GEAR_REQUEST;
   }
 
@@ -640,7 +580,7 @@ export class App implements ReplayBarHost, LapSessionHost, ShadowCarsHost {
   /** Handles a one-shot key, gamepad or on-screen button (the table in ./ui/actions). */
   private readonly onAction = (action: InputAction): void => {
     ACTIONS[action](this);
-    for (const fn of this.actionListeners) fn(action);
+    this.events.emitAction(action);
   };
 
   private attachDom(): void {
