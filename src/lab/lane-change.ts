@@ -100,12 +100,17 @@ export function laneCentreLine(lanes: readonly Lane[], x: number): number {
   const l0 = lanes[0]!;
   const l1 = lanes[1]!;
   const l2 = lanes[2]!;
+  // Stryker disable next-line ArithmeticOperator: lane 1 is centred on y = 0 (left = −right), so its centre is 0 whether the sum is halved or doubled
   const c0 = (l0.left + l0.right) / 2;
   const c1 = (l1.left + l1.right) / 2;
   const c2 = (l2.left + l2.right) / 2;
+  // Stryker disable next-line EqualityOperator: at x = l0.x1 the half-cosine starts at c0 exactly, (1 − cos 0)/2 = 0
   if (x <= l0.x1) return c0;
+  // Stryker disable next-line EqualityOperator: at x = l1.x0 the half-cosine ends on c1, (1 − cos π)/2 = 1, to rounding
   if (x < l1.x0) return blend(c0, c1, l0.x1, l1.x0, x);
+  // Stryker disable next-line EqualityOperator: at x = l1.x1 the half-cosine starts at c1 exactly
   if (x <= l1.x1) return c1;
+  // Stryker disable next-line EqualityOperator: at x = l2.x0 the half-cosine ends on c2, to rounding
   if (x < l2.x0) return blend(c1, c2, l1.x1, l2.x0, x);
   return c2;
 }
@@ -164,6 +169,7 @@ function outlineClear(cfg: CarConfig, s: CarState, lanes: readonly Lane[]): bool
   const co = detCos(s.headingRad);
   const si = detSin(s.headingRad);
   // The four corners: front left, front right, rear left, rear right.
+  // Stryker disable next-line EqualityOperator: a fifth pass (k = 4) checks the rear left corner (k = 2) again
   for (let k = 0; k < 4; k++) {
     const lx = k < 2 ? front : rear;
     const ly = k % 2 === 0 ? half : -half;
@@ -223,6 +229,7 @@ function passes(
   dt: number,
   kmh: number,
   order: number[],
+  // Stryker disable next-line BooleanLiteral: the search's runs pass no hooks, so keeping their paths by default only builds lists nobody reads; the result's run passes true
   keepPath = false,
   hooks: LabRunHooks = NO_HOOKS,
 ): LaneRun | undefined {

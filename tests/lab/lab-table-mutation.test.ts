@@ -102,6 +102,25 @@ describe('LAB_TESTS and TEST_NAMES, loaded afresh', () => {
   });
 });
 
+describe('the manoeuvres’ constants, loaded afresh', () => {
+  it('speeds and distances of the standards, the step steer’s rate, the lane change’s previews', async () => {
+    const { acc, cst, stp, lan, skd } = await fresh();
+    expect(acc.KMH_100_MPS).toBeCloseTo(27.7778, 4);
+    expect(acc.MPH_60_MPS).toBeCloseTo(26.8224, 4);
+    expect(acc.QUARTER_MILE_M).toBeCloseTo(402.336, 9);
+    expect(cst.COAST_FROM_MPS).toBeCloseTo(33.3333, 4);
+    expect(cst.COAST_TO_MPS).toBeCloseTo(4.16667, 4);
+    expect(stp.STEP_SPEED_MPS).toBeCloseTo(22.2222, 4);
+    // 400°/s at the steering wheel through 16:1: 25°/s = 0.436 rad/s at the road wheels.
+    expect(stp.STEP_STEER_RATE_RADPS).toBeCloseTo(0.436332, 6);
+    expect([...lan.LANE_PREVIEW_S]).toEqual([0.4, 0.5, 0.65, 0.8]);
+    expect(skd.SKIDPAD_LOST_SIDESLIP_RAD).toBeCloseTo(0.261799, 6);
+    expect(skd.SKIDPAD_CENTRE_M).toEqual({ x: 0, y: 40 });
+    expect([...skd.SKIDPAD_LEVELS_G]).toEqual([0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4]);
+    expect([...skd.SKIDPAD_FIT_BAND_G]).toEqual([0.1, 0.4]);
+  });
+});
+
 describe('runAll', () => {
   it('lists a LabError thrown during a run as skipped, with its message', async () => {
     const { lab } = await fresh();
