@@ -12,15 +12,9 @@
  *   aids     how much each driver aid acts (0…1), and the clutch's slip when there is one;
  *   tyreLong F_x/W against slip ratio, tyreLat F_y/W against slip angle (front and rear C_a).
  *
- * Feeding (uPlot's own advice): the recorder samples on the physics step; the page calls
- * `frame()` once per animation frame. An update starts at most `redrawHz` times a second
- * (10–30 Hz; fewer when the page falls behind) and only when there is something new: it
- * reads the window once (`WindowReader`: columnar Float64Array views reused from frame to
- * frame; decimated to about one point per pixel while live, every sample while paused), then
- * draws the charts one by one, each in its own uPlot `batch` so that it draws at once and
- * can be timed, until the frame's budget (`frameBudgetMs`) is spent, the rest in the next
- * frames. y ranges are fixed where the parameters bound them. Charts out of sight wait
- * (./on-screen). Nothing is allocated per frame in steady state but uPlot's Path2D objects.
+ * The recorder samples on the physics step; the page calls `frame()` once per animation frame,
+ * and the redraw cycle (./chart-cycle) decides when an update starts, reads the window once and
+ * spreads the drawing over the frames. y ranges are fixed where the parameters bound them.
  *
  * Pause: `setPaused(true)` freezes the charts (a view: the recorder follows the loop, not
  * the charts); the cursor still moves (the tyre charts then show the operating points at the
@@ -28,13 +22,15 @@
  * `setPaused(false)` returns to the live window.
  *
  * The parts: the toolbar (./chart-toolbar), uPlot options and axes (./chart-options), the
- * reference lines and operating points (./chart-markers), the redraw timings (./timing-ring);
- * this file is the scheduler that reads the window and draws the charts.
+ * reference lines and operating points (./chart-markers), the redraw cycle and its timings
+ * (./chart-cycle, ./timing-ring); this file builds the charts and owns them: their entries,
+ * visibility, sizes, pause, parameters, cursor and export.
  */
 import uPlot from './uplot';
 import 'uplot/dist/uPlot.min.css';
 import './telemetry.css';
 import type { CarParams } from 'car-physics-engine';
+import { type CycleChart, RedrawCycle } from './chart-cycle';
 import { ChartLinks, seriesOfChannel } from './chart-links';
 import { type ChartState, applyReference } from './chart-markers';
 import {
@@ -58,36 +54,25 @@ import { OnScreen } from './on-screen';
 import type { TelemetryRecorder } from './recorder';
 import { type ChartReference, chartReference } from './reference';
 import { TyreCurves } from './tyre-curves';
-import { type RedrawStats, TimingRing } from './timing-ring';
+import type { RedrawStats } from './timing-ring';
 import { WindowReader } from './window-reader';
 
 export { CHART_IDS, type ChartId, DEFAULT_CHART_IDS } from './chart-series';
 export type { RedrawStats } from './timing-ring';
 export type { TelemetryOptions } from './chart-options';
 
-interface ChartEntry {
+/** A chart: its figure, reference state and uPlot, and how the cycle draws it (./chart-cycle). */
+interface ChartEntry extends CycleChart {
   readonly id: ChartId;
-  readonly kind: 'time' | 'curve';
   readonly figure: HTMLElement;
   readonly state: ChartState;
-  readonly u: uPlot;
   /** Reader group (time charts), −1 for the curve charts. */
   readonly group: number;
-  /** x range handed to setScale (mutated in place; uPlot reads it during its commit). */
-  readonly xr: { min: number; max: number };
-  /** The redraw done inside `u.batch`, bound once. */
-  readonly update: () => void;
   visible: boolean;
   widthPx: number;
 }
 
 let mountCount = 0;
-/**
- * How often the legends' numbers are rewritten, ms (divided by `frame`'s rate). Each rewrite
- * is a DOM text change to lay out and paint: at every chart update (10–15 a second) it was a
- * fifth of the main thread at 4× CPU throttling (bench/browser-bench.ts); 4 Hz reads as live.
- */
-const LEGEND_INTERVAL_MS = 250;
 
 /**
  * The telemetry panel: builds the charts into `container` (DOM handed in) and draws the
@@ -100,31 +85,21 @@ export class TelemetryCharts {
   private readonly reader: WindowReader;
   private readonly entries = new Map<ChartId, ChartEntry>();
   private readonly now: () => number;
-  private readonly minIntervalMs: number;
   private readonly heightPx: number;
   private readonly fallbackWidthPx: number;
   private readonly span: number;
   private readonly pointsPerPx: number;
-  private readonly frameBudgetMs: number;
-  /** Every chart in drawing order (an update walks it from `cyclePos`). */
-  private readonly order: ChartEntry[] = [];
-  /** Next chart of the update in progress, −1 when none is in progress. */
-  private cyclePos = -1;
-  private cycleXMin = 0;
-  private cycleXMax = 1;
+  /** When the charts redraw, and how the drawing is spread over the frames (./chart-cycle). */
+  private readonly cycle: RedrawCycle;
   private readonly csvFilename: string;
   private readonly toolbar: Toolbar;
   private readonly resizeObserver: ResizeObserver | null;
-  private readonly onScreen = new OnScreen(globalThis.window ?? null, () => (this.dirty = true));
+  private readonly onScreen = new OnScreen(globalThis.window ?? null, () => this.cycle.markDirty());
   private readonly optionsContext: OptionsContext;
 
   private ref: ChartReference;
   private pausedValue = false;
   private destroyed = false;
-  private dirty = true;
-  private drawnVersion = -1;
-  private lastDrawMs = -Infinity;
-  private inRedraw = false;
 
   /** The tyre charts' curves and operating points (recomputed in place by setParams). */
   private readonly curves: TyreCurves;
@@ -133,12 +108,6 @@ export class TelemetryCharts {
   /** The cursor's time for listeners, and the highlighted series (./chart-links). */
   private readonly links: ChartLinks;
   private readonly legendOpts = { idx: 0 };
-  /** Whether this update also writes the legends' numbers (every LEGEND_INTERVAL_MS). */
-  private legendDue = true;
-  private lastLegendMs = Number.NEGATIVE_INFINITY;
-
-  private readonly timings: TimingRing;
-  private redrawCountValue = 0;
 
   constructor(
     container: HTMLElement,
@@ -148,23 +117,28 @@ export class TelemetryCharts {
     this.doc = container.ownerDocument;
     this.ref = chartReference(opts.params);
     this.now = opts.now ?? (() => performance.now());
-    const hz = Math.min(30, Math.max(10, opts.redrawHz ?? 20));
-    // 0.9: a 60 Hz frame clock lands on the interval give or take a fraction of a millisecond;
-    // without the slack every third frame would often slip to every fourth.
-    this.minIntervalMs = (1000 / hz) * 0.9;
     this.heightPx = opts.chartHeightPx ?? 170;
     this.fallbackWidthPx = opts.fallbackWidthPx ?? 360;
     this.span = Math.min(50, Math.max(2, opts.peakSpan ?? 5));
     this.pointsPerPx = Math.min(8, Math.max(0.25, opts.livePointsPerPx ?? 0.75));
-    this.frameBudgetMs = Math.max(0, opts.frameBudgetMs ?? 1);
     this.csvFilename = opts.csvFilename ?? 'telemetry.csv';
-    this.timings = new TimingRing(opts.timingSamples ?? 600);
     this.curves = new TyreCurves(opts.curvePoints ?? 241);
     this.curves.sample(opts.params, this.ref, this.span);
 
     this.reader = new WindowReader(
       recorder,
       TIME_CHART_IDS.map((id) => TIME_SERIES[id]),
+    );
+    this.cycle = new RedrawCycle(
+      {
+        recorder,
+        reader: this.reader,
+        readPoints: () => (this.pausedValue ? Infinity : this.livePoints()),
+        readOperatingPoints: () => this.curves.readOperatingPoints(recorder.ring, this.hoverAbs),
+        inSight: (c) => this.onScreen.has(c.u.root),
+        now: this.now,
+      },
+      opts,
     );
     this.links = new ChartLinks(recorder.ring, {
       chart: (id) => this.entry(id).u,
@@ -207,7 +181,7 @@ export class TelemetryCharts {
         if (abs === this.hoverAbs) return;
         this.hoverAbs = abs;
         if (this.links.listening) this.links.cursorMoved(abs);
-        if (!this.inRedraw) this.drawCurves();
+        if (!this.cycle.inRedraw) this.drawCurves();
       },
     };
 
@@ -225,7 +199,7 @@ export class TelemetryCharts {
       const entry = this.createEntry(id, figure, host);
       this.onScreen.watch(entry.u.root); // the plot and legend: a caption alone draws nothing
       this.entries.set(id, entry);
-      this.order.push(entry);
+      this.cycle.add(entry);
       entry.visible = visible.has(id);
       this.toolbar.toggles.get(id)!.checked = entry.visible;
       figure.hidden = !entry.visible;
@@ -246,7 +220,7 @@ export class TelemetryCharts {
 
   /** Number of complete updates (every visible chart drawn once) so far. */
   get redrawCount(): number {
-    return this.redrawCountValue;
+    return this.cycle.count;
   }
 
   /** The uPlot instance of a chart (for tests and probes; do not keep it across `destroy`). */
@@ -258,36 +232,14 @@ export class TelemetryCharts {
    * Call once per animation frame. Starts an update if 1/(redrawHz × rate) s (less 10 %) has
    * passed since the last began, that one is finished, and the recorder has new samples (or
    * the view changed): the window is read once, then the charts are drawn until
-   * `frameBudgetMs` is spent, the rest on the next calls. Never draws while paused. Returns
-   * true if it drew something.
+   * `frameBudgetMs` is spent, the rest on the next calls (./chart-cycle). Never draws while
+   * paused. Returns true if it drew something.
    * @param nowMs The frame time, ms (e.g. the requestAnimationFrame timestamp). Default: the clock.
    * @param rate The share of the redraw rate the page affords now, (0, 1] (default 1).
    */
   frame(nowMs: number = this.now(), rate = 1): boolean {
     if (this.pausedValue || this.destroyed) return false;
-    const t0 = this.now();
-    if (this.cyclePos < 0) {
-      const r = rate > 0 && rate <= 1 ? rate : 1;
-      if (nowMs - this.lastDrawMs < this.minIntervalMs / r) return false;
-      if (!this.dirty && this.recorder.version === this.drawnVersion) return false;
-      this.lastDrawMs = nowMs;
-      this.legendDue = nowMs - this.lastLegendMs >= LEGEND_INTERVAL_MS / r;
-      if (this.legendDue) this.lastLegendMs = nowMs;
-      this.beginCycle();
-    }
-    const budget = this.frameBudgetMs;
-    const order = this.order;
-    let drew = false;
-    while (this.cyclePos < order.length) {
-      const e = order[this.cyclePos++]!;
-      if (!e.visible || !this.onScreen.has(e.u.root)) continue;
-      this.drawEntry(e);
-      drew = true;
-      if (this.now() - t0 >= budget) break;
-    }
-    if (this.cyclePos >= order.length) this.endCycle();
-    if (drew) this.timings.push(this.now() - t0);
-    return drew;
+    return this.cycle.frame(nowMs, rate);
   }
 
   /**
@@ -297,58 +249,7 @@ export class TelemetryCharts {
    */
   redraw(): void {
     if (this.destroyed) return;
-    const t0 = this.now();
-    this.legendDue = true;
-    this.beginCycle();
-    for (const e of this.order) if (e.visible) this.drawEntry(e);
-    this.endCycle();
-    this.timings.push(this.now() - t0);
-  }
-
-  /**
-   * Starts an update: reads the window (every sample when paused, decimated to the chart
-   * width when live), fixes the x range of the time charts and the tyre operating points.
-   */
-  private beginCycle(): void {
-    this.inRedraw = true;
-    const n = this.reader.read(this.pausedValue ? Infinity : this.livePoints());
-    this.inRedraw = false;
-    const w = this.recorder.windowS;
-    if (n === 0) {
-      this.cycleXMin = 0;
-      this.cycleXMax = w;
-    } else {
-      const first = this.reader.firstTimeS;
-      const last = this.reader.lastTimeS;
-      // Fill from the left until the window is full, then scroll.
-      if (last - first < w) {
-        this.cycleXMin = first;
-        this.cycleXMax = first + w;
-      } else {
-        this.cycleXMin = last - w;
-        this.cycleXMax = last;
-      }
-    }
-    this.curves.readOperatingPoints(this.recorder.ring, this.hoverAbs);
-    this.drawnVersion = this.recorder.version;
-    this.dirty = false;
-    this.cyclePos = 0;
-  }
-
-  private endCycle(): void {
-    this.cyclePos = -1;
-    this.redrawCountValue++;
-  }
-
-  /** Draws one chart from the update's data, in its own batch so that it draws now. */
-  private drawEntry(e: ChartEntry): void {
-    if (e.kind === 'time') {
-      e.xr.min = this.cycleXMin;
-      e.xr.max = this.cycleXMax;
-    }
-    this.inRedraw = true;
-    e.u.batch(e.update);
-    this.inRedraw = false;
+    this.cycle.redraw();
   }
 
   /**
@@ -361,10 +262,7 @@ export class TelemetryCharts {
     this.pausedValue = paused;
     this.toolbar.showPaused(paused);
     if (paused) this.redraw();
-    else {
-      this.dirty = true;
-      this.lastDrawMs = -Infinity;
-    }
+    else this.cycle.resumeLive();
   }
 
   /**
@@ -378,7 +276,7 @@ export class TelemetryCharts {
       applyReference(e.id, e.state, this.ref, this.span);
       if (e.visible) this.applyScales(e);
     }
-    this.dirty = true;
+    this.cycle.markDirty();
   }
 
   /** The reference values (peaks, static loads, ranges) derived from the current parameters. */
@@ -407,12 +305,10 @@ export class TelemetryCharts {
     if (e.kind === 'time') {
       // Read the window for this chart alone; while paused, take over the others' zoom.
       const zoom = this.pausedValue ? this.visibleTimeZoom(e) : null;
-      this.beginCycle();
-      this.cyclePos = -1;
-      this.drawEntry(e);
+      this.cycle.drawAlone(e);
       if (zoom) e.u.setScale('x', zoom);
     } else {
-      this.drawEntry(e);
+      this.cycle.drawEntry(e);
     }
   }
 
@@ -489,17 +385,17 @@ export class TelemetryCharts {
 
   /** The last telemetry frame durations (see `RedrawStats`), ms, oldest first (a copy). */
   redrawDurationsMs(): Float64Array {
-    return this.timings.durations();
+    return this.cycle.timings.durations();
   }
 
   /** Mean, median, 95th percentile and maximum of the kept frame durations, ms. */
   redrawStats(): RedrawStats {
-    return this.timings.stats();
+    return this.cycle.timings.stats();
   }
 
   /** Forgets the kept frame durations (e.g. after a warm-up). */
   resetRedrawStats(): void {
-    this.timings.clear();
+    this.cycle.timings.clear();
   }
 
   /** Removes the charts and the panel from the container and stops observing it. */
@@ -571,8 +467,8 @@ export class TelemetryCharts {
     this.curves.readOperatingPoints(this.recorder.ring, this.hoverAbs);
     const long = this.entries.get('tyreLong')!;
     const lat = this.entries.get('tyreLat')!;
-    if (long.visible) this.drawEntry(long);
-    if (lat.visible) this.drawEntry(lat);
+    if (long.visible) this.cycle.drawEntry(long);
+    if (lat.visible) this.cycle.drawEntry(lat);
   }
 
   private createEntry(id: ChartId, figure: HTMLElement, host: HTMLElement): ChartEntry {
@@ -596,6 +492,7 @@ export class TelemetryCharts {
     const xr = { min: 0, max: 1 };
     const legendOpts = this.legendOpts;
     const reader = this.reader;
+    const cycle = this.cycle;
     const update =
       group >= 0
         ? (): void => {
@@ -603,7 +500,7 @@ export class TelemetryCharts {
             u.setScale('x', xr);
             const n = reader.count;
             // Not hovering: the legend shows the newest values (a few times a second).
-            if (n > 0 && this.legendDue && !(u.cursor.left! >= 0)) {
+            if (n > 0 && cycle.legendDue && !(u.cursor.left! >= 0)) {
               legendOpts.idx = n - 1;
               u.setLegend(legendOpts, false);
             }
@@ -611,7 +508,7 @@ export class TelemetryCharts {
         : (): void => {
             u.redraw(false);
             // Refresh the operating points in the legend (a few times a second).
-            if (this.legendDue && !(u.cursor.left! >= 0)) {
+            if (cycle.legendDue && !(u.cursor.left! >= 0)) {
               legendOpts.idx = 0;
               u.setLegend(legendOpts, false);
             }
