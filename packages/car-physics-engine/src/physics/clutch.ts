@@ -91,8 +91,10 @@ function launchFactor(cfg: CarConfig): void {
   if (f <= 0) {
     io.launch = 0;
     io.launchSlope = 0;
+  } else if (
     // Stryker disable next-line EqualityOperator: search cost: at f = 1 the factor is 1 either way; only its one-sided slope differs, which steers the slipping engine's Newton alone (same root)
-  } else if (f >= 1) {
+    f >= 1
+  ) {
     io.launch = 1;
     io.launchSlope = 0;
   } else {
