@@ -85,6 +85,9 @@ function setUp(cfg: CarConfig, wheels: WheelIn[]): { s: CarState; x: StepContext
   return { s, x };
 }
 
+/** Four wheels alike. */
+const four = (w: WheelIn): WheelIn[] => [w, w, w, w];
+
 /** K = μ_k·W·C_t/(max(|v|, floor)·μ_k) = W·C_t/max(|v|, floor): the lecture tyre's grip. */
 const gripK = (w: WheelIn): number => ((w.load ?? 4000) * 10) / Math.max(Math.abs(w.v), 0.5);
 
@@ -139,7 +142,7 @@ describe('solveWheels: the lecture tyre, each wheel on its own', () => {
   it('a saturated tyre: the secant ±μW/u, and the demand |s| on the circle', () => {
     const cfg = wheelCar({ model: { frictionCircle: true } });
     const w: WheelIn = { v: 20, om: 20 / R, drive: 30000, lat: 0 };
-    const { s, x } = setUp(cfg, [w, w, w, w]);
+    const { s, x } = setUp(cfg, four(w));
     stageWheels(s, cfg, x);
     const om = (30000 + I_DT * (20 / R) - R * 4000) / I_DT;
     expect(s.wheelOmegaRadps[0]).toBeCloseTo(om, 9);
@@ -153,7 +156,7 @@ describe('solveWheels: the lecture tyre, each wheel on its own', () => {
     const w: WheelIn = { v: 20, om: 20 / R, drive: 100, lat: -0.3 };
     for (const circle of [true, false]) {
       const cfg = wheelCar({ model: { frictionCircle: circle } });
-      const { s, x } = setUp(cfg, [w, w, w, w]);
+      const { s, x } = setUp(cfg, four(w));
       stageWheels(s, cfg, x);
       expect(x.sySlip[0]).toBe(circle ? -0.3 : 0);
       const om = s.wheelOmegaRadps[0]!;
@@ -165,18 +168,39 @@ describe('solveWheels: the lecture tyre, each wheel on its own', () => {
   it('u = 0 exactly: the tangent K (no secant 0/0)', () => {
     const cfg = wheelCar();
     const w: WheelIn = { v: 0, om: 0, drive: 0 };
-    const { s, x } = setUp(cfg, [w, w, w, w]);
+    const { s, x } = setUp(cfg, four(w));
     stageWheels(s, cfg, x);
     const K = 4000 * 10 * 2;
     expect(s.wheelOmegaRadps[0]).toBe(0);
     expect(x.longC[0]).toBeCloseTo((K * I_DT) / (I_DT + R * R * K), 6);
   });
 
+  it('|u| = 1e-9 exactly: still the tangent K, the secant F/u only beyond', () => {
+    // Held wheels (ω = 0) on ground speeds ∓1e-9: u = ±1e-9 to the bit. In the linear range the
+    // tangent is K = μW·a (a = C_t/(floor·μ) = 20), as at u = 0; F/u = μW·(a·1e-9)/1e-9 would be
+    // K in exact arithmetic, not always in doubles, so a load where it rounds off K is picked.
+    const cfg = wheelCar();
+    let load = 4000;
+    while ((load * (20 * 1e-9)) / 1e-9 === load * 20) load += 1;
+    const wheels: WheelIn[] = [
+      { v: -1e-9, om: 0, brake: 100, load },
+      { v: 0, om: 0, brake: 100, load },
+      { v: 1e-9, om: 0, brake: 100, load },
+      { v: 0, om: 0, brake: 100, load },
+    ];
+    const { s, x } = setUp(cfg, wheels);
+    stageWheels(s, cfg, x);
+    for (let k = 0; k < 4; k++) expect(s.wheelOmegaRadps[k]).toBe(0);
+    expect(x.longC[1]).toBeCloseTo(load * 20, 6);
+    expect(x.longC[0]).toBe(x.longC[1]);
+    expect(x.longC[2]).toBe(x.longC[3]);
+  });
+
   it('a wheel the brake holds: the body sees k = F(0)/(−v), no spin response', () => {
     const cfg = wheelCar();
     // v = 0.2: a = 20, s_x(0) = −4, F(0) = −4000, h(0) = −600 − 1200: held by 2000.
     const w: WheelIn = { v: 0.2, om: 0.2 / R, brake: 2000 };
-    const { s, x } = setUp(cfg, [w, w, w, w]);
+    const { s, x } = setUp(cfg, four(w));
     stageWheels(s, cfg, x);
     expect(s.wheelOmegaRadps[0]).toBe(0);
     expect(x.forceLong[0]).toBe(-4000);
@@ -237,7 +261,7 @@ describe('solveWheels: the Magic Formula tyre', () => {
   it('with relaxation: k = G_x·g + the carcass damping, and the body sees that tangent', () => {
     const cfg = wheelCar({ model: { tyre: 'magicFormula', frictionCircle: true } });
     const w: WheelIn = { v: 0.3, om: 0.3 / R + 0.5, drive: 10 };
-    const { s, x } = setUp(cfg, [w, w, w, w]);
+    const { s, x } = setUp(cfg, four(w));
     x.sigma = 0.4;
     x.relax = true;
     s.relaxedSlipRatio.fill(0.01);
@@ -297,7 +321,7 @@ describe('rolling wheels', () => {
       model: { wheels: 'rolling', tyre: 'magicFormula', frictionCircle: true },
     });
     const w: WheelIn = { v: 20, om: 0, drive: 30000, load: 4000 };
-    const { s, x } = setUp(cfg, [w, w, w, w]);
+    const { s, x } = setUp(cfg, four(w));
     x.frictionN.set([4500, 4500, 3500, 3500]);
     x.alphaF = 0.05;
     x.alphaR = 0.02;
@@ -401,6 +425,29 @@ describe('stageWheels', () => {
 
 const K_RPM = 60 / (2 * Math.PI);
 
+/** The car of the clutch's cases: the engine of helpers.ts (I_e = 0.2 kg·m²), gears 3 and 2 over 4. */
+function clutchCar(): CarConfig {
+  return wheelCar({
+    engine: segmentedEngine(0.2),
+    gearbox: {
+      ratios: [3, 2],
+      differentialRatio: 4,
+      efficiency: 0.8,
+      clutchMaxTorqueNm: 700,
+      autoShift: false,
+    },
+    model: { drive: 'engine' },
+  });
+}
+
+/** First gear, the engine at 2000 rpm at full throttle, and the engine stage run on it. */
+function engineAt2000(s: CarState, cfg: CarConfig, x: StepContext): void {
+  s.gear = 1;
+  s.engineOmegaRadps = 2000 / K_RPM;
+  x.throttle = 1;
+  stageEngineDrive(s, cfg, x);
+}
+
 describe('stageWheels: the wiring to the other solvers', () => {
   it('the lecture tyre sliding on the circle in a dynamic model: its demands turned (slide-demands.ts)', () => {
     // Last step's demand 3 (fully sliding), this step's lateral 0.5, the patch sliding across at
@@ -424,30 +471,12 @@ describe('stageWheels: the wiring to the other solvers', () => {
   });
 
   it('an engine behind a locked clutch: the driven wheels carry I_w + ½·G²·I_e, and it holds', () => {
-    const cfg = wheelCar({
-      engine: segmentedEngine(0.2),
-      gearbox: {
-        ratios: [3, 2],
-        differentialRatio: 4,
-        efficiency: 0.8,
-        clutchMaxTorqueNm: 700,
-        autoShift: false,
-      },
-      model: { drive: 'engine' },
-    });
+    const cfg = clutchCar();
     const G = 12;
     const om0 = 2000 / (K_RPM * G);
     const v = om0 * R;
-    const { s, x } = setUp(cfg, [
-      { v, om: om0 },
-      { v, om: om0 },
-      { v, om: om0 },
-      { v, om: om0 },
-    ]);
-    s.gear = 1;
-    s.engineOmegaRadps = 2000 / K_RPM;
-    x.throttle = 1;
-    stageEngineDrive(s, cfg, x);
+    const { s, x } = setUp(cfg, four({ v, om: om0 }));
+    engineAt2000(s, cfg, x);
     expect(x.clutchOn).toBe(true);
     stageWheels(s, cfg, x);
     // τ_e(2000 rpm) = 350 N·m: each rear wheel gets ½·G·η·350 = 1680 N·m, its inertia
@@ -463,30 +492,12 @@ describe('stageWheels: the wiring to the other solvers', () => {
   });
 
   it('a clutch that cannot hold: the driven wheels solved again on their own with its torque', () => {
-    const cfg = wheelCar({
-      engine: segmentedEngine(0.2),
-      gearbox: {
-        ratios: [3, 2],
-        differentialRatio: 4,
-        efficiency: 0.8,
-        clutchMaxTorqueNm: 700,
-        autoShift: false,
-      },
-      model: { drive: 'engine' },
-    });
+    const cfg = clutchCar();
     // The engine at 2000 rpm, the wheels at 2 m/s (the gearbox at 764 rpm): the try would have
     // to drag the engine down by far more than the clutch carries.
     const om0 = 2 / R;
-    const { s, x } = setUp(cfg, [
-      { v: 2, om: om0 },
-      { v: 2, om: om0 },
-      { v: 2, om: om0 },
-      { v: 2, om: om0 },
-    ]);
-    s.gear = 1;
-    s.engineOmegaRadps = 2000 / K_RPM;
-    x.throttle = 1;
-    stageEngineDrive(s, cfg, x);
+    const { s, x } = setUp(cfg, four({ v: 2, om: om0 }));
+    engineAt2000(s, cfg, x);
     stageWheels(s, cfg, x);
     expect(x.clutch.locked).toBe(false);
     expect([...x.wheelInertia].map((i) => +i.toFixed(12))).toEqual([0.9, 0.9, 0.9, 0.9]);

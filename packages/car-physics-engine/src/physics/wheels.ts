@@ -27,6 +27,7 @@ const { clutchBeforeWheels, clutchAfterWheels } = clutch;
 const { solveCentre } = centre;
 const { slideDemands } = slideStage;
 
+// Stryker disable next-line ObjectLiteral: the record's first values: stageWheels and solveWheels write every field a solver reads before it reads it, and the outputs are written by the solvers
 const wheel: WheelSolve = {
   omegaRadps: 0,
   groundSpeedMps: 0,
@@ -39,7 +40,9 @@ const wheel: WheelSolve = {
   inertiaPerStep: 1000,
   slipGain: 1,
   mu: 1,
+  // Stryker disable next-line BooleanLiteral: a first value: stageWheels writes `circle` once a step before any solver reads it
   circle: true,
+  // Stryker disable next-line BooleanLiteral: a first value: stageWheels writes `slideBlend` once a step before any solver reads it
   slideBlend: false,
   patchLatMps: 0,
   dt: 0.001,
@@ -49,6 +52,7 @@ const wheel: WheelSolve = {
   slopeNPerMps: 0,
   forceAtRestN: 0,
   slopeAtRestNPerMps: 0,
+  // Stryker disable next-line BooleanLiteral: `held` is an output, written by every solver before it is read
   held: false,
   slipAngleRad: 0,
   frictionN: 0,
@@ -111,10 +115,14 @@ function solveAll(s: CarState, cfg: CarConfig, x: StepContext): void {
   }
   // A driven axle held by its differential on the lecture tyre is solved as one first
   // (differential.ts), which needs only its tyres' coefficients, not their open solutions.
+  // Stryker disable next-line ConditionalExpression: a paired axle's wheels solved on their own first as well: solveAxle then overwrites every output the step reads, and spinInvDen, left, is zeroed by the centre's branch
   const paired = x.axleDiff && !x.mfTyre;
+  // Stryker disable next-line ConditionalExpression: a paired axle's wheels solved on their own first as well: solveAxle then overwrites every output the step reads, and spinInvDen, left, is zeroed by the centre's branch
   if (!paired) solveWheels(s, cfg, x, 0, WHEEL_COUNT);
   else {
+    // Stryker disable next-line EqualityOperator: driveShare[4] is undefined, so the extra pass does nothing (`undefined > 0` is false)
     for (let k = 0; k < WHEEL_COUNT; k++) {
+      // Stryker disable next-line ConditionalExpression: solveWheels writes the same a, μ·W and s_y for a driven wheel (lectureTyreCoefficients' formulas) before solveAxle overwrites its outputs
       if (cfg.driveShare[k]! > 0) lectureTyreCoefficients(s, cfg, x, k);
       else solveWheels(s, cfg, x, k, k + 1);
     }
@@ -146,6 +154,7 @@ function solveAxleWheels(s: CarState, cfg: CarConfig, x: StepContext, axle: numb
     x.pairOn[axle] = 0;
     return;
   }
+  // Stryker disable next-line ConditionalExpression: a lecture-tyre axle solved on its own first as well: solveAxle then overwrites every output the step reads (see `paired` above)
   if (x.mfTyre) {
     solveWheels(s, cfg, x, k1, k2 + 1);
   } else {
@@ -171,6 +180,7 @@ function lectureTyreCoefficients(s: CarState, cfg: CarConfig, x: StepContext, k:
   const floor = p.tyres.slipSpeedFloorMps;
   const mu = p.tyres.frictionCoefficient * s.wheelGrip[k]!;
   const gs = x.groundSpeed[k]!;
+  // Stryker disable next-line EqualityOperator: at |v| = floor both branches give the same denominator
   const d = Math.abs(gs) > floor ? Math.abs(gs) : floor;
   x.aSlip[k] = p.tyres.tractionStiffness / (d * mu);
   x.fmaxN[k] = mu * s.wheelLoadN[k]!;
@@ -206,6 +216,7 @@ export function solveWheels(
     const iwOverDt = x.wheelInertia[k]! / x.dt;
     w.inertiaPerStep = iwOverDt;
     const gs = x.groundSpeed[k]!;
+    // Stryker disable next-line EqualityOperator: at v = ±floor both branches give the same denominator
     const d = gs > floor ? gs : gs < -floor ? -gs : floor;
     const load = loads[k]!;
     w.omegaRadps = x.omega0[k]!;
@@ -221,10 +232,12 @@ export function solveWheels(
       w.slipAngleRad = k < RL ? x.alphaF : x.alphaR;
       w.frictionN = frictionN;
       w.relaxSlip = s.relaxedSlipRatio[k]!;
+      // Stryker disable next-line ConditionalExpression: the carcass damping is computed without relaxation too, but w.dampNsPerM takes 0 then (below)
       if (relax) {
         damping[1] = frictionN;
         damping[2] = load;
         damping[3] = x.sigma;
+        // Stryker disable next-line EqualityOperator: |±0| either way
         damping[4] = gs < 0 ? -gs : gs;
         damping[5] = floor;
         carcassDamping(mfLong);
@@ -295,8 +308,10 @@ function rollingWheels(s: CarState, cfg: CarConfig, x: StepContext): void {
   for (let k = 0; k < WHEEL_COUNT; k++) {
     const lim = mfTyre ? frictionN[k]! : mu * s.wheelGrip[k]! * loads[k]!;
     const f = driveNm[k]! / r;
+    // Stryker disable next-line EqualityOperator: at f = ±lim the clamp gives the same value
     longF[k] = f > lim ? lim : f < -lim ? -lim : f;
     const bf = brakeNm[k]! / r;
+    // Stryker disable next-line EqualityOperator: at bf = lim both branches give the same number
     bodyBrakeN += bf < lim ? bf : lim;
     s.slipRatio[k] = 0;
     if (mfTyre) {
