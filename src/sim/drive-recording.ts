@@ -90,10 +90,14 @@ export class DriveRecording {
     this.endS = total * dt === sc.durationS ? null : sc.durationS;
     const eps = 1e-6 * dt;
     const time = (i: number): number => this.timeAt(i);
-    // The first step i with t ≤ time(i) + eps (the runner's applyEvents), by a guess and a check.
+    // The first step i with t ≤ time(i) + eps (the runner's applyEvents), by a guess and a count
+    // up. The guess g − shift − 1, g = ceil((t − eps)/dt), is never past the answer: at i − 1 it
+    // would need t ≤ time(g − 2) + eps ≤ (g − 2)·dt + 2e-6·dt (a loaded file's end is at most
+    // 1e-6·dt past total·dt), while g·dt < t − eps + dt, a margin of about dt, far above the
+    // rounding; a NaN t gives a NaN guess, which counts neither way. (A count-down loop,
+    // `while (i > 0 && t <= time(i − 1 + shift) + eps) i--`, never ran: removed as dead code.)
     const firstStep = (t: number, shift: number): number => {
       let i = Math.max(0, Math.ceil((t - eps) / dt) - shift - 1);
-      while (i > 0 && t <= time(i - 1 + shift) + eps) i--;
       while (i <= total && t > time(i + shift) + eps) i++;
       return i;
     };

@@ -70,7 +70,9 @@ export function crossingFraction(
   if (d0 < 0 && d1 >= 0) sign = 1;
   else if (d0 >= 0 && d1 < 0) sign = -1;
   else return Number.NaN;
-  const u = d0 === d1 ? 0 : d0 / (d0 - d1);
+  // d0 and d1 are on either side of 0 here (one < 0, the other ≥ 0), so d0 − d1 ≠ 0 (a guard
+  // `d0 === d1 ? 0 : …` was removed as dead code).
+  const u = d0 / (d0 - d1);
   // Where along the line (its left normal is (−ty, tx)) the crossing is.
   const qx = a.xM + u * (b.xM - a.xM) - line.xM;
   const qy = a.yM + u * (b.yM - a.yM) - line.yM;
@@ -100,6 +102,7 @@ export class LapTimer {
   lastEventS = Number.NaN;
   /** The car's previous position and time. */
   private readonly prev = timedPoint();
+  // Stryker disable next-line ObjectLiteral: crossingFraction writes dir.sign before crossed() reads it (crossed is called only after a crossing, whose sign was just set).
   private readonly dir = { sign: 0 };
 
   /** Whether a lap is being timed. */
@@ -157,7 +160,10 @@ export class LapTimer {
     const a = this.prev;
     const t0 = a.tS;
     let events = 0;
-    if (!Number.isNaN(a.xM) && !Number.isNaN(t0) && p.tS > t0) {
+    // A NaN previous position (none yet) makes crossingFraction NaN for every line (every
+    // comparison of NaN is false), and a NaN previous time fails p.tS > t0, so no check of
+    // either is needed (one, `!isNaN(a.xM) && !isNaN(t0) && …`, was removed as dead code).
+    if (p.tS > t0) {
       for (let k = 0; k < TIMING_LINES.length; k++) {
         const u = crossingFraction(TIMING_LINES[k]!, a, p, this.dir);
         if (Number.isNaN(u)) continue;
@@ -172,6 +178,7 @@ export class LapTimer {
 
   /** Line k was crossed at time `tc` in the direction `this.dir.sign`; returns the events. */
   private crossed(k: number, tc: number): number {
+    // Stryker disable next-line EqualityOperator: the sign is +1 or −1 (crossingFraction), never 0, so `<= 0` is the same test; `>= 0` is killed.
     if (this.dir.sign < 0) {
       if (this.running && this.invalidReason === '') {
         this.invalidReason = `crossed the ${TIMING_LINES[k]!.name} line backwards`;
@@ -199,6 +206,7 @@ export class LapTimer {
     }
     if (this.invalidReason === '') {
       this.invalidReason =
+        // Stryker disable next-line EqualityOperator: this branch is reached only when k ≠ nextLine (the case k === nextLine returned above), so `<=` is the same test; `>=` is killed.
         k < this.nextLine
           ? `crossed the ${TIMING_LINES[k]!.name} line twice`
           : `missed the ${TIMING_LINES[this.nextLine]!.name} line`;
@@ -217,7 +225,9 @@ export class LapTimer {
     const b = this.splitsS[1]!;
     // A sector's time needs both of its ends crossed in order.
     const s1 = a;
-    const s2 = Number.isNaN(a) || Number.isNaN(b) ? Number.NaN : b - a;
+    // b − a is NaN whenever a or b is (a check `isNaN(a) || isNaN(b) ? NaN : …` was removed as
+    // dead code).
+    const s2 = b - a;
     const s3 = Number.isNaN(b) ? Number.NaN : timeS - b;
     const rec: LapRecord = Object.freeze({
       number: this.laps.length + 1,

@@ -81,11 +81,13 @@ const KEPT_LENGTHS = 64;
  */
 export class StepLengths {
   /** The lengths kept; null fills the rest, so V8 keeps its elements as heap objects. */
+  // Stryker disable next-line ArrayDeclaration: every slot at() reads was written by indexOf first (kept[count] = x), so an empty array gives the same numbers.
   private readonly kept: (number | null)[] = new Array<number | null>(KEPT_LENGTHS).fill(null);
   private count = 0;
   /** The recording's epoch that `dtS` and `oddEnd` were read at. */
   private epoch = Number.NaN;
   private dtS = 0;
+  // Stryker disable next-line BooleanLiteral: readRecording() sets oddEnd before its first read (epoch starts at NaN, unequal to every recording's epoch).
   private oddEnd = false;
 
   constructor(
@@ -104,14 +106,18 @@ export class StepLengths {
   private indexOf(k: number): number {
     const rec = this.recording;
     // The step and the end change only with the epoch (a start, a load, a cut).
+    // Stryker disable next-line ConditionalExpression: reading again within one epoch reads the same dt and end (they change only with the epoch); `false` is killed.
     if (rec.epoch !== this.epoch) this.readRecording();
     const dt = this.dtS;
     const x = this.oddEnd ? rec.stepS(k) : (k + 1) * dt - k * dt;
     const kept = this.kept;
     // Newest first: the lengths of the drive's present time were added last.
+    // Stryker disable next-line ArithmeticOperator,ConditionalExpression,EqualityOperator: a slot is returned only where kept[i] === x (or x is written there), so a missed, stale or out-of-range search only appends x again: the same number; `i < 0` and `kept[i] !== x` are killed.
     for (let i = this.count - 1; i >= 0; i--) if (kept[i] === x) return i;
+    // Stryker disable next-line ConditionalExpression,EqualityOperator: wrapping early, never or always only changes which slot receives x; that slot, holding x, is returned.
     if (this.count === KEPT_LENGTHS) this.count = 0;
     kept[this.count] = x;
+    // Stryker disable next-line UpdateOperator: count-- returns the same slot, just written with x (later ones go to negative keys, also written before read).
     return this.count++;
   }
 
@@ -120,6 +126,7 @@ export class StepLengths {
     this.epoch = rec.epoch;
     this.dtS = rec.stepLengthS;
     // Its time is k·dt throughout unless a loaded file's duration ends between two steps.
+    // Stryker disable next-line ConditionalExpression,ArithmeticOperator: a loaded file's end (endS) is never a whole number of steps (DriveRecording.load; a cut nulls it), so oddEnd false means endS null and stepS(k) = (k + 1)·dt − k·dt: taking stepS (`true`, `/`) gives the same number; `false` and `===` are killed.
     this.oddEnd = rec.durationS !== rec.lengthSteps * rec.stepLengthS;
   }
 }
@@ -135,6 +142,7 @@ export class Replay {
   private modeValue: ReplayMode = 'live';
   private speedValue = 1;
   private cursorValue: ControlCursor | null = null;
+  // Stryker disable next-line UnaryOperator: read only once cursorValue is set, and then with the epoch it was set at.
   private cursorEpoch = -1;
   private accS = 0;
   private alphaValue = 0;
@@ -227,6 +235,7 @@ export class Replay {
 
   private cursor(): ControlCursor {
     const rec = this.host.recording;
+    // Stryker disable next-line ConditionalExpression,EqualityOperator: a cursor made anew reads the same records as a kept one (controlsAt(k) reads step k wherever it stood; no epoch is −1, so the first call makes one anyway); `&&`, `cursorEpoch === epoch` and an empty block are killed.
     if (this.cursorValue === null || this.cursorEpoch !== rec.epoch) {
       this.cursorValue = rec.cursor();
       this.cursorEpoch = rec.epoch;
@@ -257,9 +266,12 @@ export class Replay {
   frame(nowMs: number): number {
     const last = this.lastMs;
     this.lastMs = nowMs;
+    // Stryker disable next-line ConditionalExpression: last is NaN only after resync() (acc and alpha 0): the NaN elapsed time is then taken as 0, no step is due (dt ≥ MIN_DT_S = 1e-4 s > 1e-9 s), and acc and alpha stay 0; `true` is killed.
     if (Number.isNaN(last)) return 0;
     let elapsedS = (nowMs - last) / 1000;
+    // Stryker disable next-line EqualityOperator: `>= 0` leaves an elapsed 0 (or −0, which adds nothing to acc ≥ +0) as it is; `<= 0` is killed.
     if (!(elapsedS > 0)) elapsedS = 0;
+    // Stryker disable next-line EqualityOperator: at elapsedS = maxFrameS either branch leaves maxFrameS; `<=` is killed.
     if (elapsedS > this.maxFrameS) elapsedS = this.maxFrameS;
     const dt = this.host.recording.stepLengthS;
     let acc = this.accS + elapsedS * this.speedValue;
@@ -272,10 +284,15 @@ export class Replay {
       acc -= dt;
       n++;
     }
+    // Stryker disable next-line EqualityOperator: at acc = 0 either branch leaves 0; `>=` is killed.
     if (acc < 0) acc = 0;
     this.accS = acc;
     const a = acc / dt;
-    this.alphaValue = a > 0 ? (a < 1 ? a : 1 - Number.EPSILON) : 0;
+    // a < 1 here: the loop ends with acc < dt − 1e-9 s (dt ≤ 1/30 s, so a < 1 − 3e-8), or with
+    // acc = 0 at the end, so no clamp below 1 is needed (one, `a < 1 ? a : 1 − ε`, was removed
+    // as dead code; no digest moved).
+    // Stryker disable next-line ConditionalExpression,EqualityOperator: acc ≥ 0 and dt > 0 make a ≥ 0, and at a = 0 both branches give 0 (`true`, `>=`); `false` and `<=` are killed.
+    this.alphaValue = a > 0 ? a : 0;
     return n;
   }
 
