@@ -107,6 +107,7 @@ export function readSnapshot(snap: ArrayLike<number>, s: CarState, path = 'snaps
   }
   for (let i = 1; i < snap.length; i++) {
     const v = snap[i];
+    // Stryker disable next-line ConditionalExpression: Number.isFinite is false for every non-number (it does not coerce), so the type test alone decides nothing
     if (typeof v !== 'number' || !Number.isFinite(v))
       throw new ValidationError(
         `${path}[${i}]`,

@@ -231,6 +231,7 @@ export function kineticEnergyJ(s: CarState, cfg: CarConfig): number {
     }
     // The engine with inertia (clutch.ts): ½·I_e·ω_e².
     const ie = p.engine.inertiaKgM2;
+    // Stryker disable next-line EqualityOperator,ConditionalExpression: at ie = 0 the term ½·0·ω_e² adds 0, so `ie >= 0` or no test of ie gives the same energy
     if (ie > 0 && p.model.drive === 'engine')
       e += 0.5 * ie * (s.engineOmegaRadps * s.engineOmegaRadps);
   }
