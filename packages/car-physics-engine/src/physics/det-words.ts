@@ -11,6 +11,7 @@
 export const F64 = new Float64Array(1);
 export const I32 = new Int32Array(F64.buffer);
 /** Index of the high (sign, exponent, top of the mantissa) word in `I32`: 1 on little-endian. */
+// Stryker disable next-line ConditionalExpression: `true` gives 1, the little-endian answer, on every platform JS runs on today (the detection only matters on a big-endian one, which no test here can run on)
 export const HI = new Uint8Array(Float64Array.of(1).buffer)[7] === 0x3f ? 1 : 0;
 /** Index of the low word. */
 export const LO = 1 - HI;

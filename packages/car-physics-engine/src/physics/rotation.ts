@@ -20,6 +20,7 @@ export const trig = Float64Array.of(0, 1, 0, 1, 0, 0);
  */
 export function rotation(): void {
   const th = trig[5]!;
+  // Stryker disable next-line EqualityOperator: at θ = ±1e-3 exactly the series gives det-math's cos and sin to the bit (0.9999995000000417, ±0.0009999998333333417), so either side may take it
   if (th < 1e-3 && th > -1e-3) {
     const t2 = th * th;
     trig[3] = 1 - t2 * (0.5 - t2 / 24);
