@@ -15,6 +15,7 @@ import {
 import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
 import { step } from '../../packages/car-physics-engine/src/physics/step';
 import { stepHeld } from '../../packages/car-physics-engine/src/sim/rig';
+import type { WheelSolve } from '../../packages/car-physics-engine/src/physics/tyre';
 import {
   applyPatch,
   parseParamPatch,
@@ -150,4 +151,49 @@ export function coastingEnergyGainJ(s: CarState, cfg: CarConfig, dt: number): nu
     e = e2;
   }
   return worst;
+}
+
+/**
+ * A WheelSolve record (tyre.ts) for calling a wheel solver directly: every field NaN (false for
+ * the switches, true for `held`), so that a test sets only what its solver reads and a field
+ * read unset shows up as NaN; `fields` on top.
+ */
+export function wheelSolve(fields: Partial<WheelSolve>): WheelSolve {
+  return {
+    omegaRadps: NaN,
+    groundSpeedMps: NaN,
+    slipDenomMps: NaN,
+    loadN: NaN,
+    lateralDemand: NaN,
+    driveNm: NaN,
+    brakeNm: NaN,
+    radiusM: NaN,
+    inertiaPerStep: NaN,
+    slipGain: NaN,
+    mu: NaN,
+    circle: false,
+    slideBlend: false,
+    patchLatMps: NaN,
+    dt: NaN,
+    omegaOutRadps: NaN,
+    forceN: NaN,
+    demand: NaN,
+    slopeNPerMps: NaN,
+    forceAtRestN: NaN,
+    slopeAtRestNPerMps: NaN,
+    held: true,
+    slipAngleRad: NaN,
+    frictionN: NaN,
+    latSecantNPerRad: NaN,
+    relaxLengthM: NaN,
+    relaxSlip: NaN,
+    floorMps: NaN,
+    dampNsPerM: NaN,
+    mfK: NaN,
+    mfFc: NaN,
+    mfCap: NaN,
+    relaxQc: NaN,
+    relaxGain: NaN,
+    ...fields,
+  };
 }

@@ -27,6 +27,7 @@ import {
 } from '../../packages/car-physics-engine/src/physics/magic-formula';
 import { slideWeight } from '../../packages/car-physics-engine/src/physics/slide';
 import type { WheelSolve } from '../../packages/car-physics-engine/src/physics/tyre';
+import { wheelSolve } from './helpers';
 
 const g = (b: number, c: number, e: number, x: number): number =>
   Math.sin(c * Math.atan(b * x - e * (b * x - Math.atan(b * x))));
@@ -232,42 +233,25 @@ const R = 0.3;
 const I_DT = 900;
 
 function mfIn(t: MfWheelIn): WheelSolve {
-  return {
+  return wheelSolve({
     omegaRadps: t.om,
     groundSpeedMps: t.v,
     slipDenomMps: Math.max(Math.abs(t.v), 0.5),
-    loadN: NaN,
-    lateralDemand: NaN,
     driveNm: t.drive,
     brakeNm: t.brake ?? 0,
     radiusM: R,
     inertiaPerStep: I_DT,
-    slipGain: NaN,
-    mu: NaN,
     circle: t.circle ?? true,
     slideBlend: t.slide ?? false,
     patchLatMps: t.patchLat ?? 0,
     dt: 0.001,
-    omegaOutRadps: NaN,
-    forceN: NaN,
-    demand: NaN,
-    slopeNPerMps: NaN,
-    forceAtRestN: NaN,
-    slopeAtRestNPerMps: NaN,
-    held: true,
     slipAngleRad: t.alpha ?? 0,
     frictionN: t.d ?? 5000,
-    latSecantNPerRad: NaN,
     relaxLengthM: t.relax ?? 0,
     relaxSlip: t.q ?? 0,
     floorMps: 0.5,
     dampNsPerM: t.damp ?? 0,
-    mfK: NaN,
-    mfFc: NaN,
-    mfCap: NaN,
-    relaxQc: NaN,
-    relaxGain: NaN,
-  };
+  });
 }
 
 /** The secants at the step's start, as mfSecants gives them (checked above). */
@@ -647,5 +631,64 @@ describe('mfSecants at the table’s end', () => {
     mfSecants(LON, LAT, false);
     expect(MF_IO.rho).toBe(16);
     expect(MF_IO.gx * sigma).toBeCloseTo(5000 * g(10, 1.9, 0.97, sigma), 6);
+  });
+});
+
+describe('mfWheel past the peak: a slip of exactly ±1e-12 keeps its own secant', () => {
+  // The blend recomputes a secant only for |slip| > 1e-12 (docs/model.md#a-sliding-tyre); at
+  // exactly 1e-12 the combined law's secant stays. Recomputed it would be mag·d/(dn·slip), with
+  // d of the sliding direction's share: far from the combined law's here.
+  it('σ = ±1e-12 (r = 1, d = 1, v = 0, ω0 = ±1e-12), past the lateral peak', () => {
+    for (const q of [1e-12, -1e-12]) {
+      const w = mfIn({ v: 0, om: q, drive: 0, alpha: 0.5, slide: true, patchLat: 5 });
+      w.radiusM = 1;
+      w.slipDenomMps = 1;
+      mfWheel(w, LON, LAT);
+      const [gx] = secants(q, 0.5, 5000, true);
+      expect(w.mfK).toBeCloseTo(gx, 6);
+    }
+  });
+
+  it('α = ±1e-12, past the longitudinal peak (a locked wheel at 20 m/s)', () => {
+    for (const alpha of [1e-12, -1e-12]) {
+      const w = mfIn({ v: 20, om: 0, drive: 0, alpha, slide: true, patchLat: 5 });
+      mfWheel(w, LON, LAT);
+      const [, gy] = secants(-1, alpha, 5000, true);
+      expect(w.latSecantNPerRad).toBeCloseTo(gy, 6);
+    }
+  });
+});
+
+describe('mfWheel at its thresholds, to the bit', () => {
+  // Mathematically equal branches meet at these thresholds; the code takes one of them, and its
+  // documented rule says which. The cases are picked where the other branch rounds differently.
+  it('at ρ = 1 exactly the slide blend is off: the secants are the combined law’s, bit for bit', () => {
+    // r = 1, d = 1, v = 0, ω0 = x_p: σ = x_p and ρ = σ/x_p = 1 to the bit (α = 0).
+    const make = (slide: boolean) => {
+      const w = mfIn({ v: 0, om: LON.peakSlip, drive: 0, slide, patchLat: 3 });
+      w.radiusM = 1;
+      w.slipDenomMps = 1;
+      mfWheel(w, LON, LAT);
+      return w;
+    };
+    const off = make(false);
+    const on = make(true);
+    expect(on.demand).toBe(1);
+    expect(on.mfK).toBe(off.mfK);
+    expect(on.latSecantNPerRad).toBe(off.latSecantNPerRad);
+  });
+
+  it('at |v| = 1e-9 exactly the slope at rest is the tangent k, the secant −F(0)/v only beyond', () => {
+    for (const v of [1e-9, -1e-9]) {
+      const w = mfIn({ v, om: 1, drive: 0, brake: 1e5 });
+      mfWheel(w, LON, LAT);
+      expect(w.held).toBe(true);
+      expect(w.slopeAtRestNPerMps).toBe(w.mfK);
+      // Just beyond, the secant: −F(0)/v with F(0) = −k·v (no relaxation: f_c = 0).
+      const b = mfIn({ v: 2 * v, om: 1, drive: 0, brake: 1e5 });
+      mfWheel(b, LON, LAT);
+      expect(b.slopeAtRestNPerMps).toBeCloseTo(b.mfK, 6);
+      expect(b.forceAtRestN).toBeCloseTo(-b.mfK * 2 * v, 12);
+    }
   });
 });

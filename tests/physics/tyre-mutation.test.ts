@@ -17,6 +17,7 @@ import {
   longForceN,
   solveWheelOmega,
 } from '../../packages/car-physics-engine/src/physics/tyre';
+import { wheelSolve } from './helpers';
 
 const R = 0.3;
 const I_DT = 900;
@@ -37,10 +38,9 @@ interface Wheel {
 
 /** A WheelSolve record with everything the lecture tyre does not read set to NaN. */
 function wheel(t: Wheel): WheelSolve {
-  return {
+  return wheelSolve({
     omegaRadps: t.om,
     groundSpeedMps: t.v,
-    slipDenomMps: NaN,
     loadN: t.load ?? 4000,
     lateralDemand: t.sy ?? 0,
     driveNm: t.drive,
@@ -50,29 +50,8 @@ function wheel(t: Wheel): WheelSolve {
     slipGain: t.a ?? 0.5,
     mu: t.mu ?? 1,
     circle: t.circle ?? false,
-    slideBlend: false,
-    patchLatMps: NaN,
     dt: 0.001,
-    omegaOutRadps: NaN,
-    forceN: NaN,
-    demand: NaN,
-    slopeNPerMps: NaN,
-    forceAtRestN: NaN,
-    slopeAtRestNPerMps: NaN,
-    held: true,
-    slipAngleRad: NaN,
-    frictionN: NaN,
-    latSecantNPerRad: NaN,
-    relaxLengthM: NaN,
-    relaxSlip: NaN,
-    floorMps: NaN,
-    dampNsPerM: NaN,
-    mfK: NaN,
-    mfFc: NaN,
-    mfCap: NaN,
-    relaxQc: NaN,
-    relaxGain: NaN,
-  };
+  });
 }
 
 /** The lecture tyre's force at slip velocity u, written out here. */
