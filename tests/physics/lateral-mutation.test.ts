@@ -347,3 +347,66 @@ describe('stageLateral: the damping’s cap and the secant’s threshold', () =>
     }
   });
 });
+
+describe('the friction caps exactly at their limit: no cut', () => {
+  // A cap binds only where c·|e| passes the friction left (rem); at c·|e| = rem exactly the
+  // coefficient stays c. The cut rem/|e| would be c again in exact arithmetic but not always in
+  // doubles ((c·e)/e ≠ c for about one pair in ten), so a pair where it differs is picked.
+  const rounds = (c: number, e: number) => (c * e) / e !== c;
+  function pick(e: number): number {
+    for (let i = 0; i < 1000; i++) {
+      const c = 1000 + 0.37 * i;
+      if (rounds(c, e)) return c;
+    }
+    throw new Error('no such coefficient');
+  }
+
+  it('stageLateral: the carcass damping with exactly the friction it needs left', () => {
+    const cfg = latCar();
+    const { s, x } = ctx(cfg);
+    x.mfTyre = true;
+    x.relax = true;
+    // No tyre forces (G_y = 0, F_x = 0): the friction left is each wheel's μW, one per axle.
+    x.latSecant.fill(0);
+    x.forceLong.fill(0);
+    const eF = 0.8;
+    const eR = 0.4;
+    const cF = pick(eF);
+    const cR = pick(eR);
+    x.latRelax.set([0, 0.05, 0, 0.1, cF, cR]);
+    x.frictionN.set([cF * eF, 0, cR * eR, 0]);
+    stageLateral(s, cfg, x);
+    expect(x.latRelax[4]).toBe(cF);
+    expect(x.latRelax[5]).toBe(cR);
+  });
+
+  it('stageBlendPull: the pull with exactly the friction it needs left', () => {
+    const cfg = latCar();
+    const p = cfg.params;
+    const m = p.chassis.massKg;
+    const b = p.chassis.cgToFrontAxleM;
+    const c = p.chassis.cgToRearAxleM;
+    const L = cfg.wheelbaseM;
+    const kin = (1 - 0.25) / (BLEND_RELAX_S * L);
+    const pF = kin * m * c;
+    const pR = kin * m * b;
+    // Errors e = v_lat ± (b or c)·(r − v·sin δ/L) with δ = 0, r = 0: e = v_lat on both axles.
+    let vy = 0;
+    for (let i = 1; i < 1000 && !(rounds(pF, vy) && rounds(pR, vy)); i++) vy = 0.01 * i;
+    expect(rounds(pF, vy) && rounds(pR, vy)).toBe(true);
+    const x = createStepContext();
+    x.blend = true;
+    x.share = 0.25;
+    x.vx = 20;
+    x.vy = vy;
+    x.yr = 0;
+    x.sinD = 0;
+    x.forceLong.fill(0);
+    x.forceLat.fill(0);
+    x.frictionN.set([pF * vy, 0, pR * vy, 0]);
+    stageBlendPull(cfg, x);
+    expect(x.errF).toBe(vy);
+    expect(x.pullF).toBe(pF);
+    expect(x.pullR).toBe(pR);
+  });
+});

@@ -61,10 +61,12 @@ export function stageLateral(s: CarState, cfg: CarConfig, x: StepContext): void 
     // friction its tyres have left (a secant cut as for the blend's pull), then half per wheel.
     let remF = 0;
     let remR = 0;
+    // Stryker disable next-line EqualityOperator: frictionN[4] is undefined, so the extra pass's friction left is NaN and `NaN > 0` adds nothing
     for (let k = 0; k < WHEEL_COUNT; k++) {
       const fx = longF[k]!;
       const fy = latF[k]!;
       const left = frictionN[k]! - Math.sqrt(fx * fx + fy * fy);
+      // Stryker disable next-line EqualityOperator: a friction left of 0 adds 0
       if (left > 0) {
         if (k < RL) remF += left;
         else remR += left;
@@ -72,12 +74,15 @@ export function stageLateral(s: CarState, cfg: CarConfig, x: StepContext): void 
     }
     let cF = share * latRelax[4]!;
     let cR = share * latRelax[5]!;
+    // Stryker disable next-line EqualityOperator: |±0| is 0 either way
     const eF = frontLat < 0 ? -frontLat : frontLat;
+    // Stryker disable next-line EqualityOperator: |±0| is 0 either way
     const eR = rearLat < 0 ? -rearLat : rearLat;
     if (cF * eF > remF) cF = remF / eF;
     if (cR * eR > remR) cR = remR / eR;
     latRelax[4] = cF;
     latRelax[5] = cR;
+    // Stryker disable next-line EqualityOperator: the extra pass writes forceLat[4] of a 4-element typed array, which ignores it
     for (let k = 0; k < WHEEL_COUNT; k++) {
       latF[k] = latF[k]! - 0.5 * (k < RL ? cF * frontLat : cR * rearLat);
     }
@@ -149,10 +154,12 @@ export function stageBlendPull(cfg: CarConfig, x: StepContext): void {
     const frictionN = x.frictionN;
     let remF = 0;
     let remR = 0;
+    // Stryker disable next-line EqualityOperator: frictionN[4] is undefined, so the extra pass's friction left is NaN and `NaN > 0` adds nothing
     for (let k = 0; k < WHEEL_COUNT; k++) {
       const fx = longF[k]!;
       const fy = latF[k]!;
       const left = frictionN[k]! - Math.sqrt(fx * fx + fy * fy);
+      // Stryker disable next-line EqualityOperator: a friction left of 0 adds 0
       if (left > 0) {
         if (k < RL) remF += left;
         else remR += left;
@@ -161,7 +168,9 @@ export function stageBlendPull(cfg: CarConfig, x: StepContext): void {
     const kin = (1 - share) / (BLEND_RELAX_S * L);
     pullF = kin * m * c;
     pullR = kin * m * b;
+    // Stryker disable next-line EqualityOperator: |±0| is 0 either way
     const eF = errF < 0 ? -errF : errF;
+    // Stryker disable next-line EqualityOperator: |±0| is 0 either way
     const eR = errR < 0 ? -errR : errR;
     if (pullF * eF > remF) pullF = remF / eF;
     if (pullR * eR > remR) pullR = remR / eR;
