@@ -10,6 +10,10 @@
  * smoothstep of the fastest patch's speed over blendSpeedMps; the lecture tyre's lateral demands
  * are C_a·α/(μ·g_k).
  */
+import {
+  atan as detAtan,
+  atan2 as detAtan2,
+} from '../../packages/car-physics-engine/src/physics/det-math';
 import { describe, expect, it } from 'vitest';
 import type { CarConfig } from '../../packages/car-physics-engine/src/physics/config';
 import { MF_IO, mfSlopeRatio } from '../../packages/car-physics-engine/src/physics/magic-formula';
@@ -169,5 +173,26 @@ describe('stageSlipAngles', () => {
         Math.min(2 * Math.sqrt((bcd(fr) / 0.4) * (load / 9.81)), bcd(fr) / 0.5);
       expect(x.latRelax[4 + a]).toBeCloseTo(damp, 6);
     }
+  });
+});
+
+describe('stageSlipAngles without relaxation, to the bit', () => {
+  it('α is det-math’s atan2(v_across, d) itself, not atan of a relaxed slip with σ = 0', () => {
+    // The relaxed slip with σ = 0 would be atan((dt/(dt·d))·v_across): the same angle in exact
+    // arithmetic, not always in doubles; the cases are picked where the two differ.
+    const cfg = saCar();
+    let checked = 0;
+    for (let i = 1; i <= 40; i++) {
+      const x = moving(0.1, 3 + 0.37 * i, 0.2 + 0.05 * i, 0.1);
+      stageSlipAngles(start(cfg), cfg, x);
+      const relaxedF = detAtan((x.dt / (x.dt * x.denomF)) * x.frontLat);
+      const relaxedR = detAtan((x.dt / (x.dt * x.denomR)) * x.rearLat);
+      const aF = detAtan2(x.frontLat, x.denomF);
+      const aR = detAtan2(x.rearLat, x.denomR);
+      expect(x.alphaF).toBe(aF);
+      expect(x.alphaR).toBe(aR);
+      if (relaxedF !== aF || relaxedR !== aR) checked++;
+    }
+    expect(checked).toBeGreaterThan(0);
   });
 });

@@ -25,12 +25,14 @@ export function stagePatches(cfg: CarConfig, x: StepContext): void {
   const groundSpeed = x.groundSpeed;
   const patchLat = x.patchLat;
   let patchSq = 0;
+  // Stryker disable next-line EqualityOperator: wheelYM[4] is undefined, so the extra patch's speed is NaN (`NaN > patchSq` false) and its writes to index 4 are ignored
   for (let k = 0; k < WHEEL_COUNT; k++) {
     const cx = vx - yr * cfg.wheelYM[k]!;
     const cy = vy + yr * cfg.wheelXM[k]!;
     groundSpeed[k] = k < RL ? cx * cosD + cy * sinD : cx;
     patchLat[k] = k < RL ? cy * cosD - cx * sinD : cy;
     const sq = cx * cx + cy * cy;
+    // Stryker disable next-line EqualityOperator: at sq = patchSq it assigns an equal value
     if (sq > patchSq) patchSq = sq;
   }
   x.patchSq = patchSq;
@@ -61,12 +63,14 @@ export function stageSlipAngles(s: CarState, cfg: CarConfig, x: StepContext): vo
     const fy = vy + yr * b;
     const fwx = vx * cosD + fy * sinD;
     frontLat = -vx * sinD + fy * cosD;
+    // Stryker disable next-line EqualityOperator: at |v| = floor both branches give the same denominator
     denomF = Math.abs(fwx) > floor ? Math.abs(fwx) : floor;
     dio[0] = frontLat;
     dio[1] = denomF;
     detAtan2IO();
     alphaF = dio[0]!;
     rearLat = vy - yr * c;
+    // Stryker disable next-line EqualityOperator: at |v| = floor both branches give the same denominator
     denomR = Math.abs(vx) > floor ? Math.abs(vx) : floor;
     dio[0] = rearLat;
     dio[1] = denomR;
@@ -103,6 +107,7 @@ export function stageSlipAngles(s: CarState, cfg: CarConfig, x: StepContext): vo
       // of the fastest contact patch: a car that slides or spins is fast at its tyres however
       // slowly it moves forward, and is left to its tyres.
       const u = Math.sqrt(x.patchSq) / p.steering.blendSpeedMps;
+      // Stryker disable next-line EqualityOperator: at u = 1 the smoothstep is 1·1·(3 − 2) = 1
       share = u >= 1 ? 1 : u * u * (3 - 2 * u);
     }
   }
