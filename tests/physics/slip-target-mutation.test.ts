@@ -417,16 +417,19 @@ describe('netTorqueForSlip without relaxation: the slip at the start is u/d, to 
 
 describe('netTorqueForSlip at the lateral peak on the friction circle', () => {
   it('α at the lateral curve’s peak takes all the grip: no longitudinal force is left', () => {
-    // A free-rolling wheel (ρ = 1 exactly): |F_y| = D, so √(D² − F_y²) = 0 and F = 0 whatever
-    // the target; D² − F_y² may round to a little below 0 there.
+    // A free-rolling wheel (ρ = |α|/α_p): within 6e-11 rad of the peak |F_y| = D to 1e-9, so
+    // √(D² − F_y²) < 1e-3 N and F ≈ 0 whatever the target; D² − F_y² rounds to a little below
+    // 0 on about one of these slip angles in ten, where the remainder must still be 0, not √ of
+    // a negative number.
     const cfg = mfCar(true);
-    const alpha = cfg.mfLat.peakSlip;
+    const peak = cfg.mfLat.peakSlip;
     const wrong: number[] = [];
-    for (const load of [1000, 2345.678, 3000, 3999.9, 4000, 5123.25, 6000, 7777.7]) {
-      const { s, x } = setUp(cfg, { v: 20, om: 20 / R, w: load }, alpha, alpha);
-      for (const sig of [0.05, -0.05, 0.2]) {
-        const [tau, omT, f] = target(cfg, s, x, sig);
-        // ω* − ω = σ*·20/0.3, I_w/dt = 900.
+    for (const load of [1000, 2345.678, 4000]) {
+      const { s, x } = setUp(cfg, { v: 20, om: 20 / R, w: load });
+      for (let j = -60; j <= 60; j++) {
+        x.alphaF = peak + j * 1e-12;
+        const [tau, omT, f] = target(cfg, s, x, 0.05);
+        // ω* − ω = 0.05·20/0.3, I_w/dt = 900.
         const ok = Math.abs(f) < 1e-3 && Math.abs(tau - I_DT * (omT - 20 / R)) < 1e-3;
         if (!ok) wrong.push(load);
       }

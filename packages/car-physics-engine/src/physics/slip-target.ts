@@ -119,6 +119,7 @@ export function netTorqueForSlip(s: CarState, cfg: CarConfig, x: StepContext, k:
     const fc = MF_IO.gx * qc;
     const fy = MF_IO.gy * alpha;
     const cap2 = dN * dN - (circle ? fy * fy : 0);
+    // Stryker disable next-line EqualityOperator: at D² − F_y² = ±0 the root is ±0, a zero cap like the other branch's 0 (only the sign of a zero force can change)
     const cap = cap2 > 0 ? Math.sqrt(cap2) : 0;
     f = fc + kk * uT;
     // Stryker disable next-line EqualityOperator: at f = ±cap the clamp gives the value it clamps
