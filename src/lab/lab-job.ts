@@ -94,6 +94,7 @@ const isRecord = (v: unknown): v is Record<string, unknown> =>
 export function parseLabJobRequest(data: unknown): LabJobRequest | string {
   if (!isRecord(data) || data.kind !== 'run') return 'the lab was sent something other than a run';
   const { jobId, tests, setups } = data;
+  // Stryker disable next-line ConditionalExpression: Number.isFinite is false for every value that is not a number (it does not convert), so dropping the typeof test changes nothing; the other conditions' mutants are killed
   if (typeof jobId !== 'number' || !Number.isFinite(jobId)) return 'the run has no job number';
   if (!Array.isArray(tests) || tests.length === 0) return 'choose at least one test';
   for (const t of tests) {

@@ -168,9 +168,12 @@ export function runAll(setup: LabSetup): LabReport[] {
 }
 
 function csvCell(v: LabValue | undefined): string {
+  // Stryker disable next-line ConditionalExpression: without the undefined test an undefined cell reaches JSON.stringify, whose undefined Array.join writes as the same empty cell
   if (v === undefined || v === null) return '';
   if (typeof v === 'number') return String(v);
+  // Stryker disable next-line ConditionalExpression,StringLiteral: without this line JSON.stringify writes true and false as the same words (its 'true'/'false' mutants are killed)
   if (typeof v === 'boolean') return v ? 'true' : 'false';
+  // Stryker disable next-line ConditionalExpression: only strings reach this line (numbers, flags, null and undefined return above; labCsv passes no lists or records), so `true` keeps v as it is
   const text = typeof v === 'string' ? v : JSON.stringify(v);
   return /[",\n]/.test(text) ? `"${text.replace(/"/g, '""')}"` : text;
 }
@@ -197,6 +200,7 @@ export function labCsv(reports: readonly LabReport[]): string {
       csvCell(r.skipped),
       ...results.map((k) => {
         const v = r.results[k];
+        // Stryker disable next-line ConditionalExpression: a null result gives the empty cell whether it is caught here or by csvCell; the other conditions' mutants are killed
         return typeof v === 'object' && v !== null ? '' : csvCell(v);
       }),
       ...theory.map((k) => csvCell(r.theory[k])),

@@ -66,13 +66,16 @@ export const SKIDPAD_LEVEL_MEAN_S = 1;
  */
 export function skidpadTargetMps2(t: number): number {
   const g = GRAVITY_MPS2;
+  // Stryker disable next-line EqualityOperator: at t = SKIDPAD_SETTLE_S the first rise starts at u = 0, prev + (level − prev)·0 = the start level, the same value
   if (t <= SKIDPAD_SETTLE_S) return SKIDPAD_START_G * g;
   let u = t - SKIDPAD_SETTLE_S;
   let prev = SKIDPAD_START_G;
   const period = SKIDPAD_LEVEL_RISE_S + SKIDPAD_LEVEL_HOLD_S;
   for (const level of SKIDPAD_LEVELS_G) {
+    // Stryker disable next-line EqualityOperator: at u = period this level's hold ends on the level, and the next rise starts from it at u = 0 (after the last, the ramp at 0 s): the same value
     if (u <= period) {
       return (
+        // Stryker disable next-line EqualityOperator: at u = the rise time the rise reaches the level, prev + (level − prev)·1, to rounding
         (u >= SKIDPAD_LEVEL_RISE_S ? level : prev + ((level - prev) * u) / SKIDPAD_LEVEL_RISE_S) * g
       );
     }
@@ -86,6 +89,7 @@ export function skidpadTargetMps2(t: number): number {
 function levelAt(t: number): number {
   const period = SKIDPAD_LEVEL_RISE_S + SKIDPAD_LEVEL_HOLD_S;
   const u = t - SKIDPAD_SETTLE_S;
+  // Stryker disable next-line ConditionalExpression,EqualityOperator,UnaryOperator: levelAt is called only for t > SKIDPAD_SETTLE_S, so u > 0 and this return is never taken (for u in (−3, 0] the lines below give −1 too)
   if (u <= 0) return -1;
   const k = Math.floor(u / period);
   if (k >= SKIDPAD_LEVELS_G.length) return -1;

@@ -109,6 +109,16 @@ describe('runOne', () => {
     const kin = runOne('skidpad', quick());
     expect(kin.skipped).toMatch(/^skidpad: cannot fly this setup: model\.lateral "kinematic"/);
     expect(kin.trajectory).toBeUndefined();
+    // A lane change with no clean speed flies no representative run: no trajectory.
+    const stops = labSetup(
+      'corvette',
+      { aero: { rollingResistance: 200, dragCoefficient: 5 } },
+      0.01,
+    );
+    const none = runOne('laneChange', stops);
+    expect(none.results.maxEntrySpeedKmh).toBeNull();
+    expect(none.skipped).toBeUndefined();
+    expect(none.trajectory).toBeUndefined();
     const broken = runOne('braking', { ...quick(), params: {} as never });
     expect(broken.skipped).toMatch(/^the run failed: /);
     expect(broken.results).toEqual({});
@@ -182,6 +192,7 @@ describe('runLabJob', () => {
       { kind: 'warm', setup: { ...quick(), presetId: 1 } },
       { kind: 'warm', setup: { ...quick(), params: 'x' } },
       { kind: 'warm', setup: { ...quick(), dtS: '1' } },
+      { kind: 'warm', setup: { ...quick(), dtS: '0.01' } },
       { kind: 'warm', setup: { ...quick(), dtS: 0 } },
       { kind: 'warm', setup: { ...quick(), dtS: 0.06 } },
     ]) {

@@ -204,6 +204,32 @@ describe('runSkidpad worked out by hand from its run', () => {
     expect(h.gradient!).toBeLessThan(-10);
   });
 
+  it('μ 2.5: past (1.5/μ + 0.2)·g = 0.8 g, the limit near 2.3 g', () => {
+    const run = fly('corvette', { tyres: { frictionCoefficient: 2.5 } }, 0.004);
+    const h = expectByHand(run);
+    expect(h.best / g).toBeGreaterThan(2);
+    expect(run.out.results.endedBecause).toBe('more than 2 m off the radius');
+  });
+
+  it('μ 0.06, below the start level 0.08 g: the limit is what it holds after the 3 s', () => {
+    const run = fly('corvette', { tyres: { frictionCoefficient: 0.06 } }, 0.004);
+    const h = expectByHand(run);
+    expect(h.best / g).toBeLessThan(0.06);
+    expect(h.done).toHaveLength(0);
+  });
+
+  it('a strongly oversteering heavy-tailed car spins: ended by sideslip beyond 15°', () => {
+    const run = fly(
+      'corvette',
+      { tyres: { corneringStiffnessRear: 2 }, chassis: { yawInertiaKgM2: 8000 } },
+      0.004,
+    );
+    const h = expectByHand(run);
+    expect(Math.abs(h.lastSideslip)).toBeGreaterThan((15 * Math.PI) / 180);
+    expect(Math.abs(h.lastError)).toBeLessThanOrEqual(2);
+    expect(run.out.results.endedBecause).toBe('sideslip beyond 15°');
+  });
+
   it('refuses the kinematic lateral model, saying why', () => {
     const setup = labSetup('lecture-basic');
     expect(() => runSkidpad(setup, cfgOf(setup))).toThrow(LabError);
