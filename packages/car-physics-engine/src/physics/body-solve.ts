@@ -52,6 +52,7 @@ export function stageBodySolve(s: CarState, cfg: CarConfig, x: StepContext): voi
   let dvx = 0;
   let dvy = 0;
   let dyr = 0;
+  // Stryker disable next-line UpdateOperator: more passes of the same solve: the loop still ends on the first pass that holds nothing (at most four wheels and two pairs can be held), on the same Δ
   for (let pass = 0; pass <= WHEEL_COUNT; pass++) {
     let sumX = 0;
     let sumY = 0;
@@ -167,9 +168,12 @@ export function stageBodySolve(s: CarState, cfg: CarConfig, x: StepContext): voi
       if (!holdCentre(s, cfg, x)) break;
       continue;
     }
+    // Stryker disable next-line BooleanLiteral: more passes of the same solve: a pass that holds nothing solves the same system again to the same Δ, until the cap of WHEEL_COUNT + 1 passes
     let changed = false;
+    // Stryker disable next-line EqualityOperator: the pass at k = 4 reads undefined (`undefined === 0` false, NaN comparisons false): nothing is held, and writes to index 4 are ignored
     for (let k = 0; k < WHEEL_COUNT; k++) {
       const resp = wheelResp[k]!;
+      // Stryker disable next-line ConditionalExpression: a wheel with no response cannot be turned by the body: next = ω + 0·δv = ω, never reversed
       if (resp === 0 || brakeNm[k]! === 0) continue;
       const om = s.wheelOmegaRadps[k]!;
       const dv = (k < RL ? cosD * dvx + sinD * dvy : dvx) + ex2[k]! * dyr;
@@ -180,6 +184,7 @@ export function stageBodySolve(s: CarState, cfg: CarConfig, x: StepContext): voi
         changed = true;
       }
     }
+    // Stryker disable next-line EqualityOperator: the pass at a = 2 reads pairOn[2], undefined, whose comparisons are false: nothing is held
     for (let a = 0; a < 2; a++) {
       // A braked pair that the solve would turn backwards is held, both wheels at once.
       const k1 = 2 * a;
@@ -196,6 +201,7 @@ export function stageBodySolve(s: CarState, cfg: CarConfig, x: StepContext): voi
         changed = true;
       }
     }
+    // Stryker disable next-line ConditionalExpression: more passes of the same solve: a pass that holds nothing solves the same system again to the same Δ, until the pass cap
     if (!changed) break;
   }
   x.dvx = dvx;
@@ -221,6 +227,7 @@ function holdCentre(s: CarState, cfg: CarConfig, x: StepContext): boolean {
   }
   lam *= -x.centreGain;
   let reverse = false;
+  // Stryker disable next-line EqualityOperator: the pass at k = 4 reads brakeNm[4] and the spin at 4, undefined: `undefined > 0` and `undefined < 0` are false, so nothing reverses
   for (let k = 0; k < WHEEL_COUNT; k++) {
     if (brakeNm[k]! === 0) continue;
     const a = k < RL ? 0 : 1;
@@ -233,7 +240,9 @@ function holdCentre(s: CarState, cfg: CarConfig, x: StepContext): boolean {
     const next = om + own + lam * centreP[k]!;
     if (om > 0 ? next < 0 : om < 0 ? next > 0 : false) reverse = true;
   }
+  // Stryker disable next-line BooleanLiteral: more passes of the same solve: holding nothing and solving again gives the same Δ, until the pass cap
   if (!reverse) return false;
+  // Stryker disable next-line EqualityOperator: the pass at k = 4 writes index 4 of 4-element arrays, which typed arrays ignore
   for (let k = 0; k < WHEEL_COUNT; k++) {
     holdWheel(s, x, k);
     wheelResp[k] = 0;
@@ -274,10 +283,12 @@ export function stageEndForces(s: CarState, cfg: CarConfig, x: StepContext): voi
   const longF = x.forceLong;
   copyWheels(x.omegaSolve, s.wheelOmegaRadps);
   copyWheels(x.forceSolve, longF);
+  // Stryker disable next-line EqualityOperator: the pass at k = 4 reads undefined and writes index 4 of 4-element arrays, which typed arrays ignore
   for (let k = 0; k < WHEEL_COUNT; k++) {
     const front = k < RL;
     dvWheel[k] = (front ? cosD * dvx + sinD * dvy : dvx) + ex2[k]! * dyr;
   }
+  // Stryker disable next-line EqualityOperator: the pass at a = 2 reads pairOn[2], undefined, whose comparisons are false, and writes past the 2-element arrays' end, ignored
   for (let a = 0; a < 2; a++) {
     // A pair's shared spin responds to both wheels' ground speeds; each tyre's force with it.
     if (pairOn[a] === 0) continue;
@@ -297,11 +308,13 @@ export function stageEndForces(s: CarState, cfg: CarConfig, x: StepContext): voi
     let lam = 0;
     for (let k = 0; k < WHEEL_COUNT; k++) lam += centreQ[k]! * dvWheel[k]!;
     lam *= -x.centreGain;
+    // Stryker disable next-line EqualityOperator: the pass at k = 4 writes index 4 of 4-element arrays, which typed arrays ignore
     for (let k = 0; k < WHEEL_COUNT; k++) {
       s.wheelOmegaRadps[k] = s.wheelOmegaRadps[k]! + lam * centreP[k]!;
       longF[k] = longF[k]! + lam * centreQ[k]!;
     }
   }
+  // Stryker disable next-line EqualityOperator: the pass at k = 4 writes index 4 of 4-element arrays, which typed arrays ignore
   for (let k = 0; k < WHEEL_COUNT; k++) {
     const dv = dvWheel[k]!;
     longF[k] = longF[k]! - longC[k]! * dv;
@@ -310,6 +323,7 @@ export function stageEndForces(s: CarState, cfg: CarConfig, x: StepContext): voi
       if (om < REST_EPS && om > -REST_EPS) om = 0;
       s.wheelOmegaRadps[k] = om;
       const gs = groundSpeed[k]! + dv;
+      // Stryker disable next-line EqualityOperator: at |v| = floor both branches give the same denominator
       s.slipRatio[k] = (om * r - gs) / (Math.abs(gs) > floor ? Math.abs(gs) : floor);
       if (relax) s.relaxedSlipRatio[k] = relaxQc[k]! + relaxGain[k]! * (om * r - gs);
     }
@@ -340,8 +354,10 @@ export function stageIntegrate(s: CarState, cfg: CarConfig, x: StepContext): voi
   // A body brake is Coulomb friction: it stops the car at 0, never reverses it (erratum 10).
   let vxNew = vx + dvx;
   const bodyBrakeN = x.bodyBrakeN;
+  // Stryker disable next-line ConditionalExpression,EqualityOperator: a body brake of 0 takes dv = 0, and max(|v| − 0, 0) with its sign is v again (0 for 0)
   if (bodyBrakeN > 0) {
     const dv = (bodyBrakeN * dt) / m;
+    // Stryker disable next-line EqualityOperator: at v = ±dv both branches give 0
     vxNew = vxNew > dv ? vxNew - dv : vxNew < -dv ? vxNew + dv : 0;
   }
   const accelLong = (vxNew - vx) / dt;
@@ -365,12 +381,14 @@ export function stageIntegrate(s: CarState, cfg: CarConfig, x: StepContext): voi
       s.relaxedSlipTan[1] = latRelax[2]! + latRelax[3]! * (rearLat + dR);
       const dampF = 0.5 * latRelax[4]! * (frontLat + dF);
       const dampR = 0.5 * latRelax[5]! * (rearLat + dR);
+      // Stryker disable next-line EqualityOperator: the pass at k = 4 writes index 4 of 4-element arrays, which typed arrays ignore
       for (let k = 0; k < WHEEL_COUNT; k++) {
         latF[k] = k < RL ? -latK[k]! * alphaF - dampF : -latK[k]! * alphaR - dampR;
       }
     } else {
       alphaF = daF * (frontLat - sinD * dvx + cosD * dvy + b * cosD * dyr);
       alphaR = daR * (rearLat + dvy - c * dyr);
+      // Stryker disable next-line EqualityOperator: the pass at k = 4 writes latF[4] of a 4-element array, which a typed array ignores
       for (let k = 0; k < WHEEL_COUNT; k++) latF[k] = -latK[k]! * (k < RL ? alphaF : alphaR);
     }
     accelLat = dvy / dt;
@@ -408,6 +426,7 @@ export function stageIntegrate(s: CarState, cfg: CarConfig, x: StepContext): voi
 
   // Rolling wheels turn with the ground: ω = v / r (lecture, wheel angular velocity, simple).
   if (p.model.wheels === 'rolling') {
+    // Stryker disable next-line EqualityOperator: the pass at k = 4 writes index 4 of 4-element arrays, which typed arrays ignore
     for (let k = 0; k < WHEEL_COUNT; k++) {
       const cx = vxNew - yrNew * cfg.wheelYM[k]!;
       const cy = vyNew + yrNew * cfg.wheelXM[k]!;
