@@ -440,6 +440,7 @@ export function mfWheel(w: WheelSolve, lon: MfCurve, lat: MfCurve): void {
   w.latSecantNPerRad = gy;
   const fy = gy * w.slipAngleRad;
   const cap2 = dN * dN - (w.circle ? fy * fy : 0);
+  // Stryker disable next-line EqualityOperator: at cap2 = 0 (D·D − F_y·F_y, +0 when equal) √0 = 0 is the 0 of the other branch
   const cap = cap2 > 0 ? Math.sqrt(cap2) : 0;
   // For an axle solved as one (differential.ts): F = clamp(fc + k·u, ±cap).
   w.mfK = k;
