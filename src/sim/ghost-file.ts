@@ -56,6 +56,7 @@ export function ghostFromTrace(
   const yM = new Float64Array(n);
   const headingRad = new Float64Array(n);
   const last = trace.length - 1;
+  // Stryker disable next-line EqualityOperator: at k = n the writes fall past the Float64Arrays' end and are dropped; `>=` is killed.
   for (let k = 0; k < n; k++) {
     const j = Math.min(k, last);
     xM[k] = trace.x(j);
@@ -116,6 +117,7 @@ function numberArray(obj: Record<string, unknown>, name: string, n: number): Flo
   const out = new Float64Array(n);
   for (let k = 0; k < n; k++) {
     const e: unknown = v[k];
+    // Stryker disable next-line ConditionalExpression: Number.isFinite is false for every non-number, so dropping the typeof check (`false`) refuses the same values with the same message; the others are killed.
     if (typeof e !== 'number' || !Number.isFinite(e) || Math.abs(e) > MAX_COORD_M) {
       return `"${name}[${k}]" is ${describe(e)}; it must be a number in [−${MAX_COORD_M}, ${MAX_COORD_M}]`;
     }
@@ -138,10 +140,12 @@ export function parseGhost(value: unknown): GhostParse {
       error: `"version" is ${describe(o.version)}; this page reads version ${GHOST_VERSION}`,
     };
   }
+  // Stryker disable next-line ConditionalExpression: findPreset compares ids with ===, so a non-string finds no preset and is refused with the same message without the typeof check (`false`); the others are killed.
   if (typeof o.preset !== 'string' || findPreset(o.preset) === undefined) {
     return { error: `"preset" is ${describe(o.preset)}; it must be the id of a preset` };
   }
   const lap = o.lapTimeS;
+  // Stryker disable next-line ConditionalExpression: Number.isFinite is false for every non-number, so the typeof check (`false`) changes nothing; the others are killed.
   if (typeof lap !== 'number' || !Number.isFinite(lap) || lap <= 0 || lap > MAX_TRACE_S) {
     return { error: `"lapTimeS" is ${describe(lap)}; it must be a time in (0, ${MAX_TRACE_S}] s` };
   }
@@ -156,6 +160,7 @@ export function parseGhost(value: unknown): GhostParse {
   for (let k = 0; k < 3; k++) {
     const s: unknown = sec[k];
     if (s === null) sectors.push(Number.NaN);
+    // Stryker disable next-line ConditionalExpression,LogicalOperator: Number.isFinite is false for a non-number and s > 0 && s ≤ lap is false for NaN and ±∞, so without the typeof check (`true`) or with `||` between the first two the same sectors pass; `s > 0`, `s <= lap` (→ true) and the other operators are killed.
     else if (typeof s === 'number' && Number.isFinite(s) && s > 0 && s <= lap) sectors.push(s);
     else {
       return {
@@ -208,6 +213,7 @@ export interface GhostStorage {
 export function loadGhost(storage: GhostStorage | null): GhostParse | null {
   let text: string | null;
   try {
+    // Stryker disable next-line OptionalChaining: without `?.` a null storage throws inside this try, whose catch returns null as well.
     text = storage?.getItem(GHOST_STORAGE_KEY) ?? null;
   } catch {
     return null;
@@ -219,6 +225,7 @@ export function loadGhost(storage: GhostStorage | null): GhostParse | null {
 
 /** Stores the ghost (null: removes it); returns whether the storage took it. */
 export function saveGhost(storage: GhostStorage | null, g: Ghost | null): boolean {
+  // Stryker disable next-line ConditionalExpression: without this check a null storage throws inside the try below, whose catch returns false as well; `true` is killed.
   if (!storage) return false;
   try {
     if (g === null) storage.removeItem(GHOST_STORAGE_KEY);

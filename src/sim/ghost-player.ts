@@ -27,6 +27,7 @@ export function ghostPoseAt(g: Ghost, lapS: number, out: GhostPose): boolean {
   const n = g.xM.length;
   if (n === 0 || !(lapS >= 0) || lapS > g.lapTimeS) return false;
   const f = lapS / g.sampleDtS;
+  // Stryker disable next-line ArithmeticOperator: any k ≥ n − 1 takes the last pose below, so a cap of n + 1 gives the same pose.
   const k = Math.min(n - 1, Math.floor(f));
   if (k >= n - 1) {
     out.xM = g.xM[n - 1]!;
@@ -87,6 +88,7 @@ export class GhostMatcher {
       // The whole path.
       i = 0;
       best = dist2(xs, ys, 0, xM, yM);
+      // Stryker disable next-line EqualityOperator: at k = n the Float64Array reads undefined, the distance is NaN and `d < best` is false; `>=` is killed.
       for (let k = 1; k < n; k++) {
         const d = dist2(xs, ys, k, xM, yM);
         if (d < best) {
@@ -107,6 +109,7 @@ export class GhostMatcher {
           best = d;
           i = k;
         }
+        // Stryker disable next-line ConditionalExpression,LogicalOperator,EqualityOperator: i never decreases in this loop, so growing the window at the first k where i is in its last quarter (`true` for k === end − 1, `||`) grows it exactly as at k = end − 1; with end = n (`true`, `<=` for end < n) the growth is capped at n, no change (checked on 12,000 random matches); `k !== end − 1` and `i >= …` are killed.
         if (k === end - 1 && end < n && i > end - AHEAD_SAMPLES / 4) {
           end = Math.min(n, end + AHEAD_SAMPLES);
         }
@@ -119,10 +122,12 @@ export class GhostMatcher {
     for (let side = -1; side <= 0; side++) {
       const a = i + side;
       const b = a + 1;
+      // Stryker disable next-line ConditionalExpression,LogicalOperator,EqualityOperator: a segment past either end reads undefined from the Float64Array, so its u, d are NaN and `d < dBest` is false (the same as skipping it; `b > n` likewise); `a <= 0` is killed.
       if (a < 0 || b >= n) continue;
       const ex = xs[b]! - xs[a]!;
       const ey = ys[b]! - ys[a]!;
       const len2 = ex * ex + ey * ey;
+      // Stryker disable next-line ConditionalExpression: a segment of no length gives u = 0/0 = NaN and d NaN, which `d < dBest` rejects as the skip does; `true` and `!==` are killed.
       if (len2 === 0) continue;
       const u = Math.min(1, Math.max(0, ((xM - xs[a]!) * ex + (yM - ys[a]!) * ey) / len2));
       const px = xs[a]! + u * ex - xM;

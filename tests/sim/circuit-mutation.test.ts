@@ -6,46 +6,45 @@
  * at the straights' ends, in the infield and at the wrap to s = 0, the timing lines and the
  * bounding box.
  */
-import { describe, expect, it } from 'vitest';
-import {
-  CIRCUIT_BOUNDS,
-  CIRCUIT_LENGTH_M,
-  FINISH_LINE,
-  LINE_MARGIN_M,
-  TIMING_LINES,
-  TRACK,
-  centrePoint,
-  centrePointAt,
-  trackPosition,
-  trackPositionOut,
-} from '../../src/sim/circuit';
+import { beforeEach, describe, expect, it, vi } from 'vitest';
+import type * as Circuit from '../../src/sim/circuit';
+
+// The module is loaded afresh for each test: its constants (the pieces' arc lengths, the lap
+// length, the timing lines, the bounds) are computed when it loads, and Stryker 9.6.1's vitest
+// runner switches a mutant on only after the test files' imports (stryker-js #6144), so a
+// module loaded once would keep the unmutated constants.
+let C: typeof Circuit;
+beforeEach(async () => {
+  vi.resetModules();
+  C = await import('../../src/sim/circuit');
+});
 
 const H = 120;
 const R = 70;
 const L = 4 * H + 2 * Math.PI * R;
-const at = (s: number) => centrePointAt(s, centrePoint());
+const at = (s: number) => C.centrePointAt(s, C.centrePoint());
 const close = (got: object, want: Record<string, number>, digits = 10) => {
   for (const [k, v] of Object.entries(want)) {
     expect((got as Record<string, number>)[k], k).toBeCloseTo(v, digits);
   }
 };
-const pos = (x: number, y: number) => trackPosition(x, y, trackPositionOut());
+const pos = (x: number, y: number) => C.trackPosition(x, y, C.trackPositionOut());
 
 describe('the track', () => {
   it('has its numbers, and a lap of 4·h + 2π·r', () => {
-    expect(TRACK).toEqual({ halfStraightM: 120, bendRadiusM: 70, widthM: 14 });
-    expect(CIRCUIT_LENGTH_M).toBe(L);
-    expect(CIRCUIT_LENGTH_M).toBeCloseTo(919.823, 3);
+    expect(C.TRACK).toEqual({ halfStraightM: 120, bendRadiusM: 70, widthM: 14 });
+    expect(C.CIRCUIT_LENGTH_M).toBe(L);
+    expect(C.CIRCUIT_LENGTH_M).toBeCloseTo(919.823, 3);
   });
 
   it('fresh outputs', () => {
-    expect(centrePoint()).toEqual({ xM: 0, yM: 0, tx: 1, ty: 0 });
-    expect(trackPositionOut()).toEqual({ sM: 0, offsetM: 0 });
+    expect(C.centrePoint()).toEqual({ xM: 0, yM: 0, tx: 1, ty: 0 });
+    expect(C.trackPositionOut()).toEqual({ sM: 0, offsetM: 0 });
   });
 
   it('its bounding box is the asphalt’s outer edge', () => {
-    expect(CIRCUIT_BOUNDS).toEqual({ xMin: -197, xMax: 197, yMin: -7, yMax: 147 });
-    expect(Object.isFrozen(CIRCUIT_BOUNDS)).toBe(true);
+    expect(C.CIRCUIT_BOUNDS).toEqual({ xMin: -197, xMax: 197, yMin: -7, yMax: 147 });
+    expect(Object.isFrozen(C.CIRCUIT_BOUNDS)).toBe(true);
   });
 });
 
@@ -58,8 +57,8 @@ describe('centrePointAt', () => {
   it('the south straight, east from the finish line', () => {
     expect(at(0)).toEqual({ xM: 0, yM: 0, tx: 1, ty: 0 });
     expect(at(37.5)).toEqual({ xM: 37.5, yM: 0, tx: 1, ty: 0 });
-    const out = centrePoint();
-    expect(centrePointAt(5, out)).toBe(out);
+    const out = C.centrePoint();
+    expect(C.centrePointAt(5, out)).toBe(out);
   });
 
   it('the east bend: its start, a quarter round (east), its end', () => {
@@ -91,6 +90,31 @@ describe('centrePointAt', () => {
     close(at(southW), { xM: -H, yM: 0, tx: 1, ty: 0 });
     close(at(southW + 20), { xM: -100, yM: 0, tx: 1, ty: 0 });
     close(at(L - 1), { xM: -1, yM: 0, tx: 1, ty: 0 });
+  });
+
+  it('each join belongs to the piece it starts, to the bit', () => {
+    // The bends' first points as the bend's formula gives them (cos(∓π/2) is not 0 in doubles).
+    const bend = (cx: number, phi: number) => ({
+      xM: cx + R * Math.cos(phi),
+      yM: R + R * Math.sin(phi),
+      tx: -Math.sin(phi),
+      ty: Math.cos(phi),
+    });
+    expect(at(bendE)).toEqual(bend(H, -Math.PI / 2));
+    expect(at(bendW)).toEqual(bend(-H, Math.PI / 2));
+    // The straights' first points are the straight's, exactly.
+    expect(at(north)).toEqual({ xM: H, yM: 2 * R, tx: -1, ty: 0 });
+    expect(at(southW)).toEqual({ xM: -H, yM: 0, tx: 1, ty: 0 });
+    expect(at(0)).toEqual({ xM: 0, yM: 0, tx: 1, ty: 0 });
+    // s = −0 is on the straight as it is (x = s), not taken round the lap.
+    expect(Object.is(at(-0).xM, -0)).toBe(true);
+  });
+
+  it('below −h the point is on the west bend, not on the straight’s line', () => {
+    // s = −130 is L − 130: 10 m round the west bend back from its end (phi = 3π/2 − 10/70).
+    const phi = 1.5 * Math.PI - 10 / R;
+    close(at(-130), { xM: -H + R * Math.cos(phi), yM: R + R * Math.sin(phi) });
+    close(at(-H - 0.5), { yM: R - R * Math.cos(0.5 / R) });
   });
 
   it('takes s modulo the lap, below 0 as well', () => {
@@ -158,10 +182,10 @@ describe('trackPosition', () => {
 
 describe('the timing lines', () => {
   it('at a third, two thirds and the finish, across the track with a margin', () => {
-    expect(TIMING_LINES.map((l) => l.name)).toEqual(['sector 1', 'sector 2', 'finish']);
-    expect(TIMING_LINES[FINISH_LINE]!.name).toBe('finish');
-    expect(LINE_MARGIN_M).toBe(8);
-    const [s1, s2, fin] = TIMING_LINES;
+    expect(C.TIMING_LINES.map((l) => l.name)).toEqual(['sector 1', 'sector 2', 'finish']);
+    expect(C.TIMING_LINES[C.FINISH_LINE]!.name).toBe('finish');
+    expect(C.LINE_MARGIN_M).toBe(8);
+    const [s1, s2, fin] = C.TIMING_LINES;
     expect(s1!.sM).toBeCloseTo(L / 3, 12);
     expect(s2!.sM).toBeCloseTo((2 * L) / 3, 12);
     expect(fin).toEqual({
@@ -182,7 +206,7 @@ describe('the timing lines', () => {
       ty: Math.cos(phi),
       halfLengthM: 15,
     });
-    for (const l of TIMING_LINES) expect(Object.isFrozen(l)).toBe(true);
-    expect(Object.isFrozen(TIMING_LINES)).toBe(true);
+    for (const l of C.TIMING_LINES) expect(Object.isFrozen(l)).toBe(true);
+    expect(Object.isFrozen(C.TIMING_LINES)).toBe(true);
   });
 });

@@ -7,7 +7,7 @@
  * BigInt, its NaN rule, hashState's order and refusal, and runDrive on short drives hashed
  * by hand.
  */
-import { describe, expect, it } from 'vitest';
+import { beforeEach, describe, expect, it, vi } from 'vitest';
 import { presetParams } from '../../packages/car-physics-engine/src/physics/presets';
 import {
   type CarState,
@@ -17,17 +17,17 @@ import {
 } from '../../packages/car-physics-engine/src/physics/state';
 import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
 import { step } from '../../packages/car-physics-engine/src/physics/step';
-import {
-  DETERMINISM_DRIVES,
-  DRIVE_DT_S,
-  type DeterminismDrive,
-  DoubleHasher,
-  driveConfig,
-  hashState,
-  randomSteer,
-  runDrive,
-  scriptedControls,
-} from '../../src/sim/determinism-drives';
+import type { DeterminismDrive } from '../../src/sim/determinism-drives';
+import type * as Drives from '../../src/sim/determinism-drives';
+
+// The module is loaded afresh for each test: its drives are built when it loads, and Stryker
+// 9.6.1's vitest runner switches a mutant on only after the test files' imports
+// (stryker-js #6144).
+let D: typeof Drives;
+beforeEach(async () => {
+  vi.resetModules();
+  D = await import('../../src/sim/determinism-drives');
+});
 
 const M32 = 0xffffffffn;
 const u32 = (x: bigint) => x & M32;
@@ -76,7 +76,7 @@ function wordsOf(v: number): [number, number] {
 }
 
 const hashOf = (vs: readonly number[]) => {
-  const h = new DoubleHasher();
+  const h = new D.DoubleHasher();
   for (const v of vs) h.add(v);
   return h.hex();
 };
@@ -84,7 +84,7 @@ const hashOf = (vs: readonly number[]) => {
 describe('scriptedControls', () => {
   const at = (i: number, from: Partial<Controls> = {}) => {
     const c = { ...neutralControls(), ...from };
-    scriptedControls(i, c);
+    D.scriptedControls(i, c);
     return c;
   };
   const none = { gearRequest: NO_GEAR_REQUEST };
@@ -146,7 +146,7 @@ describe('randomSteer', () => {
   it('draws target, handbrake and throttle from mulberry32 every 400 steps', () => {
     for (const seed of [20211, 1, 0, -5, 0x7fffffff]) {
       const r = mulberry(seed);
-      const script = randomSteer(seed);
+      const script = D.randomSteer(seed);
       const c = neutralControls();
       for (let i = 0; i < 1200; i++) {
         const before = c.steer;
@@ -171,7 +171,7 @@ describe('randomSteer', () => {
   });
 
   it('ramps 0.01 a step to the target and then holds it exactly', () => {
-    const script = randomSteer(20211);
+    const script = D.randomSteer(20211);
     const u = mulberry(20211)();
     const target = u < 0.5 ? -0.6 - 0.8 * u : 0.6 + 0.8 * (u - 0.5);
     const c = neutralControls();
@@ -192,11 +192,11 @@ describe('randomSteer', () => {
   });
 
   it('a steer just inside 0.01 of the target goes to it in one step, either side', () => {
-    const script = randomSteer(20211);
+    const script = D.randomSteer(20211);
     const u = mulberry(20211)();
     const target = u < 0.5 ? -0.6 - 0.8 * u : 0.6 + 0.8 * (u - 0.5);
     for (const off of [0.005, -0.005, 0.01, -0.01]) {
-      const s = randomSteer(20211);
+      const s = D.randomSteer(20211);
       const c = { ...neutralControls(), steer: target + off };
       s(0, c);
       expect(c.steer).toBeCloseTo(target, 12);
@@ -214,7 +214,7 @@ describe('DoubleHasher', () => {
       const vs = values.slice(0, n);
       expect(hashOf(vs)).toBe(referenceDigest(vs.flatMap(wordsOf)));
     }
-    expect(new DoubleHasher().hex()).toBe(referenceDigest([]));
+    expect(new D.DoubleHasher().hex()).toBe(referenceDigest([]));
     expect(hashOf([])).toMatch(/^[0-9a-f]{16}$/);
   });
 
@@ -233,14 +233,14 @@ describe('DoubleHasher', () => {
 describe('hashState', () => {
   it('adds scalars and every element of the arrays in the keys’ order, and refuses others', () => {
     const s = { a: 1.5, w: Float64Array.of(2, 3), z: -4 } as unknown as CarState;
-    const h = new DoubleHasher();
-    hashState(h, s, ['z', 'w', 'a']);
+    const h = new D.DoubleHasher();
+    D.hashState(h, s, ['z', 'w', 'a']);
     expect(h.hex()).toBe(hashOf([-4, 2, 3, 1.5]));
     const bad = { a: 1, flag: true } as unknown as CarState;
-    expect(() => hashState(new DoubleHasher(), bad, ['a', 'flag'])).toThrow(
+    expect(() => D.hashState(new D.DoubleHasher(), bad, ['a', 'flag'])).toThrow(
       new Error('state field flag is neither a number nor a Float64Array'),
     );
-    expect(() => hashState(new DoubleHasher(), bad, ['missing'])).toThrow(
+    expect(() => D.hashState(new D.DoubleHasher(), bad, ['missing'])).toThrow(
       'state field missing is neither a number nor a Float64Array',
     );
   });
@@ -248,8 +248,8 @@ describe('hashState', () => {
 
 describe('the drives', () => {
   it('are the eight pinned ones: the scripted drive on seven setups and the random one', () => {
-    expect(DRIVE_DT_S).toBe(0.001);
-    expect(DETERMINISM_DRIVES.map((d) => d.id)).toEqual([
+    expect(D.DRIVE_DT_S).toBe(0.001);
+    expect(D.DETERMINISM_DRIVES.map((d) => d.id)).toEqual([
       'corvette-blend',
       'dynamic-lecture',
       'kinematic',
@@ -259,15 +259,15 @@ describe('the drives', () => {
       'awd-locked-centre',
       'random-steer-spins',
     ]);
-    for (const d of DETERMINISM_DRIVES.slice(0, 7)) {
+    for (const d of D.DETERMINISM_DRIVES.slice(0, 7)) {
       expect([d.preset, d.steps, d.initial, d.script()]).toEqual([
         'corvette',
         8000,
         { speedMps: 10, gear: 1 },
-        scriptedControls,
+        D.scriptedControls,
       ]);
     }
-    const rnd = DETERMINISM_DRIVES[7]!;
+    const rnd = D.DETERMINISM_DRIVES[7]!;
     expect([rnd.preset, rnd.steps, rnd.initial, rnd.patch]).toEqual([
       'corvette',
       8000,
@@ -277,7 +277,7 @@ describe('the drives', () => {
     // A fresh generator each time, seeded 20211.
     const a = rnd.script();
     const b = rnd.script();
-    const ref = randomSteer(20211);
+    const ref = D.randomSteer(20211);
     const ca = neutralControls();
     const cb = neutralControls();
     const cr = neutralControls();
@@ -288,13 +288,14 @@ describe('the drives', () => {
     }
     b(0, cb);
     const first = neutralControls();
-    randomSteer(20211)(0, first);
+    D.randomSteer(20211)(0, first);
     expect(cb).toEqual(first);
   });
 
   it('each setup is the corvette with its patch', () => {
     const base = presetParams('corvette');
-    const cfg = (id: string) => driveConfig(DETERMINISM_DRIVES.find((d) => d.id === id)!).params;
+    const cfg = (id: string) =>
+      D.driveConfig(D.DETERMINISM_DRIVES.find((d) => d.id === id)!).params;
     expect(cfg('corvette-blend')).toEqual(base);
     expect(cfg('dynamic-lecture').model.lateral).toBe('dynamic');
     expect(cfg('kinematic').model.lateral).toBe('kinematic');
@@ -331,10 +332,10 @@ describe('runDrive', () => {
     };
     const d = short(7, script);
     const seen: number[] = [];
-    const r = runDrive(d, (_s, i) => seen.push(i));
+    const r = D.runDrive(d, (_s, i) => seen.push(i));
     expect(seen).toEqual([0, 1, 2, 3, 4, 5, 6]);
     // By hand: the same steps, every number of every state hashed in sorted key order.
-    const cfg = driveConfig(d);
+    const cfg = D.driveConfig(d);
     const s = createState(cfg, d.initial);
     const keys = Object.keys(s).sort();
     const c = neutralControls();
@@ -354,15 +355,15 @@ describe('runDrive', () => {
 
   it('no steps: the empty digest and the start state', () => {
     const d = short(0, () => () => {});
-    const r = runDrive(d);
+    const r = D.runDrive(d);
     expect(r.digest).toBe(referenceDigest([]));
-    expect(r.state).toEqual(createState(driveConfig(d), d.initial));
+    expect(r.state).toEqual(createState(D.driveConfig(d), d.initial));
   });
 
   it('refuses a state that gained a field on the way', () => {
     const d = short(2, () => () => {});
     expect(() =>
-      runDrive(d, (s) => {
+      D.runDrive(d, (s) => {
         (s as unknown as Record<string, number>).extra = 1;
       }),
     ).toThrow(new Error('the step added a state field'));

@@ -6,7 +6,7 @@
  * writer's rounding and sample count, ghostFromTrace's repeat of the last pose, and the
  * store's failures (no storage, a storage that throws).
  */
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import {
   GHOST_FORMAT,
   GHOST_STORAGE_KEY,
@@ -42,6 +42,29 @@ const errorOf = (edit: Partial<Record<string, unknown>>): string | undefined => 
 };
 const LAP = 'it must be a time in (0, 600] s';
 const COORD = 'it must be a number in [−100000, 100000]';
+
+describe('ghost file: loaded afresh', () => {
+  // Its constants and rounding helpers are made when the module loads, and Stryker 9.6.1's
+  // vitest runner switches a mutant on only after the test files' imports (stryker-js #6144):
+  // these checks load it again inside the test.
+  it('has its format and key, and writes rounded numbers', async () => {
+    vi.resetModules();
+    const m = await import('../../src/sim/ghost-file');
+    expect([m.GHOST_FORMAT, m.GHOST_VERSION, m.GHOST_STORAGE_KEY]).toEqual([
+      'car-sandbox-ghost',
+      1,
+      'car-sandbox:best-lap-ghost',
+    ]);
+    const g = m.parseGhost(file()).ghost!;
+    const o = m.ghostToObject({ ...g, lapTimeS: 0.0500004, xM: g.xM.map((v) => v + 0.0004) });
+    expect(o.lapTimeS).toBe(0.05);
+    expect(o.x).toEqual([0, 1, 2, 3, 4, 5]);
+    expect(o.format).toBe('car-sandbox-ghost');
+    expect(m.parseGhost({ ...file(), x: [0, 0, 0, 0, 0, 100001] }).error).toBe(
+      `"x[5]" is 100001; ${COORD}`,
+    );
+  });
+});
 
 describe('ghost file: constants and sample count', () => {
   it('has its format, version and key', () => {

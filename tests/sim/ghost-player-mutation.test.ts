@@ -165,6 +165,72 @@ describe('GhostMatcher', () => {
     expect(m.timeAt(line(1000), -1, 0)).toBe(0);
   });
 
+  it('two samples are enough for a time', () => {
+    const m = new GhostMatcher();
+    expect(m.timeAt(line(2), 0.25, 1)).toBeCloseTo(0.0025, 12);
+  });
+
+  it('a whole-path search keeps the first of equally near samples', () => {
+    const g = ghostOf([
+      [0, 0],
+      [0, 0],
+      [0, 0],
+      [1, 0],
+    ]);
+    const m = new GhostMatcher();
+    m.lose();
+    expect(m.timeAt(g, 0, 1)).toBe(0);
+    expect(m.index).toBe(0);
+  });
+
+  it('projects on the first segment from sample 1, and keeps the first of two equal feet', () => {
+    const m = new GhostMatcher();
+    expect(m.timeAt(line(100), 0.6, 0.5)).toBeCloseTo(0.006, 12);
+    expect(m.index).toBe(1);
+    // A V: (0, 0), (1, 1), (2, 0). From (1, 0.5) both legs' feet are √0.125 away: the first
+    // leg's (u = 0.75 along it) is kept.
+    const v = ghostOf([
+      [0, 0],
+      [1, 1],
+      [2, 0],
+    ]);
+    m.restart();
+    expect(m.timeAt(v, 1, 0.5)).toBeCloseTo(0.0075, 12);
+  });
+
+  it('the window ends at its last sample: one just past it is not seen', () => {
+    // Samples 0…299 along y = 0; sample 300 jumps back to (10, 0.05).
+    const pts = Array.from({ length: 301 }, (_, k) =>
+      k < 300 ? ([k, 0] as const) : ([10, 0.05] as const),
+    );
+    const m = new GhostMatcher();
+    expect(m.timeAt(ghostOf(pts), 10, 0.06)).toBeCloseTo(0.1, 12);
+  });
+
+  it('a nearest found on the window’s very last sample grows it', () => {
+    // Samples 0…298 run away from the car (x = −k), then 299… on along x = k.
+    const pts = Array.from({ length: 1000 }, (_, k) =>
+      k < 299 ? ([-k, 0] as const) : ([k, 0] as const),
+    );
+    const m = new GhostMatcher();
+    expect(m.timeAt(ghostOf(pts), 700, 0.5)).toBeCloseTo(7, 12);
+  });
+
+  it('grows 300 samples at a time, not to the end: a third pass past 600 is not looked for', () => {
+    // The hairpin, then out again along y = 0.06 from sample 601 (x = k − 600).
+    const pts = Array.from({ length: 901 }, (_, k) =>
+      k <= 300
+        ? ([k, 0] as const)
+        : k <= 600
+          ? ([600 - k, 0.1] as const)
+          : ([k - 600, 0.06] as const),
+    );
+    const m = new GhostMatcher();
+    expect(m.timeAt(ghostOf(pts), 226, 0.06)).toBeCloseTo(3.74, 12);
+    m.lose();
+    expect(m.timeAt(ghostOf(pts), 226, 0.06)).toBeCloseTo(8.26, 12);
+  });
+
   it('a standing ghost (repeated samples): the time of the first of them; a moving part projected', () => {
     const g = ghostOf([
       [0, 0],

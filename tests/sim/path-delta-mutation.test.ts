@@ -223,6 +223,17 @@ describe('PathTrail.project: passes and the hint', () => {
     near(project(tr, car(10, 3)), { alongM: 35, offsetM: 2 });
   });
 
+  it('with a hint only its window competes: a nearer pass outside it is not taken', () => {
+    const wide: [number, number, number][] = [];
+    for (let x = 0; x <= 60; x++) wide.push([x, 0, x]);
+    for (let x = 60; x >= 0; x--) wide.push([x, 5, 65 + (60 - x)]);
+    const tr = trail(wide);
+    // 1 m from the outgoing pass (along 20, outside the window [55, 155]), 4 m from the return
+    // pass (along 105, inside it, away from its edges): the return pass.
+    near(project(tr, car(20, 1), 105), { alongM: 105, offsetM: 4 });
+    near(project(tr, car(20, 1)), { alongM: 20, offsetM: 1 });
+  });
+
   it('the window around the hint: the nearest at its edge makes it search the whole path', () => {
     const tr = straight(200);
     // Window [hint − 50, hint + 50]: a car at 150 m with the hint at 20 m is found all the same.
@@ -251,49 +262,114 @@ describe('PathTrail.project: the pruned search against brute force', () => {
     };
   }
 
-  /** The nearest distance to the kept polyline, its last segment extended up to 50 m ahead. */
-  function brute(p: readonly [number, number][], x: number, y: number): number {
+  /**
+   * The answer without a hint written out plainly: every kept segment's distance (the last one
+   * extended up to 50 m ahead), the first nearest, and its distance and time along the path
+   * (extrapolated ahead at the car's speed and behind at the first segment's, as documented).
+   */
+  function brute(
+    p: readonly [number, number, number][],
+    c: ReturnType<typeof car>,
+  ): { deltaM: number; deltaS: number; offsetM: number; alongM: number } {
+    const s = [0];
+    for (let i = 1; i < p.length; i++) {
+      s.push(s[i - 1]! + Math.hypot(p[i]![0] - p[i - 1]![0], p[i]![1] - p[i - 1]![1]));
+    }
     let best = Infinity;
+    let pick = 0;
+    let pickU = 0;
     for (let i = 0; i + 1 < p.length; i++) {
       const [ax, ay] = p[i]!;
       const [bx, by] = p[i + 1]!;
       const dx = bx - ax;
       const dy = by - ay;
       const l = Math.hypot(dx, dy);
-      let u = ((x - ax) * dx + (y - ay) * dy) / (l * l);
+      const u = ((c.xM - ax) * dx + (c.yM - ay) * dy) / (l * l);
       const last = i + 2 === p.length;
-      u = Math.max(0, last ? (u > 1 + 50 / l ? 1 : u) : Math.min(1, u));
-      best = Math.min(best, Math.hypot(x - ax - u * dx, y - ay - u * dy));
+      let w = Math.max(0, u);
+      if (w > 1 && (!last || (w - 1) * l > 50)) w = 1;
+      const d = Math.hypot(c.xM - ax - w * dx, c.yM - ay - w * dy);
+      if (d < best) {
+        best = d;
+        pick = i;
+        pickU = u;
+      }
     }
-    return best;
+    const n = p.length;
+    const len = s[pick + 1]! - s[pick]!;
+    const now = p[n - 1]![2];
+    const v = Math.hypot(c.vLongMps, c.vLatMps);
+    let along: number;
+    let t: number;
+    if (pick === n - 2 && pickU > 1) {
+      along = s[pick]! + pickU * len;
+      t = v >= 0.5 ? now + (along - s[n - 1]!) / v : Number.NaN;
+    } else if (pick === 0 && pickU < 0) {
+      along = pickU * len;
+      const vs = len / (p[1]![2] - p[0]![2]);
+      t = vs >= 0.5 ? p[0]![2] + (pickU * len) / vs : Number.NaN;
+    } else {
+      const w = Math.min(1, Math.max(0, pickU));
+      along = s[pick]! + w * len;
+      t = p[pick]![2] + w * (p[pick + 1]![2] - p[pick]![2]);
+    }
+    return { deltaM: along - s[n - 1]!, deltaS: t - now, offsetM: best, alongM: along };
   }
 
-  it('finds the nearest distance on winding paths (rings wrapped, 2 … 300 points)', () => {
+  it('agrees with the plain search on winding paths, dense and sparse, rings wrapped', () => {
     const r = rng(20260);
-    for (let run = 0; run < 40; run++) {
+    for (let run = 0; run < 60; run++) {
       const cap = 2 + Math.floor(r() * 200);
       const n = cap + Math.floor(r() * 100);
       const tr = new PathTrail(cap);
-      const p: [number, number][] = [];
-      let x = 0;
-      let y = 0;
-      let h = 0;
+      const p: [number, number, number][] = [];
+      // Anywhere on the plane, heading anywhere: sometimes far from the origin, sometimes on it.
+      let x = r() < 0.5 ? 0 : (r() - 0.5) * 400;
+      let y = r() < 0.5 ? 0 : (r() - 0.5) * 400;
+      let h = r() * 2 * Math.PI;
       const turn = r() * 0.6;
+      const step = r() < 0.5 ? 0.05 + r() * 0.2 : 0.5 + r() * 3;
+      let t = 0;
       for (let k = 0; k < n; k++) {
         h += (r() - 0.5) * turn;
-        x += Math.cos(h) * (0.5 + r() * 3);
-        y += Math.sin(h) * (0.5 + r() * 3);
-        tr.push({ xM: x, yM: y, timeS: k * 0.1 });
-        p.push([x, y]);
+        x += Math.cos(h) * step * (0.5 + r());
+        y += Math.sin(h) * step * (0.5 + r());
+        t += 0.02 + r() * 0.2;
+        tr.push({ xM: x, yM: y, timeS: t });
+        p.push([x, y, t]);
       }
       const kept = p.slice(-cap);
-      for (let q = 0; q < 10; q++) {
+      for (let q = 0; q < 12; q++) {
         const [px, py] = kept[Math.floor(r() * kept.length)]!;
-        const cx = px + (r() - 0.5) * 40;
-        const cy = py + (r() - 0.5) * 40;
-        const got = project(tr, car(cx, cy, 5, 0));
-        expect(got.offsetM).toBeCloseTo(brute(kept, cx, cy), 9);
+        const spread = [1, 5, 20, 80][q % 4]!;
+        let cx = px + (r() - 0.5) * spread;
+        let cy = py + (r() - 0.5) * spread;
+        // Sometimes the point mirrored through the origin or an axis.
+        if (q % 3 === 1) [cx, cy] = [-cx, r() < 0.5 ? cy : -cy];
+        const c = car(cx, cy, (r() - 0.2) * 20, (r() - 0.5) * 4);
+        const got = project(tr, c);
+        const want = brute(kept, c);
+        expect(got.offsetM).toBeCloseTo(want.offsetM, 9);
+        expect(got.deltaM).toBeCloseTo(want.deltaM, 7);
+        if (Number.isNaN(want.deltaS)) expect(got.deltaS).toBeNaN();
+        else expect(got.deltaS).toBeCloseTo(want.deltaS, 7);
       }
+    }
+  });
+
+  it('a dense path beside the car far from the origin: no block it holds is pruned', () => {
+    // x = 10, y from −5 to 5 every 0.1 m; the car 20 m to the side, at x = −10.
+    const p: [number, number, number][] = Array.from({ length: 101 }, (_, k) => [
+      10,
+      -5 + k / 10,
+      k,
+    ]);
+    const tr = trail(p);
+    for (const c of [car(-10, 0), car(-10, 3), car(30, -2), car(10.5, -20)]) {
+      const got = project(tr, c);
+      const want = brute(p, c);
+      expect(got.offsetM).toBeCloseTo(want.offsetM, 9);
+      expect(got.alongM).toBeCloseTo(want.alongM, 9);
     }
   });
 });

@@ -6,31 +6,22 @@
  * and a run judged here from its recorded trace (the peak, the ratios, the displacement, the
  * pass marks at their bounds).
  */
-import { describe, expect, it } from 'vitest';
+import { beforeEach, describe, expect, it, vi } from 'vitest';
 import { compileConfig } from '../../packages/car-physics-engine/src/physics/config';
 import { presetParams } from '../../packages/car-physics-engine/src/physics/presets';
 import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
 import { step } from '../../packages/car-physics-engine/src/physics/step';
 import { stepHeld } from '../../packages/car-physics-engine/src/sim/rig';
-import {
-  SIS_FIT_BAND_G,
-  SIS_RATE_RADPS,
-  SWD_AMPLITUDE_FACTORS,
-  SWD_DWELL_S,
-  SWD_FREQUENCY_HZ,
-  SWD_LATERAL_FROM_FACTOR,
-  SWD_LATERAL_M,
-  SWD_LATERAL_TIME_S,
-  SWD_RUN_S,
-  SWD_SPEED_MPS,
-  SWD_STEER_END_S,
-  SWD_YAW_RATIO_175S,
-  SWD_YAW_RATIO_1S,
-  coastingGear,
-  runSineWithDwell,
-  sineWithDwellSteer,
-  slowlyIncreasingSteerA,
-} from '../../src/sim/sine-with-dwell';
+import type * as Swd from '../../src/sim/sine-with-dwell';
+
+// The module is loaded afresh for each test: its constants (the speed, the amplitudes, COS, the
+// run's length, the rate, the band) are computed when it loads, and Stryker 9.6.1's vitest
+// runner switches a mutant on only after the test files' imports (stryker-js #6144).
+let W: typeof Swd;
+beforeEach(async () => {
+  vi.resetModules();
+  W = await import('../../src/sim/sine-with-dwell');
+});
 
 const G = 9.81;
 const f = 0.7;
@@ -39,16 +30,18 @@ const PEAK2 = 0.75 * T;
 
 describe('the rule’s numbers', () => {
   it('0.7 Hz, 500 ms dwell, 80 km/h, 1.5 … 6.5 × A, the limits and times', () => {
-    expect(SWD_FREQUENCY_HZ).toBe(0.7);
-    expect(SWD_DWELL_S).toBe(0.5);
-    expect(SWD_SPEED_MPS).toBeCloseTo(22.2222222, 6);
-    expect(SWD_AMPLITUDE_FACTORS).toEqual([1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5]);
-    expect([SWD_YAW_RATIO_1S, SWD_YAW_RATIO_175S]).toEqual([0.35, 0.2]);
-    expect([SWD_LATERAL_M, SWD_LATERAL_TIME_S, SWD_LATERAL_FROM_FACTOR]).toEqual([1.83, 1.07, 5]);
-    expect(SWD_STEER_END_S).toBeCloseTo(T + 0.5, 14);
-    expect(SWD_RUN_S).toBeCloseTo(T + 0.5 + 1.75, 14);
-    expect(SIS_RATE_RADPS).toBeCloseTo((13.5 / 16) * (Math.PI / 180), 15);
-    expect(SIS_FIT_BAND_G).toEqual([0.1, 0.375]);
+    expect(W.SWD_FREQUENCY_HZ).toBe(0.7);
+    expect(W.SWD_DWELL_S).toBe(0.5);
+    expect(W.SWD_SPEED_MPS).toBeCloseTo(22.2222222, 6);
+    expect(W.SWD_AMPLITUDE_FACTORS).toEqual([1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5]);
+    expect([W.SWD_YAW_RATIO_1S, W.SWD_YAW_RATIO_175S]).toEqual([0.35, 0.2]);
+    expect([W.SWD_LATERAL_M, W.SWD_LATERAL_TIME_S, W.SWD_LATERAL_FROM_FACTOR]).toEqual([
+      1.83, 1.07, 5,
+    ]);
+    expect(W.SWD_STEER_END_S).toBeCloseTo(T + 0.5, 14);
+    expect(W.SWD_RUN_S).toBeCloseTo(T + 0.5 + 1.75, 14);
+    expect(W.SIS_RATE_RADPS).toBeCloseTo((13.5 / 16) * (Math.PI / 180), 15);
+    expect(W.SIS_FIT_BAND_G).toEqual([0.1, 0.375]);
   });
 });
 
@@ -64,27 +57,27 @@ describe('sineWithDwellSteer', () => {
 
   it('is δ(t) on each piece, scaled by the amplitude and the direction', () => {
     for (let t = -0.2; t < 3.5; t += 0.0137) {
-      expect(sineWithDwellSteer(t, 1, 1)).toBeCloseTo(delta(t), 12);
-      expect(sineWithDwellSteer(t, 0.25, -1)).toBeCloseTo(-0.25 * delta(t), 12);
+      expect(W.sineWithDwellSteer(t, 1, 1)).toBeCloseTo(delta(t), 12);
+      expect(W.sineWithDwellSteer(t, 0.25, -1)).toBeCloseTo(-0.25 * delta(t), 12);
     }
   });
 
   it('at the joins: 0 at BOS, the first peak, −1 through the dwell, back to 0 at COS', () => {
-    expect(sineWithDwellSteer(0, 2, 1)).toBe(0);
-    expect(sineWithDwellSteer(-1, 2, 1)).toBe(0);
-    expect(sineWithDwellSteer(T / 4, 2, 1)).toBeCloseTo(2, 12);
-    expect(sineWithDwellSteer(PEAK2, 2, 1)).toBeCloseTo(-2, 12);
-    expect(sineWithDwellSteer(PEAK2 + 1e-9, 2, 1)).toBe(-2);
-    expect(sineWithDwellSteer(PEAK2 + 0.25, 2, -1)).toBe(2);
-    expect(sineWithDwellSteer(PEAK2 + 0.5, 2, 1)).toBe(-2);
-    expect(sineWithDwellSteer(PEAK2 + 0.5 + 0.1, 2, 1)).toBeCloseTo(
+    expect(W.sineWithDwellSteer(0, 2, 1)).toBe(0);
+    expect(W.sineWithDwellSteer(-1, 2, 1)).toBe(0);
+    expect(W.sineWithDwellSteer(T / 4, 2, 1)).toBeCloseTo(2, 12);
+    expect(W.sineWithDwellSteer(PEAK2, 2, 1)).toBeCloseTo(-2, 12);
+    expect(W.sineWithDwellSteer(PEAK2 + 1e-9, 2, 1)).toBe(-2);
+    expect(W.sineWithDwellSteer(PEAK2 + 0.25, 2, -1)).toBe(2);
+    expect(W.sineWithDwellSteer(PEAK2 + 0.5, 2, 1)).toBe(-2);
+    expect(W.sineWithDwellSteer(PEAK2 + 0.5 + 0.1, 2, 1)).toBeCloseTo(
       2 * Math.sin(2 * Math.PI * f * (PEAK2 + 0.1)),
       12,
     );
-    expect(sineWithDwellSteer(SWD_STEER_END_S, 2, 1)).toBeCloseTo(0, 12);
-    expect(sineWithDwellSteer(SWD_STEER_END_S - 0.05, 2, 1)).toBeLessThan(0);
-    expect(sineWithDwellSteer(SWD_STEER_END_S + 1e-9, 2, 1)).toBe(0);
-    expect(sineWithDwellSteer(SWD_STEER_END_S + 1, 2, 1)).toBe(0);
+    expect(W.sineWithDwellSteer(W.SWD_STEER_END_S, 2, 1)).toBeCloseTo(0, 12);
+    expect(W.sineWithDwellSteer(W.SWD_STEER_END_S - 0.05, 2, 1)).toBeLessThan(0);
+    expect(W.sineWithDwellSteer(W.SWD_STEER_END_S + 1e-9, 2, 1)).toBe(0);
+    expect(W.sineWithDwellSteer(W.SWD_STEER_END_S + 1, 2, 1)).toBe(0);
   });
 });
 
@@ -104,15 +97,16 @@ describe('coastingGear', () => {
   it('is the highest gear at or above the downshift rpm, at 80 km/h and at other speeds', () => {
     for (const preset of ['hatchback', 'corvette', 'rally-gravel']) {
       const cfg = compileConfig(presetParams(preset));
-      expect(coastingGear(cfg), preset).toBe(byHand(preset, SWD_SPEED_MPS));
-      for (const v of [3, 8, 15, 30, 45, 70]) expect(coastingGear(cfg, v)).toBe(byHand(preset, v));
+      expect(W.coastingGear(cfg), preset).toBe(byHand(preset, W.SWD_SPEED_MPS));
+      for (const v of [3, 8, 15, 30, 45, 70])
+        expect(W.coastingGear(cfg, v)).toBe(byHand(preset, v));
     }
   });
 
   it('first gear when even first is below the downshift rpm (walking pace)', () => {
     const cfg = compileConfig(presetParams('corvette'));
-    expect(coastingGear(cfg, 0.1)).toBe(1);
-    expect(coastingGear(cfg, 0)).toBe(1);
+    expect(W.coastingGear(cfg, 0.1)).toBe(1);
+    expect(W.coastingGear(cfg, 0)).toBe(1);
   });
 
   it('top gear at a speed where it is exactly at the downshift rpm', () => {
@@ -121,8 +115,8 @@ describe('coastingGear', () => {
     const top = p.gearbox.ratios.length;
     const rpmPerMps = (cfg.overallRatioByGear[top + 1]! / p.wheels.radiusM) * (60 / (2 * Math.PI));
     // A speed a hair above and one a hair below the downshift rpm in top gear.
-    expect(coastingGear(cfg, (p.gearbox.downshiftRpm / rpmPerMps) * (1 + 1e-12))).toBe(top);
-    expect(coastingGear(cfg, (p.gearbox.downshiftRpm / rpmPerMps) * (1 - 1e-12))).toBe(top - 1);
+    expect(W.coastingGear(cfg, (p.gearbox.downshiftRpm / rpmPerMps) * (1 + 1e-12))).toBe(top);
+    expect(W.coastingGear(cfg, (p.gearbox.downshiftRpm / rpmPerMps) * (1 - 1e-12))).toBe(top - 1);
   });
 });
 
@@ -133,14 +127,14 @@ describe('slowlyIncreasingSteerA', () => {
     const maxAngle = cfg.params.steering.maxAngleRad;
     const as: number[] = [];
     for (const dir of [1, -1]) {
-      const s = createState(cfg, { speedMps: SWD_SPEED_MPS, gear: coastingGear(cfg) });
+      const s = createState(cfg, { speedMps: W.SWD_SPEED_MPS, gear: W.coastingGear(cfg) });
       const c = { throttle: 0, brake: 0, steer: 0, handbrake: 0 };
       const xs: number[] = [];
       const ys: number[] = [];
       for (let i = 1; i < 1e6; i++) {
-        const d = SIS_RATE_RADPS * i * dt;
+        const d = W.SIS_RATE_RADPS * i * dt;
         c.steer = (dir * d) / maxAngle;
-        stepHeld(s, c, cfg, dt, SWD_SPEED_MPS);
+        stepHeld(s, c, cfg, dt, W.SWD_SPEED_MPS);
         const ay = dir * s.accelLatMps2;
         if (ay >= 0.1 * G && ay <= 0.375 * G) {
           xs.push(d);
@@ -165,7 +159,7 @@ describe('slowlyIncreasingSteerA', () => {
   it('is the 0.3 g point of the fitted line, the mean of both ways', () => {
     for (const preset of ['hatchback', 'corvette']) {
       const cfg = compileConfig(presetParams(preset));
-      const a = slowlyIncreasingSteerA(cfg, 0.002);
+      const a = W.slowlyIncreasingSteerA(cfg, 0.002);
       expect(a / aByHand(preset, 0.002)).toBeCloseTo(1, 9);
       expect(a).toBeGreaterThan(0);
     }
@@ -173,13 +167,13 @@ describe('slowlyIncreasingSteerA', () => {
 
   it('the default step is 1 ms', () => {
     const cfg = compileConfig(presetParams('hatchback'));
-    expect(slowlyIncreasingSteerA(cfg) / aByHand('hatchback', 0.001)).toBeCloseTo(1, 9);
+    expect(W.slowlyIncreasingSteerA(cfg) / aByHand('hatchback', 0.001)).toBeCloseTo(1, 9);
   });
 
   it('refuses a car whose steering lock ends before the band, saying why', () => {
     const p = presetParams('hatchback');
     p.steering.maxAngleRad = 0.002;
-    expect(() => slowlyIncreasingSteerA(compileConfig(p), 0.002)).toThrow(
+    expect(() => W.slowlyIncreasingSteerA(compileConfig(p), 0.002)).toThrow(
       new Error('slowly increasing steer: the car never reached the fit band'),
     );
   });
@@ -198,7 +192,7 @@ describe('runSineWithDwell', () => {
     const p = presetParams(preset);
     p.aids.esc = esc;
     const cfg = compileConfig(p);
-    const s = createState(cfg, { speedMps: SWD_SPEED_MPS, gear: coastingGear(cfg) });
+    const s = createState(cfg, { speedMps: W.SWD_SPEED_MPS, gear: W.coastingGear(cfg) });
     const c = { throttle: 0, brake: 0, steer: 0, handbrake: 0 };
     const n = Math.round((T + 0.5 + 1.75) / dt);
     const ts: number[] = [];
@@ -206,7 +200,7 @@ describe('runSineWithDwell', () => {
     const ym: number[] = [];
     const esc_: number[] = [];
     for (let i = 1; i <= n; i++) {
-      c.steer = sineWithDwellSteer(i * dt, amp, dir) / cfg.params.steering.maxAngleRad;
+      c.steer = W.sineWithDwellSteer(i * dt, amp, dir) / cfg.params.steering.maxAngleRad;
       step(s, c, cfg, dt);
       ts.push(i * dt);
       yr.push(s.yawRateRadps);
@@ -251,7 +245,7 @@ describe('runSineWithDwell', () => {
       [0.08, 1, 6, false],
     ] as const) {
       const { cfg, want } = byHand('hatchback', amp, dir, factor, 0.002, esc);
-      const got = runSineWithDwell(cfg, amp, dir, factor, 0.002);
+      const got = W.runSineWithDwell(cfg, amp, dir, factor, 0.002);
       expect(got).toEqual(want);
     }
   });
@@ -259,12 +253,12 @@ describe('runSineWithDwell', () => {
   it('the displacement counts from 5 × A: below it a small one passes', () => {
     const { cfg, want } = byHand('hatchback', 0.01, 1, 4.5, 0.002);
     expect(want.lateralM).toBeLessThan(1.83);
-    expect(runSineWithDwell(cfg, 0.01, 1, 4.5, 0.002).lateralPass).toBe(true);
-    expect(runSineWithDwell(cfg, 0.01, 1, 5, 0.002).lateralPass).toBe(false);
+    expect(W.runSineWithDwell(cfg, 0.01, 1, 4.5, 0.002).lateralPass).toBe(true);
+    expect(W.runSineWithDwell(cfg, 0.01, 1, 5, 0.002).lateralPass).toBe(false);
   });
 
   it('the default step is 1 ms', () => {
     const { cfg, want } = byHand('hatchback', 0.05, 1, 5, 0.001);
-    expect(runSineWithDwell(cfg, 0.05, 1, 5)).toEqual(want);
+    expect(W.runSineWithDwell(cfg, 0.05, 1, 5)).toEqual(want);
   });
 });
