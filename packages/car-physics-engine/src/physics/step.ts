@@ -99,11 +99,16 @@ export function step(s: CarState, controls: Controls, cfg: CarConfig, dt: number
   const cs = controls.steer;
   const cg = controls.gearRequest;
   x.gearRequest = cg === undefined ? NO_GEAR_REQUEST : cg;
+  // Stryker disable next-line EqualityOperator: at the bounds themselves the clamp gives the bound either way (0 for ct = 0, 1 for ct = 1)
   const throttle = ct > 0 ? (ct < 1 ? ct : 1) : 0;
+  // Stryker disable next-line EqualityOperator: at the bounds themselves the clamp gives the bound either way (0 for cb = 0, 1 for cb = 1)
   const brake = cb > 0 ? (cb < 1 ? cb : 1) : 0;
+  // Stryker disable next-line EqualityOperator: at the bounds themselves the clamp gives the bound either way (0 for 0, 1 for 1)
   const handbrake = ch0 > 0 ? (ch0 < 1 ? ch0 : 1) : 0;
+  // Stryker disable next-line EqualityOperator,UnaryOperator: cs = 1 gives 1 either way; the last test is reached only for cs < −1 or NaN, where `<= -1` and `< +1` answer as `< -1` does (`cs >= -1` → `> -1` is killed at cs = −1)
   const delta = (cs >= -1 ? (cs <= 1 ? cs : 1) : cs < -1 ? -1 : 0) * p.steering.maxAngleRad;
   // The steering often holds still between steps: keep its cosine and sine.
+  // Stryker disable next-line ConditionalExpression: recomputing cos δ and sin δ of an unchanged δ writes the same two numbers (`false` is killed)
   if (delta !== trig[0]) {
     trig[0] = delta;
     trigCosSin(0, 1);
@@ -114,6 +119,7 @@ export function step(s: CarState, controls: Controls, cfg: CarConfig, dt: number
   x.delta = delta;
   x.cosD = trig[1]!;
   x.sinD = trig[2]!;
+  // Stryker disable next-line EqualityOperator: at s.gear = gearCount the cut writes the gear it already has
   if (s.gear > cfg.gearCount) s.gear = cfg.gearCount;
 
   const dynamic = model.lateral !== 'kinematic';
@@ -127,6 +133,7 @@ export function step(s: CarState, controls: Controls, cfg: CarConfig, dt: number
   x.relax = sigma > 0;
   const aid = p.aids;
   const drivetrain = p.drivetrain;
+  // Stryker disable next-line ConditionalExpression: with every aid off, stageAids (the only reader of x.aids) runs just its three switched-off ifs, so letting it run changes nothing
   x.aids = (aid.abs || aid.tcs || aid.esc) && model.wheels === 'slip';
   x.axleDiff = drivetrain.differential !== 'open';
   x.centreDiff = drivetrain.layout === 'awd' && drivetrain.centreDifferential !== 'open';
@@ -135,6 +142,7 @@ export function step(s: CarState, controls: Controls, cfg: CarConfig, dt: number
   const yr = s.yawRateRadps;
   let vx = s.vLongMps;
   let vy = s.vLatMps;
+  // Stryker disable next-line ConditionalExpression: at yr = 0 the turn is by ±0 rad, where rotation()'s series gives cos 1 and sin ±0 exactly, the identity (checked on 24 mixed drives, 7,917 steps at yr = 0: the same snapshots to the bit); a kinematic car's turn is killed
   if (dynamic && yr !== 0) {
     // The body frame turns by r·dt over the step (the ω×v term of dv/dt in a rotating frame).
     // Turn the velocity first, exactly (|v| is kept, so no energy is made), and let the tyres
