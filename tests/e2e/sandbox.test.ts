@@ -353,7 +353,9 @@ describe.skipIf(!available)('the sandbox in headless Chromium', () => {
     expect(r.after.request).toBe(0);
     expect(r.after.throttle).toBeLessThan(1);
     expect(r.after.clamped).toBe(r.before.clamped);
-    expect(r.after.t - r.before.t).toBeLessThan(0.04);
+    // Counted, the 1.5 s would add at least one clamped frame, maxFrameS = 0.1 s; two frames of
+    // a loaded machine stay below that (0.04 s failed at a load average of 30).
+    expect(r.after.t - r.before.t).toBeLessThan(0.1);
     // Pressed again after coming back, it drives again.
     await page.keyboard.down('ArrowUp');
     await until(page, 'h.throttle > 0.5');
