@@ -107,21 +107,25 @@ export function trackPositionOut(): TrackPosition {
  */
 export function trackPosition(xM: number, yM: number, out: TrackPosition): TrackPosition {
   if (xM > H || xM < -H) {
+    // Stryker disable next-line EqualityOperator: this branch has xM > H or xM < −H, never xM = H, so `>=` is the same test; `<=` is killed.
     const cx = xM > H ? H : -H;
     const dx = xM - cx;
     const dy = yM - R;
     const rho = Math.hypot(dx, dy);
     let phi = Math.atan2(dy, dx);
+    // Stryker disable next-line EqualityOperator: this branch has xM > H or xM < −H, never xM = H, so `>=` is the same test; `<=` is killed.
     if (xM > H) {
       // East bend: phi from −π/2 (south) to π/2 (north).
       out.sM = S_EAST_BEND + (phi + HALF_PI) * R;
     } else {
       // West bend: phi from π/2 (north) through π to 3π/2 (south).
+      // Stryker disable next-line EqualityOperator: west of the bend's centre dx < 0, so atan2 is never 0 (±π at dy = ±0) and `<= 0` is the same test; `>= 0` is killed.
       if (phi < 0) phi += 2 * Math.PI;
       out.sM = S_WEST_BEND + (phi - HALF_PI) * R;
     }
     out.offsetM = R - rho;
   } else if (yM < R) {
+    // Stryker disable next-line EqualityOperator: at xM = 0 (or −0) the other branch gives S_SOUTH_WEST + H, which is CIRCUIT_LENGTH_M to the bit, and the wrap below makes it 0; `<` is killed.
     out.sM = xM >= 0 ? xM : S_SOUTH_WEST + (xM + H);
     out.offsetM = yM;
   } else {

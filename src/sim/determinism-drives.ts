@@ -78,8 +78,10 @@ export function scriptedControls(i: number, c: Controls): void {
     c.steer = 0;
   } else if (i < 4000) {
     // A triangle wave, period 1 s, between −0.5 and 0.5.
+    // Stryker disable next-line ArithmeticOperator: here i ≥ 2000, and i + 2000 differs from i − 2000 by 4000, a multiple of 1000, both ≥ 0: the same remainder.
     const p = (i - 2000) % 1000;
     c.throttle = 0.6;
+    // Stryker disable next-line EqualityOperator: at p = 500 both branches give 0.5; `>=` is killed.
     c.steer = p < 500 ? -0.5 + p / 500 : 0.5 - (p - 500) / 500;
   } else if (i < 5000) {
     c.throttle = 1;
@@ -123,11 +125,13 @@ export function randomSteer(seed: number): ControlScript {
     if (i % 400 === 0) {
       const u = next();
       target = u < 0.5 ? -0.6 - 0.8 * u : 0.6 + 0.8 * (u - 0.5);
+      // Stryker disable next-line EqualityOperator: next() is k / 2³², never 0.3 (not a dyadic fraction), so `<=` is the same test; `>=` is killed.
       c.handbrake = next() < 0.3 ? 1 : 0;
       c.throttle = 0.5 + 0.5 * next();
     }
     c.brake = 0;
     const d = target - c.steer;
+    // Stryker disable next-line EqualityOperator: at d = ±0.01 the clamp and d are the same number (`>=`, `<=`); the others are killed.
     c.steer += d > 0.01 ? 0.01 : d < -0.01 ? -0.01 : d;
   };
 }

@@ -181,6 +181,7 @@ export class PathTrail {
     this.qHint = hint;
     let i0 = 0;
     let i1 = n - 1;
+    // Stryker disable next-line ConditionalExpression: with a NaN hint (`true`) firstAtOrAbove(NaN) is 0, the window [0, 1] has the nearest at its edge, and the whole path is searched with no hint, as without the window; `false` is killed.
     if (hint === hint) {
       this.qS = hint - WINDOW_M;
       i0 = Math.max(0, this.firstAtOrAbove() - 1);
@@ -256,23 +257,30 @@ export class PathTrail {
     // (+ the extension ahead, + AMBIGUITY_M) beyond the nearest block start cannot hold the
     // nearest segment nor one that competes with it: its distances count as infinite.
     let upper = Infinity;
+    // Stryker disable next-line ConditionalExpression,EqualityOperator,BlockStatement: sampling fewer block starts (or none) leaves upper at least the true minimum (or infinite): pruning only skips blocks that hold no point within the bound, so a bound or reach that is larger (or infinite: no pruning) gives the same answer by a longer search.
     for (let i = i0; i <= i1; i += BLOCK) {
       const p = this.slot(i);
       const ex = xM - xs[p]!;
       const ey = yM - ys[p]!;
       const d2 = ex * ex + ey * ey;
+      // Stryker disable next-line ConditionalExpression,EqualityOperator: upper stays a sampled distance² (or ∞), never below the minimum: pruning only skips blocks that hold no point within the bound, so a bound or reach that is larger (or infinite: no pruning) gives the same answer by a longer search.
       if (d2 < upper) upper = d2;
     }
     const bound = Math.sqrt(upper) + AMBIGUITY_M;
     let best = Infinity;
+    // Stryker disable next-line EqualityOperator: b0 = i1 (`<=`) makes a block of no segments, which writes nothing; `>=` is killed.
     for (let b0 = i0; b0 < i1; b0 += BLOCK) {
+      // Stryker disable next-line ConditionalExpression,EqualityOperator: a block reaching to i1 (`false`, `<=` at equality) recomputes the later segments with the same formulas, and a later block pruned after it holds only points beyond the bound; `true` and `>=` are killed.
       const b1 = b0 + BLOCK < i1 ? b0 + BLOCK : i1;
       let pa = this.slot(b0);
       const ex0 = xM - xs[pa]!;
       const ey0 = yM - ys[pa]!;
+      // Stryker disable next-line ArithmeticOperator: ss ≥ 0, so the sum is a larger reach: pruning only skips blocks that hold no point within the bound, so a bound or reach that is larger (or infinite: no pruning) gives the same answer by a longer search.
       let reachM = ss[this.slot(b1)]! - ss[pa]!;
       if (b1 === n - 1) reachM += EXTEND_AHEAD_M;
+      // Stryker disable next-line BlockStatement: an empty block prunes nothing (its `continue` goes with it): pruning only skips blocks that hold no point within the bound, so a bound or reach that is larger (or infinite: no pruning) gives the same answer by a longer search.
       if (Math.sqrt(ex0 * ex0 + ey0 * ey0) - reachM > bound) {
+        // Stryker disable next-line EqualityOperator: d2s[b1] is written again by the next block, or (b1 = i1) never read; `>=` is killed.
         for (let i = b0; i < b1; i++) d2s[i] = Infinity;
         continue;
       }
@@ -283,14 +291,18 @@ export class PathTrail {
         const dx = xs[pb]! - ax;
         const dy = ys[pb]! - ay;
         const l2 = dx * dx + dy * dy;
+        // Stryker disable next-line ConditionalExpression,EqualityOperator: push keeps no point within 1e-6 m of the last, so l2 > 1e-12 always (`true`, `>=`); `false` and `<=` are killed.
         const u = l2 > 0 ? ((xM - ax) * dx + (yM - ay) * dy) / l2 : 0;
+        // Stryker disable next-line EqualityOperator: at u = 0 both branches give 0; `>=` is killed.
         let w = u < 0 ? 0 : u;
+        // Stryker disable next-line EqualityOperator: at w = 1 (`>=`) it sets w to the 1 it is; the others on this line are killed.
         if (w > 1 && (i !== n - 2 || (w - 1) * Math.sqrt(l2) > EXTEND_AHEAD_M)) w = 1;
         const ex = xM - (ax + w * dx);
         const ey = yM - (ay + w * dy);
         const d2 = ex * ex + ey * ey;
         d2s[i] = d2;
         us[i] = u;
+        // Stryker disable next-line EqualityOperator: at equality `<=` sets best to the value it holds; `>=` is killed.
         if (d2 < best) best = d2;
         pa = pb;
       }

@@ -137,6 +137,7 @@ export function slowlyIncreasingSteerA(cfg: CarConfig, dt = 0.001): number {
 /** The gear the automatic holds coasting at 80 km/h: the highest at or above downshift rpm. */
 export function coastingGear(cfg: CarConfig, speedMps = SWD_SPEED_MPS): number {
   const omega = speedMps / cfg.params.wheels.radiusM;
+  // Stryker disable next-line EqualityOperator: stopping before g = 1 (`g > 1`) falls through to `return 1`, which first gear returns anyway; `<` and `<=` are killed.
   for (let g = cfg.gearCount; g >= 1; g--) {
     if (omega * cfg.overallRatioByGear[g + 1]! * RADPS_TO_RPM >= cfg.params.gearbox.downshiftRpm) {
       return g;
@@ -188,6 +189,7 @@ export function runSineWithDwell(
   // 1.75 s after COS (by index, so that no dt can step over them).
   const iLateral = Math.round(SWD_LATERAL_TIME_S / dt);
   const i1 = Math.round((SWD_STEER_END_S + 1) / dt);
+  // Stryker disable next-line MethodExpression: SWD_RUN_S is SWD_STEER_END_S + 1.75, so both arguments are the same number n and max gives n too.
   const i175 = Math.min(n, Math.round((SWD_STEER_END_S + 1.75) / dt));
   let peak = 0;
   let peakFound = false;
@@ -202,12 +204,15 @@ export function runSineWithDwell(
     c.steer = sineWithDwellSteer(t, amplitudeRad, direction) / maxAngle;
     step(s, c, cfg, dt);
     const yr = s.yawRateRadps;
+    // Stryker disable next-line EqualityOperator: at equality `>=` assigns the value already held; `<=` is killed.
     if (Math.abs(yr) > maxYaw) maxYaw = Math.abs(yr);
+    // Stryker disable next-line EqualityOperator: at equality `>=` assigns the value already held; `<=` is killed.
     if (s.escActive > maxEsc) maxEsc = s.escActive;
     // The first local peak after the steering changes sign: the yaw rate against the first
     // direction, where its magnitude stops growing (searched from the sign change on).
     if (!peakFound && t > signChange) {
       const v = -direction * yr;
+      // Stryker disable next-line EqualityOperator: at v = peak `>=` assigns the value already held, and the else it skips does nothing then (peak is the largest v so far, so prev ≤ peak = v and v < prev is false); `<=` is killed.
       if (v > peak) peak = v;
       else if (v < prev && peak > 0) peakFound = true;
       if (t > SWD_STEER_END_S) peakFound = true;
@@ -215,6 +220,7 @@ export function runSineWithDwell(
     }
     if (i === iLateral) lateral = direction * s.yM;
     if (i === i1) r1 = -direction * yr;
+    // Stryker disable next-line ConditionalExpression: i175 is n (see above), so assigning at every step (`true`) leaves the last step's value, the same; `false` is killed.
     if (i === i175) r175 = -direction * yr;
   }
   const ratio1s = r1 / peak;

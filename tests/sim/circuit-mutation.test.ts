@@ -132,6 +132,8 @@ describe('trackPosition', () => {
     expect(pos(H, 1)).toEqual({ sM: H, offsetM: 1 });
     close(pos(-30, 2), { sM: L - 30, offsetM: 2 });
     close(pos(-H, -1), { sM: L - H, offsetM: -1 });
+    // At x = −h exactly the straight's formula, to the bit (the bend's rounds a bit below).
+    expect(pos(-H, 3)).toEqual({ sM: 3 * H + 2 * Math.PI * R, offsetM: 3 });
   });
 
   it('on the north straight: s from its east end, the offset + to the south (infield)', () => {

@@ -191,6 +191,23 @@ describe('randomSteer', () => {
     }
   });
 
+  it('reaches each seed’s first target by hand, left and right', () => {
+    let left = 0;
+    let right = 0;
+    for (let seed = 1; seed <= 12; seed++) {
+      const u = mulberry(seed)();
+      const target = u < 0.5 ? -0.6 - 0.8 * u : 0.6 + 0.8 * (u - 0.5);
+      if (target < 0) left++;
+      else right++;
+      const script = D.randomSteer(seed);
+      const c = neutralControls();
+      for (let i = 0; i < 399; i++) script(i, c);
+      expect(c.steer).toBeCloseTo(target, 12);
+    }
+    expect(left).toBeGreaterThan(0);
+    expect(right).toBeGreaterThan(0);
+  });
+
   it('a steer just inside 0.01 of the target goes to it in one step, either side', () => {
     const script = D.randomSteer(20211);
     const u = mulberry(20211)();
@@ -351,6 +368,15 @@ describe('runDrive', () => {
     }
     expect(r.digest).toBe(referenceDigest(vs.flatMap(wordsOf)));
     expect(r.state).toEqual(s);
+  });
+
+  it('runs without a per-step callback, to the same digest', () => {
+    const script = () => (i: number, c: Controls) => {
+      c.throttle = 0.5;
+      c.steer = i / 100;
+    };
+    const withEach = D.runDrive(short(5, script), () => {}).digest;
+    expect(D.runDrive(short(5, script)).digest).toBe(withEach);
   });
 
   it('no steps: the empty digest and the start state', () => {

@@ -134,6 +134,9 @@ describe('PathTrail.project on a straight path (1 m points at 2 m/s, 0 … 10 m)
     // Below 0.5 m/s no time is given.
     near(project(tr, car(12, 0, 0.3, 0.39)), { deltaM: 2, deltaS: Number.NaN });
     near(project(tr, car(10.5, 0, 0, 0)), { deltaM: 0.5, deltaS: Number.NaN });
+    // Beside the driver's own point (u = 1 exactly) it is on the path, not ahead: timed now,
+    // even at rest.
+    near(project(tr, car(10, 0.5, 0, 0)), { deltaM: 0, deltaS: 0, offsetM: 0.5 });
   });
 
   it('ahead by up to 50 m the line is the path; farther, the driver’s point is nearest', () => {
