@@ -180,6 +180,41 @@ function setUp(cfg: CarConfig, o: Body): { s: CarState; x: StepContext } {
   return { s, x };
 }
 
+/** A number fills all four wheels; an array sets them. */
+type PerWheel = number | readonly number[];
+const put = (a: Float64Array, v: PerWheel): void => {
+  if (typeof v === 'number') a.fill(v);
+  else a.set(v);
+};
+/** Brake torques of 0 but wheel k's. */
+const brakeAt = (k: number, nm: number): number[] => [0, 1, 2, 3].map((n) => (n === k ? nm : 0));
+
+interface Braking {
+  brakeNm: PerWheel;
+  resp?: PerWheel;
+  om?: PerWheel;
+  v?: PerWheel;
+  rest?: PerWheel;
+  restSlope?: PerWheel;
+  centreP?: PerWheel;
+  relax?: boolean;
+}
+
+/** setUp with the brake on: torques, responses, spins, ground speeds, rest forces, …. */
+function braked(cfg: CarConfig, o: Body, b: Braking): { s: CarState; x: StepContext } {
+  const r = setUp(cfg, o);
+  r.x.brake = 1;
+  if (b.relax !== undefined) r.x.relax = b.relax;
+  put(r.x.brakeNm, b.brakeNm);
+  if (b.resp !== undefined) put(r.x.wheelResp, b.resp);
+  if (b.om !== undefined) put(r.s.wheelOmegaRadps, b.om);
+  if (b.v !== undefined) put(r.x.groundSpeed, b.v);
+  if (b.rest !== undefined) put(r.x.restForce, b.rest);
+  if (b.restSlope !== undefined) put(r.x.restSlope, b.restSlope);
+  if (b.centreP !== undefined) put(r.x.centreP, b.centreP);
+  return r;
+}
+
 const turning: Body = {
   delta: 0.1,
   fx: [300, 250, 900, 850],
@@ -288,14 +323,14 @@ describe('stageBodySolve: a braked wheel the solve would turn backwards is held'
 
   it('held at ω = 0 with its force at rest and its secant −F(0)/v, and the body solved again', () => {
     const cfg = bodyCar();
-    const { s, x } = setUp(cfg, straight);
-    x.brake = 1;
-    x.brakeNm.fill(500);
-    x.wheelResp.set([0, 0, 0, 2]);
-    s.wheelOmegaRadps.set([1, 1, 1, 0.01]);
-    x.groundSpeed.fill(0.5);
-    x.restForce.set([0, 0, 0, -2000]);
-    x.restSlope.set([0, 0, 0, 123]);
+    const { s, x } = braked(cfg, straight, {
+      brakeNm: 500,
+      resp: [0, 0, 0, 2],
+      om: [1, 1, 1, 0.01],
+      v: 0.5,
+      rest: [0, 0, 0, -2000],
+      restSlope: [0, 0, 0, 123],
+    });
     stageBodySolve(s, cfg, x);
     expect(s.wheelOmegaRadps[3]).toBe(0);
     expect(x.forceLong[3]).toBe(-2000);
@@ -317,15 +352,15 @@ describe('stageBodySolve: a braked wheel the solve would turn backwards is held'
       [0, false],
       [0.5, true],
     ] as const) {
-      const { s, x } = setUp(cfg, straight);
-      x.brake = 1;
-      x.relax = relax;
-      x.brakeNm.fill(500);
-      x.wheelResp.set([0, 0, 0, 2]);
-      s.wheelOmegaRadps.set([1, 1, 1, 0.01]);
-      x.groundSpeed.fill(gs);
-      x.restForce.set([0, 0, 0, -2000]);
-      x.restSlope.set([0, 0, 0, 123]);
+      const { s, x } = braked(cfg, straight, {
+        relax: relax,
+        brakeNm: 500,
+        resp: [0, 0, 0, 2],
+        om: [1, 1, 1, 0.01],
+        v: gs,
+        rest: [0, 0, 0, -2000],
+        restSlope: [0, 0, 0, 123],
+      });
       stageBodySolve(s, cfg, x);
       expect(x.longC[3]).toBe(123);
     }
@@ -348,11 +383,7 @@ describe('stageBodySolve: a braked wheel the solve would turn backwards is held'
     // No brake on wheel 0: it turns on.
     expect(s.wheelOmegaRadps[0]).toBe(-0.01);
     // Far from 0, the response does not reverse it.
-    const f = setUp(cfg, straight);
-    f.x.brake = 1;
-    f.x.brakeNm.fill(500);
-    f.x.wheelResp.fill(2);
-    f.s.wheelOmegaRadps.fill(10);
+    const f = braked(cfg, straight, { brakeNm: 500, resp: 2, om: 10 });
     stageBodySolve(f.s, cfg, f.x);
     expect([...f.s.wheelOmegaRadps]).toEqual([10, 10, 10, 10]);
     // No brake at all: no pass looks.
@@ -367,23 +398,23 @@ describe('stageBodySolve: a braked wheel the solve would turn backwards is held'
   it('a braked pair turned backwards is held, both wheels, and no longer a pair', () => {
     const cfg = bodyCar();
     const o: Body = { ...straight, pairDen: [0, 2000] };
-    const { s, x } = setUp(cfg, o);
-    x.brake = 1;
-    x.brakeNm.set([0, 0, 300, 300]);
-    s.wheelOmegaRadps.set([1, 1, 0.01, 0.01]);
-    x.groundSpeed.fill(0.5);
-    x.restForce.set([0, 0, -1500, -1500]);
+    const { s, x } = braked(cfg, o, {
+      brakeNm: [0, 0, 300, 300],
+      om: [1, 1, 0.01, 0.01],
+      v: 0.5,
+      rest: [0, 0, -1500, -1500],
+    });
     stageBodySolve(s, cfg, x);
     expect(s.wheelOmegaRadps[2]).toBe(0);
     expect(s.wheelOmegaRadps[3]).toBe(0);
     expect(x.pairOn[1]).toBe(0);
     expect(x.longC[2]).toBeCloseTo(3000, 9);
     // A front pair likewise (its wheels' directions turned by δ = 0 here).
-    const f = setUp(cfg, { ...straight, pairDen: [2000, 0] });
-    f.x.brake = 1;
-    f.x.brakeNm.set([300, 300, 0, 0]);
-    f.s.wheelOmegaRadps.set([0.01, 0.01, 1, 1]);
-    f.x.groundSpeed.fill(0.5);
+    const f = braked(
+      cfg,
+      { ...straight, pairDen: [2000, 0] },
+      { brakeNm: [300, 300, 0, 0], om: [0.01, 0.01, 1, 1], v: 0.5 },
+    );
     stageBodySolve(f.s, cfg, f.x);
     expect(f.x.pairOn[0]).toBe(0);
     expect(f.s.wheelOmegaRadps[0]).toBe(0);
@@ -392,14 +423,14 @@ describe('stageBodySolve: a braked wheel the solve would turn backwards is held'
   it('with a held centre, one braked wheel turned backwards holds all four', () => {
     const cfg = bodyCar();
     const o: Body = { ...straight, centre: { q: [0.1, 0.1, -0.1, -0.1], gain: 100 } };
-    const { s, x } = setUp(cfg, o);
-    x.brake = 1;
-    x.brakeNm.set([0, 0, 0, 500]);
-    x.wheelResp.set([0, 0, 0, 2]);
-    x.centreP.set([0, 0, 0, 0]);
-    s.wheelOmegaRadps.set([1, 1, 1, 0.01]);
-    x.groundSpeed.fill(0.5);
-    x.restForce.set([-1000, -1000, -1000, -1000]);
+    const { s, x } = braked(cfg, o, {
+      brakeNm: [0, 0, 0, 500],
+      resp: [0, 0, 0, 2],
+      centreP: [0, 0, 0, 0],
+      om: [1, 1, 1, 0.01],
+      v: 0.5,
+      rest: [-1000, -1000, -1000, -1000],
+    });
     stageBodySolve(s, cfg, x);
     expect([...s.wheelOmegaRadps]).toEqual([0, 0, 0, 0]);
     expect(x.centreHeld).toBe(false);
@@ -412,11 +443,7 @@ describe('stageBodySolve: a braked wheel the solve would turn backwards is held'
     );
     expect(x.dvx).toBeCloseTo(want[0]!, 12);
     // Without the reversal, the centre stays held and nothing is.
-    const k = setUp(cfg, o);
-    k.x.brake = 1;
-    k.x.brakeNm.set([0, 0, 0, 500]);
-    k.x.wheelResp.set([0, 0, 0, 2]);
-    k.s.wheelOmegaRadps.fill(10);
+    const k = braked(cfg, o, { brakeNm: [0, 0, 0, 500], resp: [0, 0, 0, 2], om: 10 });
     stageBodySolve(k.s, cfg, k.x);
     expect(k.x.centreHeld).toBe(true);
     expect([...k.s.wheelOmegaRadps]).toEqual([10, 10, 10, 10]);
@@ -691,10 +718,7 @@ describe('stageBodySolve: the holds, at their edges', () => {
     const dv0 = [0, 1, 2, 3].map((k) => wheelDv(f.x, k));
     for (let k = 0; k < 4; k++) {
       for (const margin of [0.95, 1.05]) {
-        const { s, x } = setUp(cfg, o);
-        x.brake = 1;
-        x.brakeNm[k] = 400;
-        x.wheelResp.fill(2);
+        const { s, x } = braked(cfg, o, { brakeNm: brakeAt(k, 400), resp: 2 });
         const om = -margin * 2 * dv0[k]!;
         expect(om).toBeGreaterThan(0);
         s.wheelOmegaRadps.fill(50);
@@ -728,12 +752,7 @@ describe('stageBodySolve: the holds, at their edges', () => {
           fy: [0, 0, 0, 0],
           c: [8000, 8000, 8000, 8000],
         };
-        const { s, x } = setUp(cfg, o);
-        x.brake = 1;
-        x.brakeNm.fill(500);
-        x.wheelResp.fill(2);
-        s.wheelOmegaRadps.fill(om);
-        x.restForce.fill(-1234);
+        const { s, x } = braked(cfg, o, { brakeNm: 500, resp: 2, om, rest: -1234 });
         stageBodySolve(s, cfg, x);
         expect([...x.forceLong]).toEqual([fx, fx, fx, fx]);
         expect([...x.wheelResp]).toEqual([2, 2, 2, 2]);
@@ -760,13 +779,7 @@ describe('stageBodySolve: the holds, at their edges', () => {
     // −2·δv_{n+1}.
     const dv = [0, 1, 2, 3, 4].map(held);
     const om = [0, 1, 2, 3].map((n) => -(dv[n]! + (n === 0 ? 0.8 * dv[0]! : dv[n - 1]!)));
-    const { s, x } = setUp(cfg, o);
-    x.brake = 1;
-    x.brakeNm.fill(500);
-    x.wheelResp.fill(2);
-    s.wheelOmegaRadps.set(om);
-    x.groundSpeed.fill(0.5);
-    x.restForce.fill(-3000);
+    const { s, x } = braked(cfg, o, { brakeNm: 500, resp: 2, om, v: 0.5, rest: -3000 });
     stageBodySolve(s, cfg, x);
     expect([...s.wheelOmegaRadps]).toEqual([0, 0, 0, 0]);
     expect(x.dvx).toBeCloseTo(dv[4]!, 12);
@@ -781,14 +794,14 @@ describe('stageBodySolve: the holds, at their edges', () => {
         fy: [0, 0, 0, 0],
         c: [8000, 8000, 8000, 8000],
       };
-      const { s, x } = setUp(cfg, o);
-      x.brake = 1;
-      x.brakeNm.fill(500);
-      x.wheelResp.set([0, 0, 0, 2]);
-      s.wheelOmegaRadps.set([1, 1, 1, 0.001]);
-      x.groundSpeed.fill(gs);
-      x.restForce.set([0, 0, 0, -2000]);
-      x.restSlope.set([0, 0, 0, 321]);
+      const { s, x } = braked(cfg, o, {
+        brakeNm: 500,
+        resp: [0, 0, 0, 2],
+        om: [1, 1, 1, 0.001],
+        v: gs,
+        rest: [0, 0, 0, -2000],
+        restSlope: [0, 0, 0, 321],
+      });
       stageBodySolve(s, cfg, x);
       expect(s.wheelOmegaRadps[3]).toBe(0);
       expect(x.longC[3]).toBe(321);
@@ -814,11 +827,9 @@ describe('stageBodySolve: the holds, at their edges', () => {
           base.pairDen![a]!,
       );
       for (const a of [0, 1]) {
-        for (const margin of [0.95, 1.05]) {
-          const g = setUp(cfg, base);
-          g.x.brake = 1;
-          g.x.brakeNm[2 * a] = 300;
-          g.x.brakeNm[2 * a + 1] = 300;
+        // margin 1: the body stops the pair at exactly ω = 0, which does not reverse it.
+        for (const margin of [0.95, 1, 1.05]) {
+          const g = braked(cfg, base, { brakeNm: a === 0 ? [300, 300, 0, 0] : [0, 0, 300, 300] });
           const om = -margin * dOm[a]!;
           expect(Math.sign(om)).toBe(sgn);
           g.s.wheelOmegaRadps.fill(50 * sgn);
@@ -849,10 +860,10 @@ describe('stageBodySolve: the holds, at their edges', () => {
         }
       }
       // An unbraked pair is never held, whatever its response (the other pair braked).
-      const u = setUp(cfg, base);
-      u.x.brake = 1;
-      u.x.brakeNm.set([300, 300, 0, 0]);
-      u.s.wheelOmegaRadps.set([50 * sgn, 50 * sgn, -0.5 * dOm[1]!, -0.5 * dOm[1]!]);
+      const u = braked(cfg, base, {
+        brakeNm: [300, 300, 0, 0],
+        om: [50 * sgn, 50 * sgn, -0.5 * dOm[1]!, -0.5 * dOm[1]!],
+      });
       stageBodySolve(u.s, cfg, u.x);
       expect(u.x.pairOn[1]).toBe(1);
     }
@@ -883,10 +894,7 @@ describe('stageBodySolve: the holds, at their edges', () => {
         [3, 1.05],
       ] as const) {
         const shift = own[k]! + lam * pk[k]!;
-        const g = setUp(cfg, o);
-        g.x.brake = 1;
-        g.x.brakeNm.set(k === 0 ? [400, 0, 0, 0] : [0, 0, 0, 400]);
-        g.x.wheelResp.fill(2);
+        const g = braked(cfg, o, { brakeNm: k === 0 ? [400, 0, 0, 0] : [0, 0, 0, 400], resp: 2 });
         if (pairs) {
           g.x.wheelResp[2] = 0;
           g.x.wheelResp[3] = 0;
@@ -1001,11 +1009,7 @@ describe('stageBodySolve: pairs and the centre at rest, and the centre over a fr
     const cfg = bodyCar();
     for (const sgn of [1, -1]) {
       const o: Body = { ...turning, fx: turning.fx.map((v) => sgn * v), pairDen: [3000, 3500] };
-      const { s, x } = setUp(cfg, o);
-      x.brake = 1;
-      x.brakeNm.fill(300);
-      s.wheelOmegaRadps.set([50, 50, 0, 0]);
-      x.restForce.fill(-1234);
+      const { s, x } = braked(cfg, o, { brakeNm: 300, om: [50, 50, 0, 0], rest: -1234 });
       stageBodySolve(s, cfg, x);
       expect([...x.pairOn]).toEqual([1, 1]);
       expect(x.forceLong[2]).toBe(o.fx[2]);
@@ -1021,22 +1025,22 @@ describe('stageBodySolve: pairs and the centre at rest, and the centre over a fr
         fx: turning.fx.map((v) => sgn * v),
         centre: { q, gain: 2000 },
       };
-      const a = setUp(cfg, o);
-      a.x.brake = 1;
-      a.x.brakeNm.set([0, 400, 0, 0]);
-      a.x.wheelResp.fill(2);
-      a.x.centreP.set([0.01, 0.02, -0.03, -0.04]);
-      a.s.wheelOmegaRadps.set([50, 0, 50, 50]);
+      const a = braked(cfg, o, {
+        brakeNm: [0, 400, 0, 0],
+        resp: 2,
+        centreP: [0.01, 0.02, -0.03, -0.04],
+        om: [50, 0, 50, 50],
+      });
       stageBodySolve(a.s, cfg, a.x);
       expect(a.x.centreHeld).toBe(true);
       // Unbraked wheel 0 just about to turn back, braked wheel 3 far from it.
       const f = setUp(cfg, o);
       stageBodySolve(f.s, cfg, f.x);
-      const b = setUp(cfg, o);
-      b.x.brake = 1;
-      b.x.brakeNm.set([0, 0, 0, 400]);
-      b.x.wheelResp.fill(2);
-      b.s.wheelOmegaRadps.set([-1e-6 * Math.sign(wheelDv(f.x, 0)), 50, 50, 50 * sgn]);
+      const b = braked(cfg, o, {
+        brakeNm: [0, 0, 0, 400],
+        resp: 2,
+        om: [-1e-6 * Math.sign(wheelDv(f.x, 0)), 50, 50, 50 * sgn],
+      });
       stageBodySolve(b.s, cfg, b.x);
       expect(b.x.centreHeld).toBe(true);
     }
@@ -1068,11 +1072,7 @@ describe('stageBodySolve: pairs and the centre at rest, and the centre over a fr
       [2, 1.05],
     ] as const) {
       const shift = own[k]! + lam * pk[k]!;
-      const g = setUp(cfg, o);
-      g.x.brake = 1;
-      g.x.brakeNm[k] = 400;
-      g.x.wheelResp.set(resp);
-      g.x.centreP.set(pk);
+      const g = braked(cfg, o, { brakeNm: brakeAt(k, 400), resp, centreP: pk });
       const om = [50, 50, 50, 50];
       om[k] = -margin * shift;
       if (k === 1) om[0] = om[1]!;
@@ -1111,5 +1111,97 @@ describe('stageBodySolve: pairs and the centre at rest, and the centre over a fr
     x.vy = REST_EPS;
     stageIntegrate(s, cfg, x);
     expect(s.vLatMps).toBe(REST_EPS);
+  });
+});
+
+describe('stageBodySolve: a braked wheel the body stops at exactly ω = 0', () => {
+  // next = ω + resp·δv = 0 to the bit (ω = −resp·δv with the first pass's δv, which a brake does
+  // not change): stopped, not reversed, so nothing is held and the first pass's Δ stands.
+  it('each wheel on its own, forward and reversing', () => {
+    const cfg = bodyCar();
+    for (const sgn of [1, -1]) {
+      const o: Body = {
+        ...turning,
+        fx: [-900, -800, -1500, -1400].map((v) => sgn * v),
+        fy: turning.fy.map((v) => sgn * v),
+      };
+      const f = setUp(cfg, o);
+      f.x.wheelResp.fill(2);
+      stageBodySolve(f.s, cfg, f.x);
+      for (let k = 0; k < 4; k++) {
+        const om = -2 * wheelDv(f.x, k);
+        expect(Math.sign(om)).toBe(sgn);
+        expect(om + 2 * wheelDv(f.x, k)).toBe(0);
+        const { s, x } = braked(cfg, o, { brakeNm: brakeAt(k, 400), resp: 2, om: 50 * sgn });
+        s.wheelOmegaRadps[k] = om;
+        x.groundSpeed.fill(20 * sgn);
+        x.restForce.fill(-2000 * sgn);
+        stageBodySolve(s, cfg, x);
+        expect(s.wheelOmegaRadps[k]).toBe(om);
+        expect(x.wheelResp[k]).toBe(2);
+        expect(x.dvx).toBe(f.x.dvx);
+        expect(x.dvy).toBe(f.x.dvy);
+        expect(x.dyr).toBe(f.x.dyr);
+      }
+    }
+  });
+
+  it('with a held centre: ω + resp·δv + λ·p = 0 to the bit holds nothing', () => {
+    const cfg = bodyCar();
+    const q = [0.3, 0.25, -0.4, -0.35];
+    const pk = [0.01, 0.02, -0.03, -0.04];
+    const ran = [0, 0];
+    for (const sgn of [1, -1]) {
+      const o: Body = {
+        ...turning,
+        fx: [-900, -800, -1500, -1400].map((v) => sgn * v),
+        fy: turning.fy.map((v) => sgn * v),
+        centre: { q, gain: 2000 },
+      };
+      const f = setUp(cfg, o);
+      f.x.wheelResp.fill(2);
+      stageBodySolve(f.s, cfg, f.x);
+      const dv = [0, 1, 2, 3].map((k) => wheelDv(f.x, k));
+      let lam = 0;
+      for (let k = 0; k < 4; k++) lam += q[k]! * dv[k]!;
+      lam *= -2000;
+      for (const k of [0, 3]) {
+        const own = 2 * dv[k]!;
+        const shift = lam * pk[k]!;
+        // The spin whose next value ω + own + λ·p rounds to exactly 0, searched ulp by ulp.
+        let om = -(own + shift);
+        const step = Math.abs(om) * 2 ** -52;
+        let found = false;
+        for (let i = 0; i <= 64 && !found; i++) {
+          for (const c of [om + i * step, om - i * step]) {
+            if (c + own + shift === 0) {
+              om = c;
+              found = true;
+              break;
+            }
+          }
+        }
+        expect(found).toBe(true);
+        if (Math.sign(om) !== sgn) continue;
+        const g = braked(cfg, o, {
+          brakeNm: k === 0 ? [400, 0, 0, 0] : [0, 0, 0, 400],
+          resp: 2,
+          centreP: pk,
+        });
+        const oms = [50 * sgn, 50 * sgn, 50 * sgn, 50 * sgn];
+        oms[k] = om;
+        g.s.wheelOmegaRadps.set(oms);
+        g.x.groundSpeed.fill(20 * sgn);
+        g.x.restForce.fill(-1000 * sgn);
+        stageBodySolve(g.s, cfg, g.x);
+        expect(g.x.centreHeld).toBe(true);
+        expect(g.s.wheelOmegaRadps[k]).toBe(om);
+        expect(g.x.dvx).toBe(f.x.dvx);
+        ran[sgn > 0 ? 0 : 1]!++;
+      }
+    }
+    // Both ways round, forward (ω > 0) and reversing (ω < 0).
+    expect(ran[0]).toBeGreaterThan(0);
+    expect(ran[1]).toBeGreaterThan(0);
   });
 });
