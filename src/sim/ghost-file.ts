@@ -160,8 +160,14 @@ export function parseGhost(value: unknown): GhostParse {
   for (let k = 0; k < 3; k++) {
     const s: unknown = sec[k];
     if (s === null) sectors.push(Number.NaN);
-    // Stryker disable next-line ConditionalExpression,LogicalOperator: Number.isFinite is false for a non-number and s > 0 && s ≤ lap is false for NaN and ±∞, so without the typeof check (`true`) or with `||` between the first two the same sectors pass; `s > 0`, `s <= lap` (→ true) and the other operators are killed.
-    else if (typeof s === 'number' && Number.isFinite(s) && s > 0 && s <= lap) sectors.push(s);
+    else if (
+      // Stryker disable next-line ConditionalExpression,LogicalOperator: Number.isFinite is false for a non-number and s > 0 && s ≤ lap is false for NaN and ±∞, so without the typeof check (`true`) or with `||` between the first two the same sectors pass; `s > 0`, `s <= lap` (→ true) and the other operators are killed.
+      typeof s === 'number' &&
+      Number.isFinite(s) &&
+      s > 0 &&
+      s <= lap
+    )
+      sectors.push(s);
     else {
       return {
         error: `"sectorsS[${k}]" is ${describe(s)}; it must be null or a time in (0, ${lap}] s`,
