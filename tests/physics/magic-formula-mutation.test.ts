@@ -10,7 +10,7 @@
  *   I/dt·(ω' − ω) = τ − r·clamp(f_c + k·(ω'·r − v), ±cap) − τ_b·Sign(ω'),
  * solved here in closed form (it is linear in ω' between the caps).
  */
-import { beforeEach, describe, expect, it } from 'vitest';
+import { beforeEach, describe, expect, it, vi } from 'vitest';
 import {
   MF_IO,
   MF_LAT_SLIP_MAX_RAD,
@@ -689,6 +689,22 @@ describe('mfWheel at its thresholds, to the bit', () => {
       mfWheel(b, LON, LAT);
       expect(b.slopeAtRestNPerMps).toBeCloseTo(b.mfK, 6);
       expect(b.forceAtRestN).toBeCloseTo(-b.mfK * 2 * v, 12);
+    }
+  });
+});
+
+describe('the module’s import-time constants, loaded afresh', () => {
+  // Stryker switches a mutant of a constant computed at import on only in a fresh load
+  // (stryker-js #6144): these tests load the module again inside the test.
+  it('the slip angle’s range is π/2 and the table’s step 16/4096, in a fresh load', async () => {
+    vi.resetModules();
+    const fresh = await import('../../packages/car-physics-engine/src/physics/magic-formula');
+    expect(fresh.MF_LAT_SLIP_MAX_RAD).toBe(Math.PI / 2);
+    const lon = fresh.compileMfCurve(10, 1.9, 0.97, 1);
+    const xp = lon.peakSlip;
+    for (const i of [1, 1000, 4096]) {
+      const x = ((i * 16) / 4096) * xp;
+      expect(lon.secantTable[2 * i]).toBeCloseTo(g(10, 1.9, 0.97, x) / x, 9);
     }
   });
 });

@@ -145,7 +145,6 @@ export interface MfCurve {
 /** The secant table's reach in normalised slip ρ, and its resolution. */
 export const MF_TABLE_RHO_MAX = 16;
 export const MF_TABLE_SIZE = 4096;
-// Stryker disable next-line ArithmeticOperator: static (evaluated at import; stryker-js #6144 activates it too late under --testFiles): applied by hand, `16 * 4096` fails magic-formula-mutation.test.ts's table test
 const MF_TABLE_STEP = MF_TABLE_RHO_MAX / MF_TABLE_SIZE;
 
 /** h(ρ) and dh/dρ of a curve at ρ > 0, from the closed forms (g' as in mfSlopeRatio). */
@@ -263,7 +262,6 @@ export function compileMfCurve(b: number, c: number, e: number, xMax: number): M
 
 /** Slip ranges searched for the peak: slip ratio 0…1 (a locked wheel), slip angle 0…π/2. */
 export const MF_LONG_SLIP_MAX = 1;
-// Stryker disable next-line ArithmeticOperator: static (evaluated at import; stryker-js #6144 activates it too late under --testFiles): applied by hand, `π·2` fails the range test of magic-formula-mutation.test.ts
 export const MF_LAT_SLIP_MAX_RAD = Math.PI / 2;
 
 /**
