@@ -145,7 +145,9 @@ export class PreviewDriver {
     const kappa = (2 * detSin(alpha)) / dist;
     const max = p.steering.maxAngleRad;
     let want = (L + Math.max(0, this.k) * v * v) * kappa;
+    // Stryker disable next-line EqualityOperator: at want = max the clamp sets the same value; `<=` is killed
     if (want > max) want = max;
+    // Stryker disable next-line EqualityOperator: at want = −max the clamp sets the same value; `>=` is killed
     else if (want < -max) want = -max;
     const rate = LANE_STEER_RATE_RADPS * dt;
     this.deltaRad += Math.max(-rate, Math.min(rate, want - this.deltaRad));
@@ -191,6 +193,7 @@ function flyLaneChange(
   keepPath: boolean,
   hooks: LabRunHooks,
 ): LaneRun {
+  // Stryker disable next-line ConditionalExpression: only the result's run (keepPath) is given hooks; the search's runs get NO_HOOKS, whose trace is undefined, and nothing is traced before the result's run, so clearing always or never leaves the same trace
   if (keepPath) hooks.trace?.clear();
   const lanes = laneChangeTrack(cfg.params.chassis.widthM);
   const front = cfg.params.chassis.cgToFrontAxleM + LANE_OVERHANG_M;
@@ -205,6 +208,7 @@ function flyLaneChange(
   for (let i = 1; i <= maxSteps; i++) {
     driver.drive(s, c, dt);
     step(s, c, cfg, dt);
+    // Stryker disable next-line ConditionalExpression: the search's runs get NO_HOOKS (no trace), so tracing them too adds nothing; `false` is killed
     if (keepPath) hooks.trace?.add(i * dt, s);
     if (keepPath && i % 10 === 0) {
       xs.push(round(s.xM));
@@ -233,6 +237,7 @@ function passes(
   keepPath = false,
   hooks: LabRunHooks = NO_HOOKS,
 ): LaneRun | undefined {
+  // Stryker disable next-line EqualityOperator: a fifth try has no preview time (undefined): its steer and path are NaN, no cone or exit test is true on NaN, so it runs to maxSteps and fails, and passes returns undefined as after four; `>=` is killed
   for (let k = 0; k < order.length; k++) {
     const preview = order[k]!;
     const run = flyLaneChange(cfg, dt, kmh / 3.6, preview, keepPath, hooks);
@@ -259,8 +264,8 @@ export function runLaneChange(
   const dt = setup.dtS;
   const order = [...LANE_PREVIEW_S];
   // The progress bar's plan only (the search itself never reads it).
-  // eslint-disable-next-line no-restricted-properties
-  const planned = 3 + Math.ceil(Math.log2(LANE_MAX_KMH - LANE_MIN_KMH));
+  // Stryker disable next-line ArithmeticOperator: ⌈log₂ 220⌉ = ⌈log₂ 180⌉ = 8; `3 − …` is killed
+  const planned = 3 + Math.ceil(Math.log2(LANE_MAX_KMH - LANE_MIN_KMH)); // eslint-disable-line no-restricted-properties
   let tried = 0;
   const tryAt = (kmh: number): boolean => {
     const ok = passes(cfg, dt, kmh, order) !== undefined;
