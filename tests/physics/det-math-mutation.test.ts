@@ -417,7 +417,7 @@ describe('det-math: atan and atan2', () => {
           [1, -1],
           [-1, 1],
           [-1, -1],
-        ]) {
+        ] as const) {
           const y = sy * ay;
           const x = sx * ax;
           const a = atan2(y, x);
@@ -513,5 +513,66 @@ describe('rotation', () => {
     expect([trig[3], trig[4]]).toEqual([cos(-1.2), sin(-1.2)]);
     expect([trig[0], trig[1], trig[2]]).toEqual([7, 7, 7]);
     trig.set([0, 1, 0, 1, 0, 0]);
+  });
+});
+
+describe('det-math at its branch thresholds', () => {
+  /** 40 doubles whose high word is hw (random low words), both signs. */
+  function atHighWord(hw: number): number[] {
+    const out: number[] = [];
+    for (let i = 0; i < 20; i++) {
+      const x = fromWords(hw, rnd32());
+      out.push(x, -x);
+    }
+    return out;
+  }
+
+  it('sin and cos agree with Math at the kernels’ cuts (|x| = 0.3, 0.78125, a reduced 2^−27)', () => {
+    seed = 0x3fd33333;
+    const xs = [...atHighWord(0x3fd33333), ...atHighWord(0x3fe90000)];
+    // 2π − 7.45e-9: the reduced argument's high word is 2^−27's, where k_sin.c uses its tail.
+    xs.push(-6.283185299729006, 6.283185299729006);
+    for (const x of xs) {
+      expect(agree(sin(x), Math.sin(x), EXACT), `sin(${x})`).toBe(true);
+      expect(agree(cos(x), Math.cos(x), EXACT), `cos(${x})`).toBe(true);
+    }
+  });
+
+  it('cos agrees with Math just below |x| = 0.3, where k_cos.c switches to its qx form', () => {
+    // Arguments with 0.3's high word, 0x3fd33333, on which the two forms round apart.
+    const xs = [0.299999961933256, 0.2999999665401886, 0.29999997137746787];
+    xs.push(0.2999999771937203, 0.29999997909408, 0.2999999804185731);
+    for (const x of [...xs, ...xs.map((v) => -v)]) {
+      expect(agree(cos(x), Math.cos(x), EXACT), `cos(${x})`).toBe(true);
+    }
+  });
+
+  it('sin and cos agree with Math where k_rem_pio2.c splits the last piece at 2^24', () => {
+    // Huge-branch arguments (above 2^19·π/2) whose fraction, scaled back, reaches 2^24.
+    for (const x of [-2976182.29828986, -2002269.5177119186]) {
+      for (const v of [x, -x]) {
+        expect(agree(sin(v), Math.sin(v), EXACT), `sin(${v})`).toBe(true);
+        expect(agree(cos(v), Math.cos(v), EXACT), `cos(${v})`).toBe(true);
+      }
+    }
+  });
+
+  it('atan agrees with Math at the cuts 7/16, 11/16, 19/16 and 39/16', () => {
+    seed = 0x3fdc0000;
+    for (const hw of [0x3fdc0000, 0x3fe60000, 0x3ff30000, 0x40038000]) {
+      for (const x of atHighWord(hw)) {
+        expect(agree(atan(x), Math.atan(x), EXACT_ATAN), `atan(${x})`).toBe(true);
+        expect(agree(atan2(x, 1), Math.atan2(x, 1), EXACT_ATAN), `atan2(${x}, 1)`).toBe(true);
+      }
+    }
+  });
+
+  it('hypot at the larger magnitude 1e-150 is the plain √(x² + y²), unscaled', () => {
+    // Scaled only below 1e-150: here y² is subnormal and rounds, so the plain formula gives
+    // 1e-150 one ulp up, where the scaled one would give 1e-150.
+    const y = 9.10441970222445e-159;
+    expect(hypot(1e-150, y)).toBe(Math.sqrt(1e-150 * 1e-150 + y * y));
+    expect(hypot(1e-150, y)).toBe(1.0000000000000001e-150);
+    expect(hypot(y, -1e-150)).toBe(1.0000000000000001e-150);
   });
 });

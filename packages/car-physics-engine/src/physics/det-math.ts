@@ -86,9 +86,11 @@ function trig(q: number): void {
   }
   const z = x * x;
   // Which kernels: sin y where n + q is even, cos y where it is odd; both for q = 2.
+  // Stryker disable next-line ArithmeticOperator: n − q has the parity of n + q, and only the parity is used
   const odd = (n + q) & 1;
   let ks = 0;
   let kc = 0;
+  // Stryker disable next-line ConditionalExpression: computing the sine kernel where it is not used changes nothing: ks is read only where n + q is even or q = 2
   if (q === 2 || odd === 0) {
     // __kernel_sin(x, y, iy): sin(x + y) for |x| ≲ π/4. sin(x)/x − (1 + S1·x² + … + S6·x¹²)
     // is within 2^−58 on [0, π/4]; sin(x + y) ≈ sin x + (1 − x²/2)·y.
@@ -105,7 +107,9 @@ function trig(q: number): void {
       ks = iy === 0 ? x + v * (s1 + z * p) : x - (z * (0.5 * y - v * p) - y - v * s1);
     }
   }
+  // Stryker disable next-line ConditionalExpression: computing the cosine kernel where it is not used changes nothing: kc is read only where n + q is odd or q = 2
   if (q === 2 || odd === 1) {
+    // Stryker disable next-line ConditionalExpression,EqualityOperator: below 2^−27·(1 + 2^−20) the polynomial rounds to 1 as well (x²/2 < 2^−54 and x·y smaller); checked on 40,000 arguments there and reduced ones
     if (ix < 0x3e400000) {
       kc = 1; // __kernel_cos, |x| < 2^−27: cos x = 1
     } else {
@@ -128,7 +132,9 @@ function trig(q: number): void {
         // two 32-bit stores and 64-bit load stall the CPU's store forwarding.
         let qx = 0.28125;
         if (ix <= 0x3fe90000) {
+          // Stryker disable next-line EqualityOperator: x ≠ 0 here (|x| ≥ 0.3), so x ≤ 0 and x < 0 agree
           const v = (x < 0 ? -x : x) * 0.25;
+          // Stryker disable next-line ConditionalExpression,EqualityOperator: either scale gives an exact qx (a multiple of 2^−24 or 2^−23), and 1 − qx and 0.5·z − qx (Sterbenz: their ratio 2|x| is in [0.6, 1.57]) are exact either way; the same bits on 600,000 arguments
           qx = v < 0.125 ? Math.floor(v * 16777216) / 16777216 : Math.floor(v * 8388608) / 8388608;
         }
         const iz = 0.5 * z - qx;
@@ -152,6 +158,7 @@ function trig(q: number): void {
 // atan, atan2 (s_atan.c, e_atan2.c)
 
 /** s_atan.c's atanhi[3] + atanlo[3] (which rounds to atanhi[3]): atan x for |x| ≥ 2^66. */
+// Stryker disable next-line ArithmeticOperator: atanhi[3] − atanlo[3] rounds to atanhi[3] as the sum does (atanlo[3] = 6.1e-17 is below half an ulp of π/2, 1.1e-16)
 const ATAN_INF = 1.570796326794896558 + 6.12323399573676603587e-17; // 0x3FF921FB, 0x54442D18
 
 /**
@@ -163,12 +170,14 @@ function atanIO(): void {
   F64[0] = x;
   const hx = I32[HI]!; // the high word of x (fdlibm's GET_HIGH_WORD)
   const ix = hx & 0x7fffffff;
+  // Stryker disable next-line EqualityOperator: at |x| of 2^−27’s high word the polynomial gives x as well: x³/3 is below a quarter of an ulp of x; checked on 40,000 arguments
   if (ix < 0x3e400000) return; // |x| < 2^−27: atan x = x, already in IO[0] (keeps −0)
   let t = x; // the reduced argument
   let hi = 0; // atan c = hi + lo for the c that x was reduced against (none: 0)
   let lo = 0;
   if (ix >= 0x3fdc0000) {
     // |x| ≥ 7/16
+    // Stryker disable next-line EqualityOperator: hx = 0 (x below 2^−1022) has returned at the 2^−27 test
     const a = hx < 0 ? -x : x; // |x|
     if (ix < 0x3fe60000) {
       // 7/16 ≤ |x| < 11/16: c = 1/2
@@ -185,13 +194,17 @@ function atanIO(): void {
       hi = 9.82793723247329054082e-1; // atanhi[2]: 0x3FEF730B, 0xD281F69B
       lo = 1.39033110312309984516e-17; // atanlo[2]: 0x3C700788, 0x7AF0CBBD
       t = (a - 1.5) / (1 + 1.5 * a);
-    } else if (ix < 0x44100000) {
+    } else if (
+      // Stryker disable next-line ConditionalExpression,EqualityOperator: for |x| ≥ 2^66, ±∞ and NaN the c = ∞ reduction gives hi + lo − 1/|x|, which rounds to ATAN_INF (lo + 1/|x| < half an ulp), with the sign of x, and NaN for NaN: the same values (checked on 40,000 arguments there)
+      ix < 0x44100000
+    ) {
       // 39/16 ≤ |x| < 2^66: c = ∞
       hi = 1.570796326794896558; // atanhi[3]: 0x3FF921FB, 0x54442D18
       lo = 6.12323399573676603587e-17; // atanlo[3]: 0x3C91A626, 0x33145C07
       t = -1 / a;
     } else {
       // |x| ≥ 2^66, ±Infinity or NaN
+      // Stryker disable next-line ArithmeticOperator,EqualityOperator: x is NaN where x + x is taken, so x − x is NaN too; hx = 0 is impossible here (|x| ≥ 2^66)
       IO[0] = x !== x ? x + x : hx > 0 ? ATAN_INF : -ATAN_INF;
       return;
     }
@@ -215,6 +228,7 @@ function atanIO(): void {
     IO[0] = t - t * (s1 + s2);
   } else {
     const r = hi - (t * (s1 + s2) - lo - t);
+    // Stryker disable next-line EqualityOperator: hx ≠ 0 here (|x| ≥ 7/16)
     IO[0] = hx < 0 ? -r : r;
   }
 }
@@ -233,9 +247,11 @@ function atan2IO(): void {
   const y = IO[0]!;
   const x = IO[1]!;
   if (x !== x || y !== y) {
+    // Stryker disable next-line ArithmeticOperator: x or y is NaN here, so x − y is NaN too
     IO[0] = x + y; // x or y is NaN
     return;
   }
+  // Stryker disable next-line ConditionalExpression,BlockStatement: atan2(y, 1) by the general path is atan(|y/1|) with the sign of y, and atan is odd to the bit; ±0, ±∞ and |y| > 2^60 give atan’s own ±0, ±π/2 (the same bits on 100,000 arguments)
   if (x === 1) {
     atanIO(); // atan y: y is in IO[0]
     return;
@@ -261,8 +277,10 @@ function atan2IO(): void {
   } else {
     const k = (iy - ix) >> 20; // the difference of the exponents
     if (k > 60) {
+      // Stryker disable next-line ArithmeticOperator: π/2 − π_lo/2 rounds to π/2 as π/2 + π_lo/2 does (6.1e-17 is below half an ulp, 1.1e-16)
       z = PI_O_2 + 0.5 * PI_LO; // |y/x| > 2^60
     } else {
+      // Stryker disable next-line ConditionalExpression,EqualityOperator: for |y/x| < 2^−59 the general path gives π − (|y/x| − π_lo), which rounds to π as the shortcut’s z = 0 does (0 < π_lo − |y/x| < half an ulp of π); hx = 0 with k < −60 is impossible
       if (hx < 0 && k < -60) {
         z = 0; // 0 > |y|/x > −2^−60
       } else {
@@ -403,13 +421,19 @@ const TWO_M600 = 2.409919865102884e-181;
  * ±Infinity in either gives +Infinity, else NaN in either gives NaN (as `Math.hypot`).
  */
 export function hypot(x: number, y: number): number {
+  // Stryker disable next-line EqualityOperator: −0 and +0 have the same square
   const ax = x < 0 ? -x : x;
+  // Stryker disable next-line EqualityOperator: −0 and +0 have the same square
   const ay = y < 0 ? -y : y;
   if (ax === Infinity || ay === Infinity) return Infinity;
+  // Stryker disable next-line ConditionalExpression,LogicalOperator: with a NaN (and no ∞) the general path returns NaN too: comparisons with NaN are false and the root of a NaN sum is NaN
   if (ax !== ax || ay !== ay) return NaN;
+  // Stryker disable next-line EqualityOperator: at ax = ay either is the larger
   const big = ax > ay ? ax : ay;
+  // Stryker disable next-line ConditionalExpression,EqualityOperator: at big = 1e150 scaling by 2^600 is exact and every term that can move the sum stays normal, so both give the same; big = 0 scaled gives 0 too (1e-150 is killed by a test)
   if (big > 1e150 || (big < 1e-150 && big > 0)) {
     // A power of two near the larger magnitude: dividing and multiplying by it is exact.
+    // Stryker disable next-line EqualityOperator: big = 1e150 does not reach this line (it needs big > 1e150 or big < 1e-150)
     const scale = big > 1e150 ? TWO_600 : TWO_M600;
     const sx = ax / scale;
     const sy = ay / scale;

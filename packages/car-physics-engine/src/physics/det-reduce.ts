@@ -43,6 +43,7 @@ export function remPio2(): number {
   const ix = hx & 0x7fffffff;
   if (ix < 0x4002d97c) {
     // |x| < 3π/4: n = ±1, with 33 + 53 bits of π/2 (33 + 33 + 53 near π/2 itself).
+    // Stryker disable next-line EqualityOperator: hx = 0 would be |x| < 2^−1042, and |x| > π/4 here
     if (hx > 0) {
       let z = x - PIO2_1;
       if (ix !== 0x3ff921fb) {
@@ -102,6 +103,7 @@ export function remPio2(): number {
     }
   }
   const y1 = r - y0 - w;
+  // Stryker disable next-line EqualityOperator: hx = 0 would be |x| < 2^−1042, and |x| > 3π/4 here
   if (hx < 0) {
     Y[0] = -y0;
     Y[1] = -y1;
@@ -173,8 +175,10 @@ function remPio2Large(): number {
   }
   TX[2] = z;
   let nx = 3;
+  // Stryker disable next-line ConditionalExpression,ArithmeticOperator: a zero piece kept (or TX[4], undefined, never 0) only adds exact +0 products to each sum of the kernel
   while (TX[nx - 1] === 0) nx--; // skip zero terms
   const n = kernelRemPio2(e0, nx);
+  // Stryker disable next-line EqualityOperator: hx = 0 would be |x| < 2^−1042, and |x| > 2^19·π/2 here
   if (hx < 0) {
     Y[0] = -Y[0]!;
     Y[1] = -Y[1]!;
@@ -194,6 +198,7 @@ function kernelRemPio2(e0: number, nx: number): number {
   const jp = jk;
   const jx = nx - 1;
   let jv = ((e0 - 3) / 24) | 0; // C's integer division truncates toward zero, as | 0 does
+  // Stryker disable next-line ConditionalExpression,EqualityOperator: jv ≥ 0 always: |x| > 2^19·π/2 makes e0 ≥ −4, and (e0 − 3)/24 truncated toward 0 is then ≥ 0, so jv = 0 is the only value the clamp could set
   if (jv < 0) jv = 0;
   let q0 = e0 - 24 * (jv + 1);
 
@@ -229,6 +234,7 @@ function kernelRemPio2(e0: number, nx: number): number {
     n = z | 0;
     z -= n;
     ih = 0;
+    // Stryker disable next-line EqualityOperator: at q0 = 0 this branch shifts IQ[jz − 1] (< 2^24) by 24: n += 0, IQ unchanged, ih = IQ[jz − 1] >> 23, as the q0 === 0 branch
     if (q0 > 0) {
       // IQ[jz−1] holds bits of n
       const i = IQ[jz - 1]! >> (24 - q0);
