@@ -75,7 +75,7 @@ export function skidpadTargetMps2(t: number): number {
     // Stryker disable next-line EqualityOperator: at u = period this level's hold ends on the level, and the next rise starts from it at u = 0 (after the last, the ramp at 0 s): the same value
     if (u <= period) {
       return (
-        // Stryker disable next-line EqualityOperator: at u = the rise time the rise reaches the level, prev + (level − prev)·1, to rounding
+        // Stryker disable next-line EqualityOperator,ArithmeticOperator: at u = the rise time the rise reaches the level, prev + (level − prev)·1, to rounding; and the rise time is 1 s, so ·SKIDPAD_LEVEL_RISE_S = /SKIDPAD_LEVEL_RISE_S (the line's other arithmetic mutants are killed)
         (u >= SKIDPAD_LEVEL_RISE_S ? level : prev + ((level - prev) * u) / SKIDPAD_LEVEL_RISE_S) * g
       );
     }
@@ -150,6 +150,7 @@ export function runSkidpad(
     SKIDPAD_CENTRE_M.y,
     steerForLateralRad(cfg, v0, a0),
   );
+  // Stryker disable next-line ArithmeticOperator: the driver writes c.steer (CircleDriver.drive) before the first step reads it, so this first value is never used
   c.steer = driver.deltaRad / maxAngle;
 
   // Sums over each steady point's averaging window: count, a_y in g, δ less the Ackermann
