@@ -157,10 +157,15 @@ function sum(list) {
   return t;
 }
 
-function tsFiles(dir) {
+/** A folder's .ts files, less those its config leaves out (`!path` in its mutate list). */
+function tsFiles(dir, set) {
+  const out = new Set(
+    (read(set.config).mutate ?? []).filter((m) => m.startsWith('!')).map((m) => m.slice(1)),
+  );
   return readdirSync(join(root, dir))
     .filter((n) => n.endsWith('.ts'))
-    .map((n) => `${dir}/${n}`);
+    .map((n) => `${dir}/${n}`)
+    .filter((f) => !out.has(f));
 }
 
 function main() {
@@ -179,7 +184,7 @@ function main() {
       );
     for (const folder of set.folders) {
       const per = [];
-      for (const file of tsFiles(folder).sort()) {
+      for (const file of tsFiles(folder, set).sort()) {
         const e = merged.files[file];
         if (!e) continue;
         const c = counts(e);
@@ -187,7 +192,7 @@ function main() {
         const from = process.argv.includes('--from') ? `  (${chosenFrom.get(file)})` : '';
         console.log(row(file.slice(folder.length + 1), c) + from);
       }
-      const missing = tsFiles(folder).filter((f) => !merged.files[f]);
+      const missing = tsFiles(folder, set).filter((f) => !merged.files[f]);
       console.log(row(`**${folder}** (${per.length} files)`, sum(per)));
       if (missing.length > 0) {
         console.log(

@@ -313,9 +313,9 @@ export function mfSecants(lon: MfCurve, lat: MfCurve, circle: boolean): void {
     io.gy = d * io.secantLat;
     return;
   }
-  // Stryker disable next-line EqualityOperator: |±0| either way
+  // Stryker disable next-line EqualityOperator: at s_n = ±0 both give a zero, which the table reads as ρ = 0 whatever its sign
   const as = sn < 0 ? -sn : sn;
-  // Stryker disable next-line EqualityOperator: |±0| either way
+  // Stryker disable next-line EqualityOperator: at a_n = ±0 both give a zero, which the table reads as ρ = 0 whatever its sign
   const aa = an < 0 ? -an : an;
   // Stryker disable next-line EqualityOperator: at |s_n| = |a_n| both give the same ρ
   io.rho = as > aa ? as : aa;
@@ -412,7 +412,7 @@ export function mfWheel(w: WheelSolve, lon: MfCurve, lat: MfCurve): void {
     io.slopeAt = w.relaxSlip;
     mfSlopeRatio(lon);
     const se = sigma * io.slopeRatio;
-    // Stryker disable next-line EqualityOperator: |±0| either way
+    // Stryker disable next-line EqualityOperator: at v = ±0 both give a zero, added to se and floored by dt·floor > 0 below, where its sign is lost
     const av = v < 0 ? -v : v;
     // At least the no-relaxation denominator dt·max(|v|, floor): σ → 0 gives that tyre back.
     const den0 = se + w.dt * av;

@@ -237,7 +237,7 @@ export function solveWheels(
         damping[1] = frictionN;
         damping[2] = load;
         damping[3] = x.sigma;
-        // Stryker disable next-line EqualityOperator: |±0| either way
+        // Stryker disable next-line EqualityOperator: at ±0 both give a zero, which relaxation.ts reads as a speed in 1 − speed/floor, where its sign is lost
         damping[4] = gs < 0 ? -gs : gs;
         damping[5] = floor;
         carcassDamping(mfLong);
