@@ -141,6 +141,13 @@ function expected(cfg: CarConfig, o: Body, dt: number): number[] {
   return solve3(A, [dt * f0, dt * f1, dt * f2]);
 }
 
+/** The stage's Δv_x, Δv_y and Δr against the elimination's (expected above), to 12 digits. */
+function expectDeltas(x: StepContext, want: number[]): void {
+  expect(x.dvx).toBeCloseTo(want[0]!, 12);
+  expect(x.dvy).toBeCloseTo(want[1]!, 12);
+  expect(x.dyr).toBeCloseTo(want[2]!, 12);
+}
+
 function setUp(cfg: CarConfig, o: Body): { s: CarState; x: StepContext } {
   const s = start(cfg);
   const x = createStepContext();
@@ -233,9 +240,7 @@ describe('stageBodySolve: (M + dt·S)·Δ = dt·f', () => {
     const { s, x } = setUp(cfg, turning);
     stageBodySolve(s, cfg, x);
     const want = expected(cfg, turning, 0.01);
-    expect(x.dvx).toBeCloseTo(want[0]!, 12);
-    expect(x.dvy).toBeCloseTo(want[1]!, 12);
-    expect(x.dyr).toBeCloseTo(want[2]!, 12);
+    expectDeltas(x, want);
     // e_k's yaw component, left for the later stages.
     for (let k = 0; k < 4; k++) {
       const sa = k < 2 ? Math.sin(0.1) : 0;
@@ -257,9 +262,7 @@ describe('stageBodySolve: (M + dt·S)·Δ = dt·f', () => {
     const { s, x } = setUp(cfg, o);
     stageBodySolve(s, cfg, x);
     const want = expected(cfg, o, 0.01);
-    expect(x.dvx).toBeCloseTo(want[0]!, 12);
-    expect(x.dvy).toBeCloseTo(want[1]!, 12);
-    expect(x.dyr).toBeCloseTo(want[2]!, 12);
+    expectDeltas(x, want);
   });
 
   it('axle pairs take back g·(Σ k·e)(Σ k·e)ᵀ, front and rear', () => {
@@ -273,9 +276,7 @@ describe('stageBodySolve: (M + dt·S)·Δ = dt·f', () => {
       const { s, x } = setUp(cfg, o);
       stageBodySolve(s, cfg, x);
       const want = expected(cfg, o, 0.01);
-      expect(x.dvx).toBeCloseTo(want[0]!, 12);
-      expect(x.dvy).toBeCloseTo(want[1]!, 12);
-      expect(x.dyr).toBeCloseTo(want[2]!, 12);
+      expectDeltas(x, want);
     }
   });
 
@@ -285,9 +286,7 @@ describe('stageBodySolve: (M + dt·S)·Δ = dt·f', () => {
     const { s, x } = setUp(cfg, o);
     stageBodySolve(s, cfg, x);
     const want = expected(cfg, o, 0.01);
-    expect(x.dvx).toBeCloseTo(want[0]!, 12);
-    expect(x.dvy).toBeCloseTo(want[1]!, 12);
-    expect(x.dyr).toBeCloseTo(want[2]!, 12);
+    expectDeltas(x, want);
   });
 
   it('kinematic: only the longitudinal equation, Δv = dt·f_x/(m + dt·s_xx)', () => {
@@ -735,9 +734,7 @@ describe('stageBodySolve: the holds, at their edges', () => {
           fx[k] = -2000;
         }
         const want = expected(cfg, { ...o, fx, c }, 0.01);
-        expect(x.dvx).toBeCloseTo(want[0]!, 12);
-        expect(x.dvy).toBeCloseTo(want[1]!, 12);
-        expect(x.dyr).toBeCloseTo(want[2]!, 12);
+        expectDeltas(x, want);
       }
     }
   });

@@ -10,6 +10,7 @@ import { describe, expect, it, vi } from 'vitest';
 // A static import too: Stryker's Vitest runner runs only the test files that import the mutated
 // file (vitest's related files), which a dynamic import alone does not show.
 import { CHANNEL_DESCRIPTIONS as LOADED } from '../../packages/car-physics-engine/src/physics/channel-text';
+import { EXPECTED_CHANNELS as EXPECTED, W } from './expected-channels';
 
 type Text = typeof import('../../packages/car-physics-engine/src/physics/channel-text');
 
@@ -19,48 +20,6 @@ async function load(): Promise<{ t: Text }> {
     t: (await import('../../packages/car-physics-engine/src/physics/channel-text')) as Text,
   };
 }
-
-const W = ['FL', 'FR', 'RL', 'RR'];
-const wheels = (p: string, unit: string): [string, string][] => W.map((w) => [p + w, unit]);
-
-/** Every channel and its unit, in column order. */
-const EXPECTED: [string, string][] = [
-  ['t', 's'],
-  ['x', 'm'],
-  ['y', 'm'],
-  ['heading', 'rad'],
-  ['vLong', 'm/s'],
-  ['vLat', 'm/s'],
-  ['speed', 'm/s'],
-  ['yawRate', 'rad/s'],
-  ['accelLong', 'm/s²'],
-  ['accelLat', 'm/s²'],
-  ['steerAngle', 'rad'],
-  ['throttle', ''],
-  ['brake', ''],
-  ['handbrake', ''],
-  ['gear', ''],
-  ['engineRpm', 'rpm'],
-  ...wheels('load', 'N'),
-  ['loadFront', 'N'],
-  ['loadRear', 'N'],
-  ...wheels('slipRatio', ''),
-  ['slipAngleFront', 'rad'],
-  ['slipAngleRear', 'rad'],
-  ...wheels('wheelOmega', 'rad/s'),
-  ...wheels('forceLong', 'N'),
-  ...wheels('forceLat', 'N'),
-  ...wheels('grip', ''),
-  ['driveForce', 'N'],
-  ['dragForce', 'N'],
-  ['rollingForce', 'N'],
-  ...wheels('brakeTorque', 'N·m'),
-  ...wheels('driveTorque', 'N·m'),
-  ['absActive', ''],
-  ['tcsActive', ''],
-  ['escActive', ''],
-  ['clutchSlipRpm', 'rpm'],
-];
 
 /** Every channel's description, in column order (the CLI's --list-channels). */
 const DESCRIPTIONS: string[] = [

@@ -12,6 +12,7 @@ import { describe, expect, it, vi } from 'vitest';
 // file (vitest's related files), which a dynamic import alone does not show.
 import { CHANNELS as LOADED } from '../../packages/car-physics-engine/src/physics/channels';
 import type { CarState } from '../../packages/car-physics-engine/src/physics/state';
+import { EXPECTED_CHANNELS as EXPECTED } from './expected-channels';
 
 type Channels = typeof import('../../packages/car-physics-engine/src/physics/channels');
 
@@ -21,48 +22,6 @@ async function load(): Promise<{ c: Channels }> {
     c: (await import('../../packages/car-physics-engine/src/physics/channels')) as Channels,
   };
 }
-
-const W = ['FL', 'FR', 'RL', 'RR'];
-const wheels = (p: string, unit: string): [string, string][] => W.map((w) => [p + w, unit]);
-
-/** Every channel and its unit, in column order. */
-const EXPECTED: [string, string][] = [
-  ['t', 's'],
-  ['x', 'm'],
-  ['y', 'm'],
-  ['heading', 'rad'],
-  ['vLong', 'm/s'],
-  ['vLat', 'm/s'],
-  ['speed', 'm/s'],
-  ['yawRate', 'rad/s'],
-  ['accelLong', 'm/s²'],
-  ['accelLat', 'm/s²'],
-  ['steerAngle', 'rad'],
-  ['throttle', ''],
-  ['brake', ''],
-  ['handbrake', ''],
-  ['gear', ''],
-  ['engineRpm', 'rpm'],
-  ...wheels('load', 'N'),
-  ['loadFront', 'N'],
-  ['loadRear', 'N'],
-  ...wheels('slipRatio', ''),
-  ['slipAngleFront', 'rad'],
-  ['slipAngleRear', 'rad'],
-  ...wheels('wheelOmega', 'rad/s'),
-  ...wheels('forceLong', 'N'),
-  ...wheels('forceLat', 'N'),
-  ...wheels('grip', ''),
-  ['driveForce', 'N'],
-  ['dragForce', 'N'],
-  ['rollingForce', 'N'],
-  ...wheels('brakeTorque', 'N·m'),
-  ...wheels('driveTorque', 'N·m'),
-  ['absActive', ''],
-  ['tcsActive', ''],
-  ['escActive', ''],
-  ['clutchSlipRpm', 'rpm'],
-];
 
 const arr = (base: number): Float64Array =>
   new Float64Array([base + 0.1, base + 0.2, base + 0.3, base + 0.4]);

@@ -28,6 +28,7 @@ import {
 import { remPio2 } from '../../packages/car-physics-engine/src/physics/det-reduce';
 import { IO, Y } from '../../packages/car-physics-engine/src/physics/det-words';
 import { rotation, trig, trigCosSin } from '../../packages/car-physics-engine/src/physics/rotation';
+import { ATAN2_SPECIAL } from './atan2-table';
 
 const EXACT = process.arch === 'x64' && Number(process.versions.v8.split('.')[0]) <= 11;
 const EXACT_ATAN = process.arch === 'x64';
@@ -357,35 +358,8 @@ describe('det-math: atan and atan2', () => {
 
   it('atan2 agrees with Math.atan2 in every quadrant and on its special table', () => {
     const P = Math.PI;
-    const table: [number, number, number][] = [
-      [0, 0, 0],
-      [-0, 0, -0],
-      [0, -0, P],
-      [-0, -0, -P],
-      [0, 1, 0],
-      [-0, 1, -0],
-      [0, -1, P],
-      [-0, -1, -P],
-      [0, Infinity, 0],
-      [-0, -Infinity, -P],
-      [1, 0, P / 2],
-      [1, -0, P / 2],
-      [-1, 0, -P / 2],
-      [-1, -0, -P / 2],
-      [Infinity, Infinity, P / 4],
-      [-Infinity, Infinity, -P / 4],
-      [Infinity, -Infinity, (3 * P) / 4],
-      [-Infinity, -Infinity, (-3 * P) / 4],
-      [1, Infinity, 0],
-      [-1, Infinity, -0],
-      [1, -Infinity, P],
-      [-1, -Infinity, -P],
-      [Infinity, 1, P / 2],
-      [-Infinity, -1, -P / 2],
-      [Infinity, -1, P / 2],
-      [Infinity, 0, P / 2],
-      [-Infinity, -0, -P / 2],
-      [1, 1, P / 4],
+    const table: (readonly [number, number, number])[] = [
+      ...ATAN2_SPECIAL,
       [-1, -1, (-3 * P) / 4],
       [1, -1, (3 * P) / 4],
       [5e-324, -1, P],

@@ -23,6 +23,7 @@ import {
   sin,
   sinCosIO,
 } from '../../packages/car-physics-engine/src/physics/det-math';
+import { ATAN2_SPECIAL } from './atan2-table';
 
 const X64 = process.arch === 'x64';
 const V8_MAJOR = Number(process.versions.v8.split('.')[0]);
@@ -450,34 +451,8 @@ describe('det-math edge cases', () => {
 
   it("follows atan2's special table", () => {
     const P = Math.PI;
-    const table: [number, number, number][] = [
-      [0, 0, 0],
-      [-0, 0, -0],
-      [0, -0, P],
-      [-0, -0, -P],
-      [0, 1, 0],
-      [-0, 1, -0],
-      [0, -1, P],
-      [-0, -1, -P],
-      [0, Infinity, 0],
-      [-0, -Infinity, -P],
-      [1, 0, P / 2],
-      [1, -0, P / 2],
-      [-1, 0, -P / 2],
-      [-1, -0, -P / 2],
-      [Infinity, Infinity, P / 4],
-      [-Infinity, Infinity, -P / 4],
-      [Infinity, -Infinity, (3 * P) / 4],
-      [-Infinity, -Infinity, (-3 * P) / 4],
-      [1, Infinity, 0],
-      [-1, Infinity, -0],
-      [1, -Infinity, P],
-      [-1, -Infinity, -P],
-      [Infinity, 1, P / 2],
-      [-Infinity, -1, -P / 2],
-      [Infinity, 0, P / 2],
-      [-Infinity, -0, -P / 2],
-      [1, 1, P / 4],
+    const table: (readonly [number, number, number])[] = [
+      ...ATAN2_SPECIAL,
       [Number.MIN_VALUE, -1, P],
       [1, Number.MIN_VALUE, P / 2],
       [Number.MIN_VALUE, Number.MIN_VALUE, P / 4],

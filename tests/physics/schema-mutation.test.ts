@@ -12,11 +12,8 @@
  */
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import ts from 'typescript';
 import { describe, expect, it, vi } from 'vitest';
-
-const DIR = join(import.meta.dirname, '../../packages/car-physics-engine/src/physics');
-const FILES = ['schema-body.ts', 'schema-powertrain.ts', 'schema-control.ts'];
+import { documentedEntries, squash } from '../docs/schema-docs';
 
 type Spec = Record<string, unknown> & { kind: string };
 type Groups = Record<string, Record<string, Spec>>;
@@ -35,56 +32,12 @@ async function fresh(): Promise<{
 
 // --- the JSDoc of every entry, read with the TypeScript parser ------------------------------
 
-const squash = (s: string): string => s.replace(/\s+/g, ' ').trim();
-
-function objectOf(e: ts.Expression | undefined): ts.ObjectLiteralExpression | undefined {
-  let n = e;
-  while (
-    n &&
-    (ts.isAsExpression(n) || ts.isSatisfiesExpression(n) || ts.isParenthesizedExpression(n))
-  )
-    n = n.expression;
-  return n && ts.isObjectLiteralExpression(n) ? n : undefined;
-}
-
-function jsDocOf(node: ts.Node): string {
-  return squash(
-    ts
-      .getJSDocCommentsAndTags(node)
-      .filter(ts.isJSDoc)
-      .map((d) => ts.getTextOfJSDocComment(d.comment) ?? '')
-      .join(' '),
-  );
-}
-
 /** group → key → its JSDoc, in the files' order. */
 function docs(): Map<string, Map<string, string>> {
   const out = new Map<string, Map<string, string>>();
-  for (const file of FILES) {
-    const src = ts.createSourceFile(
-      file,
-      readFileSync(join(DIR, file), 'utf8'),
-      ts.ScriptTarget.Latest,
-      true,
-    );
-    for (const stmt of src.statements) {
-      if (!ts.isVariableStatement(stmt)) continue;
-      for (const decl of stmt.declarationList.declarations) {
-        const groups = objectOf(decl.initializer);
-        if (!groups || !ts.isIdentifier(decl.name) || !decl.name.text.endsWith('_GROUPS')) continue;
-        for (const g of groups.properties) {
-          if (!ts.isPropertyAssignment(g) || !ts.isIdentifier(g.name)) continue;
-          const entries = objectOf(g.initializer);
-          if (!entries) continue;
-          const m = new Map<string, string>();
-          out.set(g.name.text, m);
-          for (const e of entries.properties) {
-            if (!ts.isPropertyAssignment(e) || !ts.isIdentifier(e.name)) continue;
-            m.set(e.name.text, jsDocOf(e));
-          }
-        }
-      }
-    }
+  for (const e of documentedEntries()) {
+    if (!out.has(e.group)) out.set(e.group, new Map());
+    out.get(e.group)!.set(e.key, e.doc);
   }
   return out;
 }
