@@ -91,6 +91,13 @@ const four = (w: WheelIn): WheelIn[] => [w, w, w, w];
 /** K = μ_k·W·C_t/(max(|v|, floor)·μ_k) = W·C_t/max(|v|, floor): the lecture tyre's grip. */
 const gripK = (w: WheelIn): number => ((w.load ?? 4000) * 10) / Math.max(Math.abs(w.v), 0.5);
 
+/**
+ * A gripping wheel's spin after one backward-Euler step, in closed form: I/dt·(ω − ω₀) = τ − r·K·(ω·r − v)
+ * (the tyre's force linear in the slip velocity with slope K, N per m/s).
+ */
+const gripSpin = (tauNm: number, om0: number, v: number, K: number): number =>
+  (tauNm + I_DT * om0 + R * K * v) / (I_DT + R * R * K);
+
 const rolling: WheelIn[] = [
   { v: 20, om: 20 / R, drive: 300, load: 4000 },
   { v: 19, om: 19 / R + 0.1, drive: -200, load: 3000, grip: 0.5 },
@@ -106,7 +113,7 @@ describe('solveWheels: the lecture tyre, each wheel on its own', () => {
     stageWheels(s, cfg, x);
     rolling.forEach((w, k) => {
       const K = gripK(w);
-      const om = ((w.drive ?? 0) + I_DT * w.om + R * K * w.v) / (I_DT + R * R * K);
+      const om = gripSpin(w.drive ?? 0, w.om, w.v, K);
       expect(s.wheelOmegaRadps[k]).toBeCloseTo(om, 9);
       const u = om * R - w.v;
       expect(x.forceLong[k]).toBeCloseTo(K * u, 5);
@@ -349,7 +356,7 @@ describe('stageWheels', () => {
     expect([...x.omega0]).toEqual(rolling.map((w) => w.om));
     rolling.forEach((w, k) => {
       const K = gripK(w);
-      const om = ((w.drive ?? 0) + I_DT * w.om + R * K * w.v) / (I_DT + R * R * K);
+      const om = gripSpin(w.drive ?? 0, w.om, w.v, K);
       expect(s.wheelOmegaRadps[k]).toBeCloseTo(om, 9);
     });
   });
@@ -395,7 +402,7 @@ describe('stageWheels', () => {
     for (const k of [2, 3]) {
       const w = wheels[k]!;
       const K = gripK(w);
-      const om = (x.driveNm[k]! + I_DT * w.om + R * K * w.v) / (I_DT + R * R * K);
+      const om = gripSpin(x.driveNm[k]!, w.om, w.v, K);
       expect(s.wheelOmegaRadps[k]).toBeCloseTo(om, 9);
     }
     expect(x.pairOn[1]).toBe(0);
@@ -554,7 +561,7 @@ describe('stageWheels: the wiring to the other solvers', () => {
             const vk = [20, 20.5, 19.5, 20][k]!;
             const K = 40000 / vk;
             const om0 = k < 2 ? 20 / R + 1 : 20 / R;
-            const om = (x.driveNm[k]! + I_DT * om0 + R * K * vk) / (I_DT + R * R * K);
+            const om = gripSpin(x.driveNm[k]!, om0, vk, K);
             expect(w[k]).toBeCloseTo(om, 8);
           }
         }
@@ -613,7 +620,7 @@ describe('stageWheels: the wiring to the other solvers', () => {
     for (let k = 0; k < 4; k++) {
       const vk = [19, 21, 19, 21][k]!;
       const K = 40000 / vk;
-      const om = (x.driveNm[k]! + I_DT * (20 / R) + R * K * vk) / (I_DT + R * R * K);
+      const om = gripSpin(x.driveNm[k]!, 20 / R, vk, K);
       expect(s.wheelOmegaRadps[k]).toBeCloseTo(om, 8);
     }
   });
@@ -633,7 +640,7 @@ describe('stageWheels: the wiring to the other solvers', () => {
     for (const k of [2, 3]) {
       const w = wheels[k]!;
       const K = gripK(w);
-      const om = (I_DT * w.om + R * K * w.v) / (I_DT + R * R * K);
+      const om = gripSpin(0, w.om, w.v, K);
       expect(s.wheelOmegaRadps[k]).toBeCloseTo(om, 9);
     }
     // The pair's tyre coefficients: a = C_t/(max(|v|, floor)·μ·g), μ·g·W.
@@ -681,7 +688,7 @@ describe('stageWheels: the wiring to the other solvers', () => {
     for (const k of [0, 1]) {
       const w = wheels[k]!;
       const K = gripK(w);
-      const om = (x.driveNm[k]! + I_DT * w.om + R * K * w.v) / (I_DT + R * R * K);
+      const om = gripSpin(x.driveNm[k]!, w.om, w.v, K);
       expect(s.wheelOmegaRadps[k]).toBeCloseTo(om, 9);
     }
   });
