@@ -693,6 +693,179 @@ describe('mfWheel at its thresholds, to the bit', () => {
   });
 });
 
+/** x > 0 moved by n doubles (n > 0 away from 0, n < 0 towards it). */
+const ULP_F = new Float64Array(1);
+const ULP_I = new BigInt64Array(ULP_F.buffer);
+function ulpStep(x: number, n: number): number {
+  ULP_F[0] = x;
+  ULP_I[0] = ULP_I[0]! + BigInt(n);
+  return ULP_F[0]!;
+}
+
+/**
+ * A drive torque τ > 0 with `fn(τ) === target` exactly, if one is there: bisection over the
+ * doubles for the first τ with fn(τ) ≥ target (fn non-decreasing), then the doubles around it.
+ */
+function exactDrive(fn: (tau: number) => number, target: number, hi: number): number | undefined {
+  let lo = 0;
+  while (true) {
+    const m = 0.5 * (lo + hi);
+    if (m === lo || m === hi) break;
+    if (fn(m) >= target) hi = m;
+    else lo = m;
+  }
+  for (let n = -4; n <= 4; n++) {
+    const tau = ulpStep(hi, n);
+    if (fn(tau) === target) return tau;
+  }
+  return undefined;
+}
+
+describe('mfWheel at the lateral peak: D² − F_y² rounding below 0', () => {
+  it('no longitudinal force is left: the cap 0 (not √ of a negative), the wheel spins free', () => {
+    // A free-rolling wheel (σ = 0, ρ = |α|/α_p) at α within 6e-11 rad of the lateral peak: |F_y| =
+    // D to rounding, so the circle leaves √(D² − F_y²) ≈ 0 for the longitudinal force, and a
+    // drive of 300 N·m only spins the wheel up: ω = ω0 + τ/(I/dt). D² − F_y² rounds to a little
+    // below 0 on some of these angles; there the remainder is 0 exactly, the force 0, the spin
+    // the free wheel's (τ + I/dt·ω0)/(I/dt), and the slope 0/u = 0: no NaN.
+    const peak = LAT.peakSlip;
+    let negative = 0;
+    for (const d of [5000, 2345.678, 1000]) {
+      for (let j = -60; j <= 60; j++) {
+        const alpha = peak + j * 1e-12;
+        const w = mfIn({ v: 20, om: 20 / R, drive: 300, alpha, d });
+        mfWheel(w, LON, LAT);
+        expect(w.mfCap).toBeGreaterThanOrEqual(0);
+        expect(w.mfCap).toBeLessThan(1e-3);
+        expect(Math.abs(w.forceN)).toBeLessThan(1e-3);
+        expect(w.omegaOutRadps).toBeCloseTo(20 / R + 300 / I_DT, 6);
+        expect(Math.abs(w.slopeNPerMps)).toBeLessThan(1e-2);
+        const fy = secants(0, alpha, d, true)[1] * alpha;
+        if (d * d - fy * fy < 0) {
+          negative++;
+          expect(w.mfCap).toBe(0);
+          expect(Math.abs(w.forceN)).toBe(0);
+          expect(w.omegaOutRadps).toBeCloseTo((300 + I_DT * (20 / R)) / I_DT, 12);
+          expect(Math.abs(w.slopeNPerMps)).toBe(0);
+        }
+      }
+    }
+    // The scan reaches the rounding it is about (about one angle in four here).
+    expect(negative).toBeGreaterThan(20);
+  });
+});
+
+describe('mfWheel at f = ±cap exactly: at the limit, not past it', () => {
+  // Without the circle the cap is D = 5000 N. A wheel at rest (v = 0, ω0 = 0, σ = 0) has the
+  // secant G_x = B·C·D, and the linear root ω = τ/(I/dt + r²·k), f = k·ω·r. τ is searched so
+  // that f = ±D exactly: the tyre is then at its limit, not past it, and keeps its tangent k
+  // and that root. (Taken as sliding it would report the slope f/u, or 0 relaxed, and the spin
+  // (τ ∓ r·D)/(I/dt): the same in exact arithmetic, not in rounding.)
+  const D = 5000;
+  const atCap = (k: number, relax: number): void => {
+    const f = (tau: number): number => k * ((tau / (I_DT + R * R * k)) * R);
+    let found = 0;
+    for (const sign of [1, -1]) {
+      const tau = exactDrive((t) => sign * f(sign * t), D, 1e7);
+      if (tau === undefined) continue;
+      found++;
+      const drive = sign * tau;
+      const w = mfIn({ v: 0, om: 0, drive, circle: false, relax, q: 0 });
+      mfWheel(w, LON, LAT);
+      expect(w.mfCap).toBe(D);
+      expect(w.forceN).toBe(sign * D);
+      if (relax > 0) expect(w.slopeNPerMps).toBeCloseTo(k, 9);
+      else expect(w.slopeNPerMps).toBe(k);
+      expect(w.omegaOutRadps).toBe(drive / (I_DT + R * R * k));
+    }
+    expect(found).toBe(2);
+  };
+
+  it('no relaxation: k = B·C·D/d (d = 0.5 m/s), exactly 190,000', () => {
+    atCap((19 * D) / 0.5, 0);
+  });
+
+  it('relaxed (σ = 0.5 m, q = 0): k = B·C·D·g, g = dt/(σ + dt·|v|) = 0.001/0.5', () => {
+    atCap(19 * D * (0.001 / 0.5), 0.5);
+  });
+});
+
+describe('mfWheel saturated at |u| ≤ 1e-9: the slope 0, not f/u', () => {
+  it('at u = ±1e-9 exactly (a cap of one rounding, ≈ 4e-5 N, on the circle at the lateral peak)', () => {
+    // At rest (v = 0, ω0 = 0) with the schema's lowest slip-speed floor, d = 0.05 m/s, and D =
+    // 3000 N: k = G_x/d ≈ 3.3e5 N per m/s, so at α near the lateral peak, where the circle leaves
+    // a cap of D² − F_y² one rounding above 0, the tyre saturates below a slip velocity of 1e-9
+    // (k·1e-9 > cap). τ is searched so that the sliding wheel's u = ω·r, ω = (τ ∓ r·cap)/(I/dt),
+    // is ±1e-9 exactly: the documented slope there is 0 (a secant f/u only beyond 1e-9).
+    const d = 3000;
+    const peak = LAT.peakSlip;
+    const make = (alpha: number, drive: number): WheelSolve => {
+      const w = mfIn({ v: 0, om: 0, drive, alpha, d });
+      w.slipDenomMps = 0.05;
+      w.floorMps = 0.05;
+      mfWheel(w, LON, LAT);
+      return w;
+    };
+    let found = 0;
+    for (let j = -60; j <= 60; j++) {
+      const alpha = peak + j * 1e-12;
+      const [gx, gy] = secants(0, alpha, d, true);
+      const fy = gy * alpha;
+      const cap2 = d * d - fy * fy;
+      if (!(cap2 > 0)) continue;
+      const cap = Math.sqrt(cap2);
+      expect(cap).toBeLessThan(1e-4);
+      expect((gx / 0.05) * 1e-9).toBeGreaterThan(cap);
+      for (const sign of [1, -1]) {
+        const u = (tau: number): number => ((tau - R * cap) / I_DT) * R;
+        const tau = exactDrive(u, 1e-9, 1);
+        if (tau === undefined) continue;
+        found++;
+        const drive = sign * tau;
+        const w = make(alpha, drive);
+        expect(w.mfCap).toBe(cap);
+        expect(w.forceN).toBe(sign * cap);
+        expect(w.omegaOutRadps * R).toBe(sign * 1e-9);
+        expect(w.slopeNPerMps).toBe(0);
+        // One double further the slip velocity is past 1e-9: the secant f/u.
+        const b = make(alpha, sign * ulpStep(tau, 1));
+        const ub = b.omegaOutRadps * R;
+        expect(Math.abs(ub)).toBeGreaterThan(1e-9);
+        expect(b.forceN).toBe(sign * cap);
+        expect(b.slopeNPerMps).toBeCloseTo(cap / Math.abs(ub), 3);
+      }
+    }
+    expect(found).toBeGreaterThan(10);
+  });
+
+  it('at u = 0 exactly (rolling at ground speed, no cap left): the slope 0, not 0/0', () => {
+    // v = 20 m/s, ω0 = v/r (ω0·r = v exactly), no drive, α where D² − F_y² ≤ 0 (no cap): the
+    // linear root leaves a force of rounding only (≈ 5e-12 N) on some of these angles, which the
+    // cap of 0 saturates; the sliding wheel's spin is then ω0 and u = ω0·r − v = 0 exactly.
+    const peak = LAT.peakSlip;
+    const w0 = 20 / R;
+    expect(w0 * R).toBe(20);
+    let found = 0;
+    for (let j = -60; j <= 60; j++) {
+      const alpha = peak + j * 1e-12;
+      const [gx, gy] = secants(0, alpha, 5000, true);
+      const fy = gy * alpha;
+      if (5000 * 5000 - fy * fy > 0) continue;
+      const k = gx / 20;
+      const om = (I_DT * w0 + R * k * 20) / (I_DT + R * R * k);
+      if (k * (om * R - 20) === 0) continue;
+      found++;
+      const w = mfIn({ v: 20, om: w0, drive: 0, alpha });
+      mfWheel(w, LON, LAT);
+      expect(w.mfCap).toBe(0);
+      expect(Math.abs(w.forceN)).toBe(0);
+      expect(w.omegaOutRadps).toBe(w0);
+      expect(w.slopeNPerMps).toBe(0);
+    }
+    expect(found).toBeGreaterThan(5);
+  });
+});
+
 describe('the module’s import-time constants, loaded afresh', () => {
   // Stryker switches a mutant of a constant computed at import on only in a fresh load
   // (stryker-js #6144): these tests load the module again inside the test.
