@@ -5,7 +5,8 @@
  *  - Node's Math.* (V8's own C port of fdlibm): bit for bit where that is fdlibm compiled for
  *    x86-64 (Node 20's V8 11.x, as tests/physics/det-math.test.ts explains), else within 1 ulp;
  *  - the argument reduction x − n·π/2 against an exact computation with BigInt (π from Machin's
- *    formula to 1500 bits), for medium and huge arguments;
+ *    formula to 1500 bits), for medium and huge arguments, and bit for bit against fdlibm 5.3's
+ *    own C on 79 arguments that reach its rarer branches (tests/physics/fdlibm-rem-pio2.ts);
  *  - identities: sin² + cos² = 1 within a few ulps, odd/even symmetry to the bit, exact values
  *    at 0, atan2's table with signed zeros, hypot's Pythagorean triples;
  *  - the words of a double against node:os's endianness and powers of two built by doubling.
@@ -29,6 +30,7 @@ import { remPio2 } from '../../packages/car-physics-engine/src/physics/det-reduc
 import { IO, Y } from '../../packages/car-physics-engine/src/physics/det-words';
 import { rotation, trig, trigCosSin } from '../../packages/car-physics-engine/src/physics/rotation';
 import { ATAN2_SPECIAL } from './atan2-table';
+import { FDLIBM_REM_PIO2 } from './fdlibm-rem-pio2';
 
 const EXACT = process.arch === 'x64' && Number(process.versions.v8.split('.')[0]) <= 11;
 const EXACT_ATAN = process.arch === 'x64';
@@ -253,6 +255,25 @@ describe('det-reduce: x − n·π/2 against an exact reduction', () => {
     expect(((n % 8) + 8) % 8).toBe(Number(ex.n % 8n));
     expect(ulps(Y[0]!, fixToDouble(ex.r))).toBe(0);
     expect(Y[0]).toBeCloseTo(4.687165924254628e-19, 30);
+  });
+});
+
+describe('det-reduce: bit for bit with fdlibm 5.3', () => {
+  it('gives fdlibm’s own n, y[0] and y[1] on the 79 arguments of its rarer branches and more', () => {
+    // The rows' order is kept: a module array left by one call (the chunks past jz) must not
+    // change the next, so the rows run in one sequence, as a game's steps would.
+    const hex = (d: number): string => {
+      F[0] = d;
+      return BigInt.asUintN(64, B[0]!).toString(16).padStart(16, '0');
+    };
+    const wrong: string[] = [];
+    for (const [xh, n, y0, y1] of FDLIBM_REM_PIO2) {
+      B[0] = BigInt.asIntN(64, BigInt(`0x${xh}`));
+      IO[0] = F[0]!;
+      const got = `${remPio2()} ${hex(Y[0]!)} ${hex(Y[1]!)}`;
+      if (got !== `${n} ${y0} ${y1}`) wrong.push(`${xh}: ${got}, fdlibm ${n} ${y0} ${y1}`);
+    }
+    expect(wrong).toEqual([]);
   });
 });
 
