@@ -251,6 +251,7 @@ function kernelRemPio2(e0: number, nx: number): number {
       // fraction ≥ 0.5: n + 1, and the fraction becomes 1 − fraction
       n += 1;
       let carry = 0;
+      // Stryker disable next-line EqualityOperator: i <= jz: the carry is 1 by then (see 'carry !== 0' below; for q0 ≥ 0 ih > 0 is a bit of IQ[jz − 1]) and IQ[jz] is rewritten before it is read
       for (let i = 0; i < jz; i++) {
         const w = IQ[i]!;
         if (carry === 0) {
@@ -266,6 +267,7 @@ function kernelRemPio2(e0: number, nx: number): number {
       else if (q0 === 2) IQ[jz - 1] = IQ[jz - 1]! & 0x3fffff;
       if (ih === 2) {
         z = 1 - z;
+        // Stryker disable next-line ConditionalExpression: true: carry = 0 here needs IQ[0..jz − 1] all 0, 96 zero bits of x·2/π, and no double has 62 (tests/physics/rem-pio2-bound.test.ts)
         if (carry !== 0) {
           pow2(q0);
           z -= F64[0]!; // scalbn(1, q0)
@@ -278,9 +280,17 @@ function kernelRemPio2(e0: number, nx: number): number {
       let w = 0;
       for (let i = jz - 1; i >= jk; i--) w |= IQ[i]!;
       if (w === 0) {
+        // k = number of terms needed
         let k = 1;
-        while (k <= jk && IQ[jk - k] === 0) k++; // k = number of terms needed
-        for (let i = jz + 1; i <= jz + k; i++) {
+        while (
+          // Stryker disable next-line ConditionalExpression,EqualityOperator: k < jk differs only at k = jk + 1, 96 zero bits (rem-pio2-bound); true reads IQ[−1], undefined, and stops there too; k = 1 (false, k > jk) adds the chunks a round at a time and stops at the same jz unless they carry into the leading zeros (see equivalent-mutants.md)
+          k <= jk &&
+          IQ[jk - k] === 0
+        )
+          k++;
+        // Stryker disable next-line ArithmeticOperator: jz − 1: FW[jx + i] and Q[i] for i = jz − 1 and jz are computed again from the same chunks of 2/π by the same sums, to the same values
+        const first = jz + 1;
+        for (let i = first; i <= jz + k; i++) {
           FW[jx + i] = TWO_OVER_PI[jv + i]!;
           let fw = 0;
           for (j = 0; j <= jx; j++) fw += TX[j]! * FW[jx + i - j]!;
@@ -294,9 +304,11 @@ function kernelRemPio2(e0: number, nx: number): number {
   }
 
   // Chop off zero terms, or break z into 24-bit pieces if necessary.
+  // Stryker disable next-line ConditionalExpression: false: a zero z kept is a zero top piece IQ[jz] at 2^q0, which only adds +0 terms and shifts FQ by one (y[1] = (0 − Σ) + FQ[0] + … rounds as FQ[0] − Σ + …)
   if (z === 0) {
     jz -= 1;
     q0 -= 24;
+    // Stryker disable next-line ConditionalExpression: false: zero top pieces kept only add +0 terms and shift FQ, as z === 0 kept does above
     while (IQ[jz] === 0) {
       jz--;
       q0 -= 24;
@@ -304,6 +316,7 @@ function kernelRemPio2(e0: number, nx: number): number {
   } else {
     pow2(-q0);
     z *= F64[0]!; // z = scalbn(z, −q0)
+    // Stryker disable next-line ConditionalExpression: true: below 2^24 the split gives fw = 0, a zero top piece at 2^(q0 + 24) over the same IQ[jz], as z === 0 kept does above
     if (z >= TWO24) {
       const fw = (TWON24 * z) | 0;
       IQ[jz] = z - TWO24 * fw; // the store truncates, as C's conversion to int does
