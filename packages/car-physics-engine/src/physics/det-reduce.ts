@@ -119,7 +119,7 @@ export function remPio2(): number {
 
 /** e_rem_pio2.c: 2/π in 24-bit chunks, 396 hex digits (the bits after the binary point). */
 // prettier-ignore
-const TWO_OVER_PI = Int32Array.of(
+export const TWO_OVER_PI = Int32Array.of(
   0xa2f983, 0x6e4e44, 0x1529fc, 0x2757d1, 0xf534dd, 0xc0db62, 0x95993c, 0x439041, 0xfe5163,
   0xabdebb, 0xc561b7, 0x246e3a, 0x424dd2, 0xe00649, 0x2eea09, 0xd1921c, 0xfe1deb, 0x1cb129,
   0xa73ee8, 0x8235f5, 0x2ebb44, 0x84e99c, 0x7026b4, 0x5f7e41, 0x3991d6, 0x398353, 0x39f49c,
@@ -267,7 +267,7 @@ function kernelRemPio2(e0: number, nx: number): number {
       else if (q0 === 2) IQ[jz - 1] = IQ[jz - 1]! & 0x3fffff;
       if (ih === 2) {
         z = 1 - z;
-        // Stryker disable next-line ConditionalExpression: true: carry = 0 here needs IQ[0..jz − 1] all 0, 96 zero bits of x·2/π, and no double has 62 (tests/physics/rem-pio2-bound.test.ts)
+        // Stryker disable next-line ConditionalExpression: true: carry = 0 here needs IQ[0..jz − 1] all 0, x·2^−q0·2/π within 2^−70 of an integer, nearer than any double comes (tests/physics/rem-pio2-bound.test.ts)
         if (carry !== 0) {
           pow2(q0);
           z -= F64[0]!; // scalbn(1, q0)
@@ -283,7 +283,7 @@ function kernelRemPio2(e0: number, nx: number): number {
         // k = number of terms needed
         let k = 1;
         while (
-          // Stryker disable next-line ConditionalExpression,EqualityOperator: k < jk differs only at k = jk + 1, 96 zero bits (rem-pio2-bound); true reads IQ[−1], undefined, and stops there too; k = 1 (false, k > jk) adds the chunks a round at a time and stops at the same jz unless they carry into the leading zeros (see equivalent-mutants.md)
+          // Stryker disable next-line ConditionalExpression,EqualityOperator: k < jk differs only at k = jk + 1, four zero chunks, x·2/π within 2^−69 of an integer; true reads IQ[−1], undefined, and stops there too; k = 1 (false, k > jk) adds the chunks a round at a time and stops at the same jz unless a carry moves a chunk boundary, which no double is near (tests/physics/rem-pio2-bound.test.ts)
           k <= jk &&
           IQ[jk - k] === 0
         )
