@@ -31,6 +31,7 @@ import { IO, Y } from '../../packages/car-physics-engine/src/physics/det-words';
 import { rotation, trig, trigCosSin } from '../../packages/car-physics-engine/src/physics/rotation';
 import { ATAN2_SPECIAL } from './atan2-table';
 import { FDLIBM_REM_PIO2 } from './fdlibm-rem-pio2';
+import { piFixed } from './machin';
 
 const EXACT = process.arch === 'x64' && Number(process.versions.v8.split('.')[0]) <= 11;
 const EXACT_ATAN = process.arch === 'x64';
@@ -140,20 +141,8 @@ function sinCosInputs(): number[] {
 // --- exact arithmetic: π to 1500 bits --------------------------------------------------------
 
 const PREC = 1500n;
-const ONE = 1n << (PREC + 32n); // 32 guard bits
-function arctanInv(k: bigint): bigint {
-  // arctan(1/k) · 2^(PREC + 32), by its series
-  let term = ONE / k;
-  let sum = term;
-  const k2 = k * k;
-  for (let n = 1n; term !== 0n; n++) {
-    term /= k2;
-    sum += (n & 1n ? -term : term) / (2n * n + 1n);
-  }
-  return sum;
-}
-/** π/2 · 2^PREC, to within a unit. */
-const PIO2_FIX = ((4n * arctanInv(5n) - arctanInv(239n)) * 2n) >> 32n;
+/** π/2 · 2^PREC = π·2^(PREC − 1), to within a unit. */
+const PIO2_FIX = piFixed(PREC - 1n);
 
 /** x = M·2^E exactly. */
 function decompose(x: number): [bigint, number] {

@@ -21,27 +21,14 @@
  */
 import { describe, expect, it } from 'vitest';
 import { TWO_OVER_PI } from '../../packages/car-physics-engine/src/physics/det-reduce';
+import { piFixed } from './machin';
 
 const P = 1600n; // fraction bits of π and 2/π
 const L = 256n; // fraction bits kept of each α
 
-/** atan(1/k)·2^(P + 32), by its series. */
-function arctanInv(k: bigint): bigint {
-  const one = 1n << (P + 32n);
-  let term = one / k;
-  const k2 = k * k;
-  let sum = 0n;
-  for (let n = 1n; term !== 0n; n += 2n) {
-    sum += (n & 2n) === 0n ? term / n : -(term / n);
-    term /= k2;
-  }
-  return sum;
-}
-
-/** ⌊2/π·2^P⌋, from π = 16·atan(1/5) − 4·atan(1/239) (Machin). */
+/** ⌊2/π·2^P⌋, from π by Machin's formula (./machin.ts). */
 function twoOverPi(): bigint {
-  const pi = (16n * arctanInv(5n) - 4n * arctanInv(239n)) >> 32n; // π·2^P
-  return (1n << (2n * P + 1n)) / pi;
+  return (1n << (2n * P + 1n)) / piFixed(P);
 }
 
 /** The largest continued-fraction denominator q < 2^53 of A/2^L, and ||q·A/2^L||·2^L. */
