@@ -187,6 +187,7 @@ export class PathTrail {
       i0 = Math.max(0, this.firstAtOrAbove() - 1);
       this.qS = hint + WINDOW_M;
       i1 = Math.min(n - 1, this.firstAtOrAbove() + 1);
+      // Stryker disable next-line ConditionalExpression,EqualityOperator,ArithmeticOperator,BlockStatement: i1 - i0 < 1 only when i0 = i1 = n - 1 (the hint 50 m or more past the end); no fallback (`false`, `i1 + i0`, `{}`; i1 >= 1 always) scans no segment and leaves the pick at i0 = n - 1 > 0, so the edge test rescans the whole path; `<= 1` adds the one-segment windows (i0 = n - 2 or i1 = 1), whose pick is at their edge (rescanned) or which are the whole path (n = 2); `true` and `>= 1` are killed.
       if (i1 - i0 < 1) {
         i0 = 0;
         i1 = n - 1;
@@ -222,6 +223,7 @@ export class PathTrail {
       const v = dtSeg > 0 ? segLen / dtSeg : 0;
       timeAt = v >= MIN_EXTRAPOLATION_SPEED_MPS ? ts[a]! + (u * segLen) / v : Number.NaN;
     } else {
+      // Stryker disable next-line EqualityOperator: at u = 0 (`<=`) w is 0 instead of u (0 or -0, which add nothing), at u = 1 (`>=`) 1 either way; `u >= 0` and `u <= 1` are killed.
       const w = u < 0 ? 0 : u > 1 ? 1 : u;
       along = s0 + w * segLen;
       timeAt = ts[a]! + w * (ts[b]! - ts[a]!);
@@ -277,8 +279,9 @@ export class PathTrail {
       const ey0 = yM - ys[pa]!;
       // Stryker disable next-line ArithmeticOperator: ss ≥ 0, so the sum is a larger reach: pruning only skips blocks that hold no point within the bound, so a bound or reach that is larger (or infinite: no pruning) gives the same answer by a longer search.
       let reachM = ss[this.slot(b1)]! - ss[pa]!;
+      // Stryker disable next-line ConditionalExpression: every block's reach extended (`true`) is a larger reach: pruning only skips blocks that hold no point within the bound, so a bound or reach that is larger (or infinite: no pruning) gives the same answer by a longer search; `false` is killed.
       if (b1 === n - 1) reachM += EXTEND_AHEAD_M;
-      // Stryker disable next-line BlockStatement: an empty block prunes nothing (its `continue` goes with it): pruning only skips blocks that hold no point within the bound, so a bound or reach that is larger (or infinite: no pruning) gives the same answer by a longer search.
+      // Stryker disable next-line ConditionalExpression,ArithmeticOperator,BlockStatement: never pruning (`false`), an empty block (its `continue` goes with it) and sqrt(ex0² - ey0²) (no more than the distance, or NaN, which prunes nothing) prune no more blocks: pruning only skips blocks that hold no point within the bound, so a bound or reach that is larger (or infinite: no pruning) gives the same answer by a longer search; `true`, `+ reachM` and the `/` forms are killed.
       if (Math.sqrt(ex0 * ex0 + ey0 * ey0) - reachM > bound) {
         // Stryker disable next-line EqualityOperator: d2s[b1] is written again by the next block, or (b1 = i1) never read; `>=` is killed.
         for (let i = b0; i < b1; i++) d2s[i] = Infinity;
@@ -321,8 +324,10 @@ export class PathTrail {
         let cost = d2;
         if (hint === hint) {
           const u = us[i]!;
+          // Stryker disable next-line EqualityOperator: at u = 0 (`<=`) w is 0 instead of u (0 or -0, which add nothing), at u = 1 (`>=`) 1 either way; `u >= 0` and `u <= 1` are killed.
           const w = u < 0 ? 0 : u > 1 ? 1 : u;
           const along = ss[pa]! + w * (ss[pb]! - ss[pa]!);
+          // Stryker disable next-line EqualityOperator: at along = hint (`>=`) both branches give +0; `<=` is killed.
           cost = along > hint ? along - hint : hint - along;
         }
         if (cost < pickCost) {

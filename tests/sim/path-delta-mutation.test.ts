@@ -6,7 +6,11 @@
  * corner, ahead at the other car's speed and past the 50 m extension, behind at the first
  * segment's speed, both below the 0.5 m/s floor), a hairpin whose two passes are 1 m either
  * side of the car (the hint decides), the hint's window (its edge, a hint off the path, NaN),
- * and the pruned search against a brute-force nearest distance on seeded random paths.
+ * and the pruned search against a brute-force nearest distance on seeded random paths. Then
+ * the window's edges (a nearer pass just outside either end, the nearest one segment inside
+ * it, a corner at its far end), a trail shorter than its ring, a car ahead on the heading, a
+ * block that comes near or straight at the car, a wrapped ring with a hint, a corner whose
+ * legs round differently, a pass exactly 2 m farther, and a V whose legs are equally near.
  */
 import { describe, expect, it } from 'vitest';
 import { PathTrail, type PathDelta, pathDelta } from '../../src/sim/path-delta';
@@ -373,6 +377,226 @@ describe('PathTrail.project: the pruned search against brute force', () => {
       const want = brute(p, c);
       expect(got.offsetM).toBeCloseTo(want.offsetM, 9);
       expect(got.alongM).toBeCloseTo(want.alongM, 9);
+    }
+  });
+});
+
+describe('PathTrail.project: the window’s edges, the ring’s ends, ties (worked out on paper)', () => {
+  /** Points (x, y) driven at 1 m/s: each point's time is its distance along the path. */
+  function walk(pts: readonly (readonly [number, number])[], capacity = 1000): PathTrail {
+    const tr = new PathTrail(capacity);
+    let s = 0;
+    pts.forEach(([xM, yM], k) => {
+      if (k > 0) s += Math.hypot(xM - pts[k - 1]![0], yM - pts[k - 1]![1]);
+      tr.push({ xM, yM, timeS: s });
+    });
+    return tr;
+  }
+  const line = (x0: number, x1: number, y: number): [number, number][] =>
+    Array.from({ length: Math.abs(x1 - x0) + 1 }, (_, k) => [x0 + Math.sign(x1 - x0) * k, y]);
+
+  /** Out along y = 0 (x 0 … 60), across to y = 5 and back along it: 125 m, 122 points. */
+  const wide = walk([...line(0, 60, 0), ...line(60, 0, 5)]);
+
+  it('a nearer pass beyond the window’s far end is not taken, nor one before its near end', () => {
+    // Hint 20: the window reaches 50 m past it (along 70, x = 55 on the way back), not the end.
+    // 4 m from the outgoing pass (along 30), 1 m from the return pass (along 95, outside).
+    near(project(wide, car(30, 4), 20), { alongM: 30, deltaM: -95, offsetM: 4 });
+    // Hint 1: the window starts at the path's start; the nearest in it is its first segment.
+    near(project(wide, car(0.5, 4), 1), { alongM: 0.5, deltaS: -124.5, offsetM: 4 });
+    // Hint 120: the window ends at the path's end, which is its nearest (4 m); the outgoing
+    // pass, 1 m away, is more than 50 m before the hint.
+    near(project(wide, car(0.5, 1), 120), { alongM: 124.5, deltaM: -0.5, offsetM: 4 });
+    // Without a hint: the nearest, 1 m away, each time.
+    near(project(wide, car(30, 4)), { alongM: 95, offsetM: 1 });
+    near(project(wide, car(0.5, 4)), { alongM: 124.5, offsetM: 1 });
+    near(project(wide, car(0.5, 1)), { alongM: 0.5, offsetM: 1 });
+  });
+
+  it('the nearest pass at the window’s near end, on a segment that ends 50 m before the hint', () => {
+    // y = 0 from x = 0 to 42, one 8 m segment to (50, 0) (along 50 = hint − 50 to the bit),
+    // on to (80, 0), across to (80, 4.5) and back along y = 4.5 to x = 20 (144.5 m).
+    const tr = walk([...line(0, 42, 0), [50, 0], [80, 0], [80, 4.5], [20, 4.5]]);
+    // 1 m off the 8 m segment's middle; the return pass 3.5 m away (more than 2 m farther,
+    // though at along 118.5, nearer the hint): the nearest.
+    near(project(tr, car(46, 1), 100), { alongM: 46, deltaM: -98.5, deltaS: -98.5, offsetM: 1 });
+    near(project(tr, car(46, 1)), { alongM: 46, offsetM: 1 });
+  });
+
+  it('the nearest pass one segment before the window’s far end', () => {
+    // Along y = 2.8 from x = 0 to 100, down to (100, 0), back along y = 0 in 1 m steps.
+    const tr = walk([[0, 2.8], [100, 2.8], ...line(100, 0, 0)]);
+    // Hint 77: the window ends at the first point 50 m past it (along 127.8, x = 75) and
+    // the segment after. 0.3 m from the return pass at along 127.3; the first pass, 2.5 m
+    // away (more than 2 m farther, along 75.5, nearer the hint), does not compete.
+    near(project(tr, car(75.5, 0.3), 77), { alongM: 127.3, offsetM: 0.3, deltaS: -75.5 });
+  });
+
+  it('a corner just inside the window’s far end: the window holds, a nearer pass outside it is not taken', () => {
+    // Along y = 0 to (55, 0), up to (55, 10), across to (70, 10), down to (70, −2), back along
+    // y = −2 to x = 40. Hint 4.5: the window ends with the segment from the first point 50 m
+    // past it, (55, 0), the corner. The car outside the corner, √18 m from it; the return pass
+    // along y = −2 is 1 m away but outside the window.
+    const tr = walk([
+      ...line(0, 55, 0),
+      ...line(1, 10, 0).map(([k]) => [55, k] as [number, number]),
+      [70, 10],
+      [70, -2],
+      [40, -2],
+    ]);
+    near(project(tr, car(58, -3), 4.5), { alongM: 55, deltaS: 55 - 122, offsetM: Math.sqrt(18) });
+    near(project(tr, car(58, -3)), { alongM: 104, offsetM: 1 });
+  });
+
+  it('a block that starts 3 m away and comes within 1.96 m holds a competing pass', () => {
+    // The car at the path's first point (0, 0), where a block of 32 segments starts (so no
+    // block within 2 m of it counts as out of reach). West along y = 0 to x = −10, down to
+    // (−10, −6), east to (0.1, −6), up to B = (0.1, −3), where the next block starts: 30 steps
+    // of 0.035 m up to T = (0.1, −1.95) and 2 of 0.03 m east, then on east. That block starts
+    // 3.0017 m from the car and is 1.11 m long, so it may come within 1.89 m: it does, at T,
+    // 1.9526 m away, a pass within 2 m of the nearest (0 m), which the hint at T picks. The
+    // same mirrored across y = x.
+    const scene: [number, number][] = [
+      ...line(0, -10, 0),
+      ...Array.from({ length: 21 }, (_, k) => [-10 + k * 0.505, -6] as [number, number]),
+      ...Array.from({ length: 31 }, (_, k) => [0.1, -3 + k * 0.035] as [number, number]),
+      [0.13, -1.95],
+      [0.16, -1.95],
+      [1.16, -1.95],
+      [2.16, -1.95],
+      [3.16, -1.95],
+    ];
+    const sT = 10 + 6 + 10.1 + 3 + 1.05;
+    const sEnd = sT + 0.06 + 3;
+    for (const pts of [scene, scene.map(([x, y]) => [y, x] as [number, number])]) {
+      const tr = walk(pts);
+      near(project(tr, car(0, 0), 30), {
+        alongM: sT,
+        deltaM: sT - sEnd,
+        deltaS: sT - sEnd,
+        offsetM: Math.hypot(0.1, 1.95),
+      });
+      near(project(tr, car(0, 0)), { alongM: 0, offsetM: 0 });
+    }
+  });
+
+  it('a pass exactly 2 m farther, at the end of a window’s last block that comes straight at the car', () => {
+    // From (0, 1), 1 m from the car at (0, 0), north to (0, 21), east to (10, 21), south in
+    // 3 m steps to (10, −30), west to (0, −30) and north in 1 m steps straight at the car to
+    // (0, −3) (along 118, 3 m away), then east. Hint 66.5: the window ends at (0, −3), its last
+    // block starts at (0, −18), 15 m before it. The start point (the car is 1 m behind it) and
+    // (0, −3), exactly 2 m farther, compete; the hint is nearer (0, −3).
+    const tr = walk([
+      [0, 1],
+      [0, 21],
+      ...Array.from({ length: 18 }, (_, k) => [10, 21 - 3 * k] as [number, number]),
+      ...Array.from({ length: 28 }, (_, k) => [0, -30 + k] as [number, number]),
+      [1, -3],
+      [20, -3],
+    ]);
+    near(project(tr, car(0, 0), 66.5), { alongM: 118, deltaM: -20, deltaS: -20, offsetM: 3 });
+    near(project(tr, car(0, 0)), { alongM: -1, offsetM: 1 });
+  });
+
+  it('a trail shorter than its ring: the slots not yet driven are no part of the path', () => {
+    // (10, 0) … (20, 0) in a ring of 1000; the car 5 m behind the start, 1 m to the side, with
+    // a hint whose window reaches past the trail's end.
+    const short = walk(line(10, 20, 0));
+    near(project(short, car(5, 1), 5), { alongM: -5, deltaM: -15, offsetM: Math.hypot(5, 1) });
+    // (10, 0) … (110, 0) every 5 m: a hint at the end, whose window's nearest is its first
+    // segment (so the whole path is searched).
+    const long = walk(Array.from({ length: 21 }, (_, k) => [10 + 5 * k, 0]));
+    near(project(long, car(5, 1), 100), {
+      alongM: -5,
+      deltaM: -105,
+      offsetM: Math.hypot(5, 1),
+    });
+  });
+
+  it('a car on the driver’s heading 40 m ahead: the last block’s extension is searched', () => {
+    // Along y = 1 from x = −32 to 40 (a block starts at (0, 1), 1 m from the car), away, and
+    // back along x = 0 from y = −150 to −40 heading for the car at (0, 0).
+    const tr = walk([
+      ...line(-32, 40, 1),
+      [40, -150],
+      ...line(0, 110, 0).map(([k]) => [0, k - 150] as [number, number]),
+    ]);
+    // On the heading line 40 m ahead (offset 0): nearer than the pass 1 m away.
+    near(project(tr, car(0, 0, 10, 0)), { deltaM: 40, deltaS: 4, offsetM: 0 });
+  });
+
+  it('on a ring that has wrapped, with a hint', () => {
+    // Points (k, 0) at t = k for k = 0 … 7; 5 kept (k = 3 … 7), the ring's slots wrap after k = 4.
+    const tr = trail(
+      Array.from({ length: 8 }, (_, k) => [k, 0, k] as const),
+      5,
+    );
+    near(project(tr, car(5.5, 0.5), 5), { alongM: 5.5, deltaM: -1.5, deltaS: -1.5, offsetM: 0.5 });
+    near(project(tr, car(6.5, -1), 6), { alongM: 6.5, deltaS: -0.5, offsetM: 1 });
+  });
+
+  it('beside the oldest point itself it is on the path: that point’s time, however slow', () => {
+    const slow = trail([
+      [0, 0, 0],
+      [1, 0, 10],
+      [2, 0, 10.5],
+    ]);
+    near(project(slow, car(0, 1)), { alongM: 0, deltaM: -2, deltaS: -10.5, offsetM: 1 });
+  });
+
+  it('outside a corner the corner is nearest: its distance and time, whichever leg is picked', () => {
+    // A right-angle corner at (126, 0.3), the car outside it. (The two legs' distances to the
+    // corner differ in the last bits: −4.7 + (126 − −4.7) is not 126.)
+    const tr = walk([
+      [-10, 0.3],
+      [-4.7, 0.3],
+      [126, 0.3],
+      [126, 4.6],
+      [126, 10],
+    ]);
+    const sCorner = 5.3 + 130.7;
+    const sEnd = sCorner + 9.7;
+    near(project(tr, car(126.2, -2.7)), {
+      alongM: sCorner,
+      deltaM: sCorner - sEnd,
+      deltaS: sCorner - sEnd,
+      offsetM: Math.hypot(0.2, 3),
+    });
+  });
+
+  it('a pass exactly 2 m farther than the nearest still competes', () => {
+    // 1.5 m from the outgoing pass (along 55), 3.5 m from the return one (along 70).
+    near(project(wide, car(55, 1.5), 70), { alongM: 70, offsetM: 3.5 });
+    near(project(wide, car(55, 1.5), 56), { alongM: 55, offsetM: 1.5 });
+  });
+
+  it('equally near both legs of a V: the hint picks the leg, by the distance along to the foot', () => {
+    // (−5, 5) → (−2, 2) → (0, 0) → (2, 2) → (4, 4); the car at (0, 1) is √½ m from both legs,
+    // at the feet (−½, ½) (along 4.5·√2 ≈ 6.36) and (½, ½) (along 5.5·√2 ≈ 7.78). The corner
+    // is at 5·√2 ≈ 7.07, the end at 9·√2.
+    const v = walk([
+      [-5, 5],
+      [-2, 2],
+      [0, 0],
+      [2, 2],
+      [4, 4],
+    ]);
+    const r2 = Math.SQRT2;
+    for (const [hint, along] of [
+      [0, 4.5 * r2],
+      [5, 4.5 * r2],
+      [6.9, 4.5 * r2],
+      [7.2, 5.5 * r2],
+      [7.5, 5.5 * r2],
+      [9, 5.5 * r2],
+      [30, 5.5 * r2],
+    ] as const) {
+      near(project(v, car(0, 1), hint), {
+        alongM: along,
+        deltaM: along - 9 * r2,
+        deltaS: along - 9 * r2,
+        offsetM: Math.SQRT1_2,
+      });
     }
   });
 });
