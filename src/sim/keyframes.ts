@@ -52,84 +52,111 @@ function layoutOf(state: CarState): Layout {
  */
 function writeNumberField(s: Readonly<CarState>, key: string, f: Float64Array, j: number): void {
   switch (key) {
+    // Stryker disable next-line StringLiteral: with the label emptied the field falls to the default branch, which writes it by its computed name: the same number, only boxed (the comment above); the ConditionalExpression on this case is killed
     case 'timeS':
       f[j] = s.timeS;
       return;
+    // Stryker disable next-line StringLiteral: with the label emptied the field falls to the default branch, which writes it by its computed name: the same number, only boxed (the comment above); the ConditionalExpression on this case is killed
     case 'xM':
       f[j] = s.xM;
       return;
+    // Stryker disable next-line StringLiteral: with the label emptied the field falls to the default branch, which writes it by its computed name: the same number, only boxed (the comment above); the ConditionalExpression on this case is killed
     case 'yM':
       f[j] = s.yM;
       return;
+    // Stryker disable next-line StringLiteral: with the label emptied the field falls to the default branch, which writes it by its computed name: the same number, only boxed (the comment above); the ConditionalExpression on this case is killed
     case 'headingRad':
       f[j] = s.headingRad;
       return;
+    // Stryker disable next-line StringLiteral: with the label emptied the field falls to the default branch, which writes it by its computed name: the same number, only boxed (the comment above); the ConditionalExpression on this case is killed
     case 'vLongMps':
       f[j] = s.vLongMps;
       return;
+    // Stryker disable next-line StringLiteral: with the label emptied the field falls to the default branch, which writes it by its computed name: the same number, only boxed (the comment above); the ConditionalExpression on this case is killed
     case 'vLatMps':
       f[j] = s.vLatMps;
       return;
+    // Stryker disable next-line StringLiteral: with the label emptied the field falls to the default branch, which writes it by its computed name: the same number, only boxed (the comment above); the ConditionalExpression on this case is killed
     case 'yawRateRadps':
       f[j] = s.yawRateRadps;
       return;
+    // Stryker disable next-line StringLiteral: with the label emptied the field falls to the default branch, which writes it by its computed name: the same number, only boxed (the comment above); the ConditionalExpression on this case is killed
     case 'gear':
       f[j] = s.gear;
       return;
+    // Stryker disable next-line StringLiteral: with the label emptied the field falls to the default branch, which writes it by its computed name: the same number, only boxed (the comment above); the ConditionalExpression on this case is killed
     case 'shiftHoldS':
       f[j] = s.shiftHoldS;
       return;
+    // Stryker disable next-line StringLiteral: with the label emptied the field falls to the default branch, which writes it by its computed name: the same number, only boxed (the comment above); the ConditionalExpression on this case is killed
     case 'accelLongMps2':
       f[j] = s.accelLongMps2;
       return;
+    // Stryker disable next-line StringLiteral: with the label emptied the field falls to the default branch, which writes it by its computed name: the same number, only boxed (the comment above); the ConditionalExpression on this case is killed
     case 'accelLatMps2':
       f[j] = s.accelLatMps2;
       return;
+    // Stryker disable next-line StringLiteral: with the label emptied the field falls to the default branch, which writes it by its computed name: the same number, only boxed (the comment above); the ConditionalExpression on this case is killed
     case 'engineOmegaRadps':
       f[j] = s.engineOmegaRadps;
       return;
+    // Stryker disable next-line StringLiteral: with the label emptied the field falls to the default branch, which writes it by its computed name: the same number, only boxed (the comment above); the ConditionalExpression on this case is killed
     case 'clutchShiftS':
       f[j] = s.clutchShiftS;
       return;
+    // Stryker disable next-line StringLiteral: with the label emptied the field falls to the default branch, which writes it by its computed name: the same number, only boxed (the comment above); the ConditionalExpression on this case is killed
     case 'clutchSlipRpm':
       f[j] = s.clutchSlipRpm;
       return;
+    // Stryker disable next-line StringLiteral: with the label emptied the field falls to the default branch, which writes it by its computed name: the same number, only boxed (the comment above); the ConditionalExpression on this case is killed
     case 'absActive':
       f[j] = s.absActive;
       return;
+    // Stryker disable next-line StringLiteral: with the label emptied the field falls to the default branch, which writes it by its computed name: the same number, only boxed (the comment above); the ConditionalExpression on this case is killed
     case 'tcsActive':
       f[j] = s.tcsActive;
       return;
+    // Stryker disable next-line StringLiteral: with the label emptied the field falls to the default branch, which writes it by its computed name: the same number, only boxed (the comment above); the ConditionalExpression on this case is killed
     case 'escActive':
       f[j] = s.escActive;
       return;
+    // Stryker disable next-line StringLiteral: with the label emptied the field falls to the default branch, which writes it by its computed name: the same number, only boxed (the comment above); the ConditionalExpression on this case is killed
     case 'engineRpm':
       f[j] = s.engineRpm;
       return;
+    // Stryker disable next-line StringLiteral: with the label emptied the field falls to the default branch, which writes it by its computed name: the same number, only boxed (the comment above); the ConditionalExpression on this case is killed
     case 'steerAngleRad':
       f[j] = s.steerAngleRad;
       return;
+    // Stryker disable next-line StringLiteral: with the label emptied the field falls to the default branch, which writes it by its computed name: the same number, only boxed (the comment above); the ConditionalExpression on this case is killed
     case 'throttle':
       f[j] = s.throttle;
       return;
+    // Stryker disable next-line StringLiteral: with the label emptied the field falls to the default branch, which writes it by its computed name: the same number, only boxed (the comment above); the ConditionalExpression on this case is killed
     case 'brake':
       f[j] = s.brake;
       return;
+    // Stryker disable next-line StringLiteral: with the label emptied the field falls to the default branch, which writes it by its computed name: the same number, only boxed (the comment above); the ConditionalExpression on this case is killed
     case 'handbrake':
       f[j] = s.handbrake;
       return;
+    // Stryker disable next-line StringLiteral: with the label emptied the field falls to the default branch, which writes it by its computed name: the same number, only boxed (the comment above); the ConditionalExpression on this case is killed
     case 'slipAngleFrontRad':
       f[j] = s.slipAngleFrontRad;
       return;
+    // Stryker disable next-line StringLiteral: with the label emptied the field falls to the default branch, which writes it by its computed name: the same number, only boxed (the comment above); the ConditionalExpression on this case is killed
     case 'slipAngleRearRad':
       f[j] = s.slipAngleRearRad;
       return;
+    // Stryker disable next-line StringLiteral: with the label emptied the field falls to the default branch, which writes it by its computed name: the same number, only boxed (the comment above); the ConditionalExpression on this case is killed
     case 'driveForceN':
       f[j] = s.driveForceN;
       return;
+    // Stryker disable next-line StringLiteral: with the label emptied the field falls to the default branch, which writes it by its computed name: the same number, only boxed (the comment above); the ConditionalExpression on this case is killed
     case 'dragForceN':
       f[j] = s.dragForceN;
       return;
+    // Stryker disable next-line StringLiteral,ConditionalExpression: with the label emptied, or with this last case's body removed (falling into the default), the default branch writes the same field by its computed name: the same number, only boxed (the comment above)
     case 'rollingForceN':
       f[j] = s.rollingForceN;
       return;
@@ -181,6 +208,7 @@ export class Keyframes {
     }
     const { keys, lengths } = layout;
     let j = (i - b * BLOCK_FRAMES) * layout.size;
+    // Stryker disable next-line EqualityOperator: at k = keys.length (`<=`) lengths[k] is undefined, not 0, and `e < undefined` is false, so the extra pass writes nothing (it reads a plain state's missing field `undefined`); `>=` is killed
     for (let k = 0; k < keys.length; k++) {
       const key = keys[k]!;
       const n = lengths[k]!;
@@ -208,11 +236,13 @@ export class Keyframes {
     const i = stepIndex / this.everySteps;
     const b = Math.floor(i / BLOCK_FRAMES);
     const f = Number.isInteger(i) && i >= 0 && i < this.count ? this.blocks[b] : undefined;
+    // Stryker disable next-line ConditionalExpression: `this.layout === null` → false: offer sets the layout before it makes a block (layoutOf throws first for a bad state), so a block found implies a layout; the other conditional forms on this line are killed
     if (f === undefined || this.layout === null)
       throw new RangeError(`Keyframes: no snapshot at step ${stepIndex}`);
     const o = out as unknown as Record<string, number | Float64Array>;
     const { keys, lengths } = this.layout;
     let j = (i - b * BLOCK_FRAMES) * this.layout.size;
+    // Stryker disable next-line EqualityOperator: at k = keys.length (`<=`) lengths[k] is undefined, not 0, and `e < undefined` is false, so the extra pass writes nothing (it reads a plain state's missing field `undefined`); `>=` is killed
     for (let k = 0; k < keys.length; k++) {
       const n = lengths[k]!;
       if (n === 0) o[keys[k]!] = f[j++]!;

@@ -1,8 +1,9 @@
 /**
  * Keyframes with a spacing of more than one step (src/sim/keyframes.ts; issue 26, mutation
  * testing): which steps are kept, `before` and `truncate` on those indices by hand, the
- * spacing's check, a state field that is neither a number nor a Float64Array, and an offer
- * between two snapshot indices (whose packed position would land inside another snapshot).
+ * spacing's check, a state field that is neither a number nor a Float64Array, an offer
+ * between two snapshot indices (whose packed position would land inside another snapshot),
+ * and offers that are not kept (past the next index, or at a negative step).
  */
 import { describe, expect, it } from 'vitest';
 import { compileConfig } from '../../packages/car-physics-engine/src/physics/config';
@@ -91,6 +92,46 @@ describe('Keyframes every 10 steps', () => {
     expect(out).toStrictEqual(stateFor(1));
     kf.restore(every, out);
     expect(out).toStrictEqual(stateFor(2));
+  });
+});
+
+describe('Keyframes: offers that are not kept', () => {
+  it('an offer past the next snapshot index is ignored: no check, no layout taken from it', () => {
+    // Only an offer at the next index (or an earlier one) is kept; one further on must leave
+    // the keyframes as they were, so its state is neither checked nor used for the layout.
+    const kf = new Keyframes(10);
+    const odd = Object.assign(createState(cfg), { label: 'x' }) as unknown as CarState;
+    expect(() => kf.offer(20, odd)).not.toThrow();
+    const extra = Object.assign(stateFor(9), { extraField: 5 }) as unknown as CarState;
+    kf.offer(10, extra);
+    expect(kf.lastStep).toBe(-10);
+    kf.offer(0, stateFor(1));
+    kf.offer(20, stateFor(3));
+    expect(kf.lastStep).toBe(0);
+    const out = createState(cfg);
+    kf.restore(0, out);
+    // The layout is the first kept state's: no `extraField` written back, every field restored.
+    expect(out).toStrictEqual(stateFor(1));
+    kf.offer(10, stateFor(2));
+    kf.restore(10, out);
+    expect(out).toStrictEqual(stateFor(2));
+  });
+
+  it('an offer at a negative step keeps nothing that restore can reach', () => {
+    // Step −10 is a multiple of the spacing but before the start: there is no snapshot there,
+    // before or after a snapshot at 0 is kept.
+    const kf = new Keyframes(10);
+    kf.offer(-10, stateFor(7));
+    expect(kf.lastStep).toBe(-10);
+    const out = createState(cfg);
+    expect(() => kf.restore(-10, out)).toThrow('Keyframes: no snapshot at step -10');
+    kf.offer(0, stateFor(1));
+    kf.offer(-10, stateFor(8));
+    expect(() => kf.restore(-10, out)).toThrow('Keyframes: no snapshot at step -10');
+    expect(() => kf.restore(-640, out)).toThrow('Keyframes: no snapshot at step -640');
+    kf.restore(0, out);
+    expect(out).toStrictEqual(stateFor(1));
+    expect(kf.before(-10)).toBe(0);
   });
 });
 
