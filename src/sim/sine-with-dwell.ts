@@ -80,9 +80,19 @@ export function sineWithDwellSteer(t: number, amplitude: number, direction: 1 | 
   const f = SWD_FREQUENCY_HZ;
   const peak2 = 3 / (4 * f);
   let v: number;
+  // Stryker disable next-line EqualityOperator: `t < 0` differs only at t = ±0, where the sine piece gives detSin(±0) = ±0: the same +0 at t = 0 and, at t = −0, a −0 equal to 0 (direction −1 gives −0 anyway); `t > 0` is killed.
   if (t <= 0) v = 0;
-  else if (t <= peak2) v = detSin(2 * Math.PI * f * t);
-  else if (t <= peak2 + SWD_DWELL_S) v = -1;
+  else if (
+    // Stryker disable next-line EqualityOperator: `t < peak2` differs only at t = peak2, where detSin(2π·f·3/(4f)) is −1 exactly (tested), the dwell's value; `t > peak2` is killed.
+    t <= peak2
+  )
+    v = detSin(2 * Math.PI * f * t);
+  else if (
+    // Stryker disable next-line EqualityOperator: `t <= peak2 + SWD_DWELL_S` → `<` differs only at the dwell's end, where detSin(2π·f·(peak2 + dwell − dwell)) is −1 exactly (tested), the dwell's value; `>` is killed.
+    t <=
+    peak2 + SWD_DWELL_S
+  )
+    v = -1;
   else if (t <= SWD_STEER_END_S) v = detSin(2 * Math.PI * f * (t - SWD_DWELL_S));
   else v = 0;
   return direction * amplitude * v;
