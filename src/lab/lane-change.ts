@@ -147,8 +147,9 @@ export class PreviewDriver {
     let want = (L + Math.max(0, this.k) * v * v) * kappa;
     // Stryker disable next-line EqualityOperator: at want = max the clamp sets the same value; `<=` is killed
     if (want > max) want = max;
-    // Stryker disable next-line EqualityOperator: at want = −max the clamp sets the same value; `>=` is killed
-    else if (want < -max) want = -max;
+    else
+      // Stryker disable next-line EqualityOperator: at want = −max the clamp sets the same value; `>=` is killed
+      if (want < -max) want = -max;
     const rate = LANE_STEER_RATE_RADPS * dt;
     this.deltaRad += Math.max(-rate, Math.min(rate, want - this.deltaRad));
     c.steer = this.deltaRad / max;
@@ -173,7 +174,9 @@ function outlineClear(cfg: CarConfig, s: CarState, lanes: readonly Lane[]): bool
   // The four corners: front left, front right, rear left, rear right.
   // Stryker disable next-line EqualityOperator: a fifth pass (k = 4) checks the rear left corner (k = 2) again
   for (let k = 0; k < 4; k++) {
+    // Stryker disable next-line EqualityOperator: `k >= 2` checks the same four corners, the rear ones first (any corner out returns false, in any order); `k <= 2` is killed
     const lx = k < 2 ? front : rear;
+    // Stryker disable next-line EqualityOperator: `k % 2 !== 0` checks the same four corners, the right one of each pair first (any corner out returns false, in any order)
     const ly = k % 2 === 0 ? half : -half;
     const x = s.xM + lx * co - ly * si;
     const y = s.yM + lx * si + ly * co;

@@ -8,7 +8,7 @@
  * none; the path, the lanes, the progress (ten speeds tried of eleven planned), the trace of the
  * clean run, a car that stops before the end of the track, and the refusal.
  */
-import { describe, expect, it } from 'vitest';
+import { describe, expect, it, vi } from 'vitest';
 import { createState } from '../../packages/car-physics-engine/src/physics/create-state';
 import { GRAVITY_MPS2 } from '../../packages/car-physics-engine/src/physics/config';
 import type { ParamPatch } from '../../packages/car-physics-engine/src/physics/schema';
@@ -240,5 +240,195 @@ describe('runLaneChange', () => {
     expect(() => runLaneChange(setup, cfgOf(setup))).toThrow(
       /^laneChange: model\.lateral "kinematic"/,
     );
+  });
+});
+
+// The cone check, the heading limit, the exit and the time limit on runs scripted here: the
+// engine's step is replaced by a script that puts the car at the k-th step of each run (k from
+// 1, counted per state) where the test says, so that a single corner of the outline, or one
+// exactly on a cone line, or a heading exactly at 60°, can be placed at will. The module is
+// loaded with the script in place of the engine's step; the rest is the engine's own. The
+// expected outcome is worked out here from the track's own geometry (ISO 3888-2, the module
+// comment): a run with a corner beyond an edge fails at every speed (no clean speed, null),
+// a run that stays within passes at every speed (the search's top, 200 km/h).
+interface Pose {
+  x: number;
+  y: number;
+  heading: number;
+}
+type PoseFn = (k: number, v: number) => Pose;
+
+async function scripted(pose: PoseFn, dt = 0.01): Promise<unknown> {
+  const runs = new WeakMap<CarState, { k: number; v: number }>();
+  const fake = (s: CarState) => {
+    const r = runs.get(s) ?? { k: 0, v: s.vLongMps };
+    r.k++;
+    runs.set(s, r);
+    const p = pose(r.k, r.v);
+    s.xM = p.x;
+    s.yM = p.y;
+    s.headingRad = p.heading;
+  };
+  vi.resetModules();
+  vi.doMock('car-physics-engine/model', async (importOriginal) => ({
+    ...(await importOriginal<typeof import('car-physics-engine/model')>()),
+    step: fake,
+  }));
+  const M = await import('../../src/lab/lane-change');
+  vi.doUnmock('car-physics-engine/model');
+  const setup = labSetup('corvette', {}, dt);
+  return M.runLaneChange(setup, cfgOf(setup)).results.maxEntrySpeedKmh;
+}
+
+/** The next double up or down. */
+function nextDouble(x: number, dir: 1 | -1): number {
+  const b = new Float64Array([x]);
+  const i = new BigInt64Array(b.buffer);
+  i[0] = i[0]! + BigInt(x > 0 ? dir : -dir);
+  return b[0]!;
+}
+/** A double a with op(a) === target exactly (op increasing), searched near a0. */
+function solveExact(op: (a: number) => number, target: number, a0: number): number {
+  let a = a0;
+  for (let n = 0; n < 64 && op(a) !== target; n++) a = nextDouble(a, op(a) < target ? 1 : -1);
+  expect(op(a)).toBe(target);
+  return a;
+}
+
+describe('runLaneChange on scripted paths', () => {
+  const cfg = cfgOf(labSetup('corvette'));
+  const ch = cfg.params.chassis;
+  const w = ch.widthM;
+  const half = w / 2;
+  const front = ch.cgToFrontAxleM + 0.8;
+  const rear = ch.cgToRearAxleM + 0.8;
+  // The track by hand (ISO 3888-2 Table 1): lane 1 centred on 0, 1.1·w + 0.25 wide; lane 3
+  // 1 m left of it, w + 1 wide; lane 5 max(3, 1.3·w + 0.25) wide from lane 1's right edge.
+  const h1 = 1.1 * w + 0.25;
+  const r3 = h1 / 2 + 1;
+  const h5 = Math.max(3, 1.3 * w + 0.25);
+  const centre = (x: number) => (x < 18.75 ? 0 : x < 42.75 ? r3 + (w + 1) / 2 : -h1 / 2 + h5 / 2);
+  /** Along the centres of the lanes, heading straight, 0.5 m a step from the start. */
+  const along = (k: number): Pose => {
+    const x = -front + 0.5 * k;
+    return { x, y: centre(x), heading: 0 };
+  };
+  /** The path along the lanes with step `at` replaced by `p`. */
+  const withPose =
+    (at: number, p: Pose): PoseFn =>
+    (k) =>
+      k === at ? p : along(k);
+  /** y of the corner (lx ahead of the CG, ly to the left) of a car at y, heading h. */
+  const cornerY = (y: number, h: number, lx: number, ly: number) =>
+    y + lx * Math.sin(h) + ly * Math.cos(h);
+
+  it('the path along the lanes is clean at every speed (200 km/h)', async () => {
+    expect(await scripted(along)).toBe(200);
+  });
+
+  it('each corner of the outline alone 1 cm over an edge of lane 1 fails the run', async () => {
+    // Heading h, the corner on the side it turns away from is the farthest out: nose right
+    // (h < 0), the rear left corner is the leftmost and the front right the rightmost; nose
+    // left, the front left and the rear right. The others are at least (front + rear)·sin 0.1
+    // ≈ 0.4 m farther in, or across the car (the diagonal one some 3 cm inside the other edge).
+    const cases = [
+      { h: 0.1, lx: front, ly: half, edge: h1 / 2, out: 0.01 },
+      { h: -0.1, lx: front, ly: -half, edge: -h1 / 2, out: -0.01 },
+      { h: -0.1, lx: -rear, ly: half, edge: h1 / 2, out: 0.01 },
+      { h: 0.1, lx: -rear, ly: -half, edge: -h1 / 2, out: -0.01 },
+    ];
+    for (const { h, lx, ly, edge, out } of cases) {
+      const y = edge + out - (lx * Math.sin(h) + ly * Math.cos(h));
+      for (const [ox, oy] of [
+        [front, half],
+        [front, -half],
+        [-rear, half],
+        [-rear, -half],
+      ] as const) {
+        const cy = cornerY(y, h, ox, oy);
+        if (ox !== lx || oy !== ly) expect(Math.abs(cy)).toBeLessThan(h1 / 2 - 0.02);
+      }
+      // At x = 6 m every corner is alongside lane 1 (0…12 m).
+      expect(await scripted(withPose(20, { x: 6, y, heading: h }))).toBeNull();
+      // 1 cm inside instead, clean.
+      const yIn = edge - out - (lx * Math.sin(h) + ly * Math.cos(h));
+      expect(await scripted(withPose(20, { x: 6, y: yIn, heading: h }))).toBe(200);
+    }
+  });
+
+  it('a front corner 1 cm short of lane 3 (heading 0.1): its x is lx·cos h − ly·sin h ahead', async () => {
+    // On lane 1's line, right of lane 3's right edge: in lane 3 it would fail. The frontmost
+    // corner is the front right one, front·cos h + half·sin h ahead of the CG.
+    const h = 0.1;
+    const x = 25.5 - 0.01 - (front * Math.cos(h) + half * Math.sin(h));
+    expect(x - rear * Math.cos(h) - half * Math.sin(h)).toBeGreaterThan(12);
+    expect(await scripted(withPose(20, { x, y: 0, heading: h }))).toBe(200);
+    // 1 cm into lane 3, it fails.
+    const x2 = x + 0.02;
+    expect(await scripted(withPose(20, { x: x2, y: 0, heading: h }))).toBeNull();
+  });
+
+  it("a corner exactly on a lane's end counts as alongside it; exactly on an edge is clean", async () => {
+    // Heading 0 (cos 0 = 1, sin 0 = 0 exactly): the corners are at x ± (front, rear), y ± w/2.
+    // The front corners exactly on lane 3's start (25.5 m), on lane 1's line (right of lane 3).
+    const xs = solveExact((a) => a + front, 25.5, 25.5 - front);
+    expect(await scripted(withPose(20, { x: xs, y: 0, heading: 0 }))).toBeNull();
+    // The rear corners exactly on lane 3's end (36.5 m), on lane 1's line; the front corners
+    // short of lane 5 (49 m).
+    const xe = solveExact((a) => a - rear, 36.5, 36.5 + rear);
+    expect(xe + front).toBeLessThan(49);
+    expect(await scripted(withPose(60, { x: xe, y: 0, heading: 0 }))).toBeNull();
+    // Left corners exactly on lane 1's left edge, then right corners on its right edge: clean.
+    const yl = solveExact((a) => a + half, h1 / 2, h1 / 2 - half);
+    expect(await scripted(withPose(20, { x: 6, y: yl, heading: 0 }))).toBe(200);
+    const yr = solveExact((a) => a - half, -h1 / 2, -h1 / 2 + half);
+    expect(await scripted(withPose(20, { x: 6, y: yr, heading: 0 }))).toBe(200);
+  });
+
+  it('a heading beyond 60° fails the run, exactly 60° does not', async () => {
+    // In the first change section (no cones): at x = 18.75 m and 60° the outline spans
+    // about 16.5…21 m.
+    const at = (heading: number) => withPose(20, { x: 18.75, y: 0.5, heading });
+    expect(await scripted(at(Math.PI / 3))).toBe(200);
+    expect(await scripted(at(-Math.PI / 3))).toBe(200);
+    expect(await scripted(at(Math.PI / 3 + 0.01))).toBeNull();
+    expect(await scripted(at(-Math.PI / 3 - 0.01))).toBeNull();
+  });
+
+  it('the run ends when the rear of the outline is past 61 m, not on it', async () => {
+    // Step 150 puts the rear exactly on 61 m; step 151 turns the car 63° (beyond the limit):
+    // the run is not over at 150, so 151 fails it.
+    const xr = solveExact((a) => a - rear, 61, 61 + rear);
+    const y = -h1 / 2 + h5 / 2;
+    const pose: PoseFn = (k) =>
+      k === 150
+        ? { x: xr, y, heading: 0 }
+        : k === 151
+          ? { x: xr, y, heading: 1.1 }
+          : along(Math.min(k, 120));
+    expect(await scripted(pose)).toBeNull();
+    // A step later past 61 m instead: clean.
+    const pose2: PoseFn = (k) =>
+      k === 150
+        ? { x: xr, y, heading: 0 }
+        : k === 151
+          ? { x: xr + 0.01, y, heading: 0 }
+          : along(Math.min(k, 120));
+    expect(await scripted(pose2)).toBe(200);
+  });
+
+  it('the time limit: three times the track at the entry speed, in whole steps, and one more', async () => {
+    // A run getting through at step m exactly (its rear past 61 m at m, not at m − 1).
+    const dt = 0.01;
+    const limit = (v: number) => Math.ceil((3 * 61) / v / dt) + 1;
+    const through =
+      (extra: number): PoseFn =>
+      (k, v) => {
+        const m = limit(v) + extra;
+        const x = -front + (k * (61 + rear + front)) / (m - 0.5);
+        return { x, y: centre(x), heading: 0 };
+      };
+    expect(await scripted(through(0), dt)).toBe(200);
+    expect(await scripted(through(1), dt)).toBeNull();
   });
 });
