@@ -13,11 +13,13 @@ export function polyFit(xs: readonly number[], ys: readonly number[], degree: nu
   if (xs.length < n) throw new Error(`polyFit: ${xs.length} points for degree ${degree}`);
   let scale = 0;
   for (const x of xs) scale = Math.max(scale, Math.abs(x));
+  // Stryker disable next-line ConditionalExpression: scale stays 0 (`false`) only when every x is ±0 (a NaN x makes it NaN, an empty list needs degree −1 and reads nothing): degree 0 never reads u = 0/0, and for degree ≥ 1 the normal equations are singular both ways, every coefficient NaN (a zero pivot, or NaN powers); `true` (x unscaled) is killed by the fits on x of order 1e±100.
   if (scale === 0) scale = 1;
   const a: number[][] = Array.from({ length: n }, () => new Array<number>(n + 1).fill(0));
   for (let i = 0; i < xs.length; i++) {
     const u = xs[i]! / scale;
     const pw: number[] = [1];
+    // Stryker disable next-line EqualityOperator: `k <= 2n` pushes one more power, u^(2n), which nothing reads (the sums read pw[0] … pw[2n − 2]); `k >= 2n` is killed.
     for (let k = 1; k < 2 * n; k++) pw.push(pw[k - 1]! * u);
     for (let r = 0; r < n; r++) {
       for (let c = 0; c < n; c++) a[r]![c]! += pw[r + c]!;
@@ -101,11 +103,14 @@ export class SeriesRecorder {
     const l = this.last;
     const n = l.length;
     l[0] = v0;
+    // Stryker disable ConditionalExpression,EqualityOperator: l is a Float64Array of n elements; the extra write of `true` (n ≤ k) or `>=` (n = k) is at index k ≥ n, out of range, which a typed array ignores (no element, no throw); `false` and `<=` are killed.
     if (n > 1) l[1] = v1;
     if (n > 2) l[2] = v2;
     if (n > 3) l[3] = v3;
     if (n > 4) l[4] = v4;
     if (n > 5) l[5] = v5;
+    // Stryker restore ConditionalExpression,EqualityOperator
+    // Stryker disable next-line UpdateOperator: `count--` gives −k % every for the k-th call, which is −0 exactly when k % every is 0, and −0 === 0: the same samples are kept (the count stays far inside ±2^53).
     if (this.count++ % this.every === 0) {
       this.pushLast();
       this.hasLast = false;
@@ -137,6 +142,7 @@ export function round(x: number): number {
 
 /** The value, or null when it is not a finite number (JSON has no NaN). */
 export function finiteOrNull(x: number | undefined): number | null {
+  // Stryker disable next-line ConditionalExpression: `x !== undefined` → `true` leaves Number.isFinite(undefined), which is false, so undefined still gives null; the whole test's `true` and `false` are killed.
   return x !== undefined && Number.isFinite(x) ? x : null;
 }
 

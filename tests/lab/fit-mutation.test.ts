@@ -4,6 +4,7 @@
  * through symmetric noise is the line through the means, crossings and interpolation by hand,
  * the series recorder's thinning counted out, the rounding to six digits.
  */
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
   SERIES_MAX_COLUMNS,
@@ -58,6 +59,71 @@ describe('polyFit', () => {
     const { slope, intercept } = lineFit(xs, ys);
     expect(slope).toBeCloseTo(2, 12);
     expect(intercept).toBeCloseTo(1, 12);
+  });
+
+  it('scales x by its largest |x|: quadratics on x of order 1e-100 and 1e100', () => {
+    // y = 1 + 2t − 0.5t² with t = x/s, so c_k = b_k/s^k. Unscaled, the normal equations hold
+    // Σx⁴ ≈ 1e-398 (which underflows to 0) or ≈ 1e402 (which overflows to ∞), so only a fit
+    // that divides x by a scale of order s can recover the coefficients.
+    const t = [1, 2, 3, 4, 5];
+    const ys = t.map((k) => 1 + 2 * k - 0.5 * k * k);
+    for (const s of [1e-100, 1e100]) {
+      const c = polyFit(
+        t.map((k) => k * s),
+        ys,
+        2,
+      );
+      expect(c).toHaveLength(3);
+      expect(c[0]).toBeCloseTo(1, 9);
+      expect(c[1]! * s).toBeCloseTo(2, 9);
+      expect(c[2]! * s * s).toBeCloseTo(-0.5, 9);
+    }
+  });
+
+  it('fits a line on abscissae symmetric about 0 (Σx = 0: the pivot is the count)', () => {
+    // Σx = 0, so the normal equations are diagonal: intercept = ȳ = 15/5 = 3,
+    // slope = Σxy/Σx² = (−2 − 0 + 0 + 3 + 14)/10 = 1.5. The first column holds (5, 0): a
+    // pivot search that picked the 0 would divide by it.
+    const { slope, intercept } = lineFit([-2, -1, 0, 1, 2], [1, 0, 4, 3, 7]);
+    expect(slope).toBeCloseTo(1.5, 12);
+    expect(intercept).toBeCloseTo(3, 12);
+    // A quadratic on the same points: Σx = Σx³ = 0, so c1 = Σxy/Σx² again, and c0, c2 solve
+    // 5c0 + 10c2 = Σy = 15, 10c0 + 34c2 = Σx²y = 4 + 0 + 0 + 3 + 28 = 35: c2 = 5/14,
+    // c0 = 3 − 2c2 = 16/7.
+    const [c0, c1, c2] = polyFit([-2, -1, 0, 1, 2], [1, 0, 4, 3, 7], 2);
+    expect(c0).toBeCloseTo(16 / 7, 12);
+    expect(c1).toBeCloseTo(1.5, 12);
+    expect(c2).toBeCloseTo(5 / 14, 12);
+  });
+
+  it('is the textbook least-squares line on any data (property)', () => {
+    // slope = Σ(x−x̄)(y−ȳ)/Σ(x−x̄)², intercept = ȳ − slope·x̄, on small integers (exact sums).
+    fc.assert(
+      fc.property(
+        fc.array(fc.tuple(fc.integer({ min: -50, max: 50 }), fc.integer({ min: -99, max: 99 })), {
+          minLength: 2,
+          maxLength: 12,
+        }),
+        (pts) => {
+          const xs = pts.map((p) => p[0]);
+          const ys = pts.map((p) => p[1]);
+          const m = xs.length;
+          const mx = xs.reduce((a, b) => a + b, 0) / m;
+          const my = ys.reduce((a, b) => a + b, 0) / m;
+          let sxx = 0;
+          let sxy = 0;
+          for (let i = 0; i < m; i++) {
+            sxx += (xs[i]! - mx) ** 2;
+            sxy += (xs[i]! - mx) * (ys[i]! - my);
+          }
+          fc.pre(sxx > 1e-9);
+          const { slope, intercept } = lineFit(xs, ys);
+          const b = sxy / sxx;
+          expect(slope).toBeCloseTo(b, 6);
+          expect(intercept).toBeCloseTo(my - b * mx, 5);
+        },
+      ),
+    );
   });
 
   it('fits a constant with all abscissae 0 (no scaling by zero)', () => {
