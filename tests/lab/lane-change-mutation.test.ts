@@ -27,6 +27,7 @@ import {
 } from '../../src/lab/lane-change';
 import { LabError } from '../../src/lab/types';
 import { cfgOf, labSetup } from './helpers';
+import { ulpStep } from '../physics/ulps';
 import { recordingHooks, six, type StepRow } from './recording-hooks';
 
 type Cfg = ReturnType<typeof cfgOf>;
@@ -280,17 +281,10 @@ async function scripted(pose: PoseFn, dt = 0.01): Promise<unknown> {
   return M.runLaneChange(setup, cfgOf(setup)).results.maxEntrySpeedKmh;
 }
 
-/** The next double up or down. */
-function nextDouble(x: number, dir: 1 | -1): number {
-  const b = new Float64Array([x]);
-  const i = new BigInt64Array(b.buffer);
-  i[0] = i[0]! + BigInt(x > 0 ? dir : -dir);
-  return b[0]!;
-}
 /** A double a with op(a) === target exactly (op increasing), searched near a0. */
 function solveExact(op: (a: number) => number, target: number, a0: number): number {
   let a = a0;
-  for (let n = 0; n < 64 && op(a) !== target; n++) a = nextDouble(a, op(a) < target ? 1 : -1);
+  for (let n = 0; n < 64 && op(a) !== target; n++) a = ulpStep(a, op(a) < target ? 1 : -1);
   expect(op(a)).toBe(target);
   return a;
 }

@@ -32,6 +32,7 @@ import { rotation, trig, trigCosSin } from '../../packages/car-physics-engine/sr
 import { ATAN2_SPECIAL } from './atan2-table';
 import { FDLIBM_REM_PIO2 } from './fdlibm-rem-pio2';
 import { piFixed } from './machin';
+import { ulpStep } from './ulps';
 
 const EXACT = process.arch === 'x64' && Number(process.versions.v8.split('.')[0]) <= 11;
 const EXACT_ATAN = process.arch === 'x64';
@@ -68,13 +69,6 @@ function ulps(a: number, b: number): number {
   if (a !== a || b !== b) return a !== a && b !== b ? 0 : Infinity;
   const d = ord(a) - ord(b);
   return Number(d < 0n ? -d : d);
-}
-
-/** The double k ulps from x. */
-function ulpStep(x: number, k: number): number {
-  const i = ord(x) + BigInt(k);
-  B[0] = i < 0n ? -i | -0x8000000000000000n : i;
-  return F[0]!;
 }
 
 /** det against Math: the same bits (signed zeros too) where Math is fdlibm on x64, else 1 ulp. */

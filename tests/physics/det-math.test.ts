@@ -24,6 +24,7 @@ import {
   sinCosIO,
 } from '../../packages/car-physics-engine/src/physics/det-math';
 import { ATAN2_SPECIAL } from './atan2-table';
+import { ulpStep } from './ulps';
 
 const X64 = process.arch === 'x64';
 const V8_MAJOR = Number(process.versions.v8.split('.')[0]);
@@ -52,16 +53,6 @@ function fromWords(hi: number, lo: number): number {
   W[1] = hi;
   W[0] = lo;
   return F[0]!;
-}
-
-/** The double `k` ulps above x (k < 0: below), stepping through ±0 like the number line. */
-function ulpStep(x: number, k: number): number {
-  F[0] = x;
-  let i = B[0]!;
-  i = i < 0n ? -(i & 0x7fffffffffffffffn) : i; // ordered integer
-  i += BigInt(k);
-  B[0] = i < 0n ? -i | -0x8000000000000000n : i;
-  return F[0];
 }
 
 /** Distance in ulps between two results (0 for ±0 against ∓0 and NaN against NaN). */

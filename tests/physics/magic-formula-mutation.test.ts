@@ -28,6 +28,7 @@ import {
 import { slideWeight } from '../../packages/car-physics-engine/src/physics/slide';
 import type { WheelSolve } from '../../packages/car-physics-engine/src/physics/tyre';
 import { wheelSolve } from './helpers';
+import { ulpStep } from './ulps';
 
 const g = (b: number, c: number, e: number, x: number): number =>
   Math.sin(c * Math.atan(b * x - e * (b * x - Math.atan(b * x))));
@@ -692,15 +693,6 @@ describe('mfWheel at its thresholds, to the bit', () => {
     }
   });
 });
-
-/** x > 0 moved by n doubles (n > 0 away from 0, n < 0 towards it). */
-const ULP_F = new Float64Array(1);
-const ULP_I = new BigInt64Array(ULP_F.buffer);
-function ulpStep(x: number, n: number): number {
-  ULP_F[0] = x;
-  ULP_I[0] = ULP_I[0]! + BigInt(n);
-  return ULP_F[0]!;
-}
 
 /**
  * A drive torque τ > 0 with `fn(τ) === target` exactly, if one is there: bisection over the
